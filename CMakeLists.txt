@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.22)
+project(rmpd VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release by default: planning speed is what the benchmark measures.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(RMPD_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(RMPD_BUILD_SERVICE "Build the DDS service (idl/, server/, client/)" ON)
+
+add_library(rmpd_warnings INTERFACE)
+target_compile_options(rmpd_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+find_package(ompl REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(fcl REQUIRED)
+find_package(assimp REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(Threads REQUIRED)
+
+# OMPL 1.5's CMake config exports variables, not a target: wrap it once here.
+add_library(rmpd_ompl INTERFACE)
+target_include_directories(rmpd_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(rmpd_ompl INTERFACE ${OMPL_LIBRARIES})
+add_library(rmpd::ompl ALIAS rmpd_ompl)
+
+add_subdirectory(common)
+if(RMPD_BUILD_SERVICE)
+  find_package(CycloneDDS REQUIRED)
+  find_package(Protobuf REQUIRED)
+  add_subdirectory(idl)
+  add_subdirectory(server)
+  add_subdirectory(client)
+endif()
+
+if(RMPD_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,1 @@
+# rmpd::client — its owner fills this in.

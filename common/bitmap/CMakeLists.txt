@@ -1,0 +1,1 @@
+# rmpd::bitmap — its owner fills this in.

@@ -1,0 +1,12 @@
+add_library(rmpd_core
+  CountingValidityChecker.cpp
+  OccupancyGrid.cpp
+  Problem.cpp
+  SceneDescription.cpp
+  SeededStateSampler.cpp
+  SpaceKind.cpp
+  TriangleMesh.cpp
+)
+add_library(rmpd::core ALIAS rmpd_core)
+target_include_directories(rmpd_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rmpd_core PUBLIC rmpd::ompl Eigen3::Eigen PRIVATE rmpd_warnings)

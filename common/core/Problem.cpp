@@ -1,0 +1,108 @@
+#include "common/core/Problem.h"
+
+#include <ompl/base/DiscreteMotionValidator.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "common/core/CountingValidityChecker.h"
+#include "common/core/SeededStateSampler.h"
+
+namespace ob = ompl::base;
+
+namespace rmpd {
+
+Problem::Problem(std::string name, SpaceKind space, std::vector<double> lowerBounds,
+                 std::vector<double> upperBounds, std::shared_ptr<const Scene> scene,
+                 std::optional<Query> defaultQuery, double resolution)
+    : name_(std::move(name)),
+      space_(space),
+      lower_(std::move(lowerBounds)),
+      upper_(std::move(upperBounds)),
+      scene_(std::move(scene)),
+      defaultQuery_(std::move(defaultQuery)),
+      resolution_(resolution) {
+  if (!scene_) throw std::invalid_argument("problem '" + name_ + "' has no scene");
+  if (lower_.size() != translationDimension(space_) || upper_.size() != lower_.size())
+    throw std::invalid_argument("problem '" + name_ + "': bounds of the wrong dimension");
+  if (!(resolution_ > 0.0 && resolution_ <= 1.0))
+    throw std::invalid_argument("problem '" + name_ + "': resolution must be in (0, 1]");
+}
+
+std::size_t Problem::stateDimension() const { return rmpd::stateDimension(space_); }
+
+ob::StateSpacePtr Problem::makeStateSpace() const {
+  ob::RealVectorBounds bounds(static_cast<unsigned>(lower_.size()));
+  for (std::size_t i = 0; i < lower_.size(); ++i) {
+    bounds.setLow(static_cast<unsigned>(i), lower_[i]);
+    bounds.setHigh(static_cast<unsigned>(i), upper_[i]);
+  }
+  switch (space_) {
+    case SpaceKind::R2: {
+      auto s = std::make_shared<ob::RealVectorStateSpace>(2);
+      s->setBounds(bounds);
+      return s;
+    }
+    case SpaceKind::SE2: {
+      auto s = std::make_shared<ob::SE2StateSpace>();
+      s->setBounds(bounds);
+      return s;
+    }
+    case SpaceKind::SE3: {
+      auto s = std::make_shared<ob::SE3StateSpace>();
+      s->setBounds(bounds);
+      return s;
+    }
+  }
+  throw std::logic_error("unknown space kind");
+}
+
+ob::SpaceInformationPtr Problem::makeSpaceInformation(std::uint64_t seed) const {
+  auto space = makeStateSpace();
+  installSeededSamplers(*space, seed);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker(std::make_shared<CountingValidityChecker>(si.get(), scene_));
+  si->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(si));
+  si->setStateValidityCheckingResolution(resolution_);
+  si->setup();
+  return si;
+}
+
+ob::ScopedState<> Problem::toState(const ob::SpaceInformationPtr& si, const std::vector<double>& values,
+                                   const std::string& what) const {
+  if (values.size() != stateDimension())
+    throw std::invalid_argument(what + " has " + std::to_string(values.size()) + " values, " + toString(space_) +
+                                " needs " + std::to_string(stateDimension()));
+  for (double v : values)
+    if (!std::isfinite(v)) throw std::invalid_argument(what + " holds a value that is not finite");
+  std::vector<double> reals = values;
+  if (space_ == SpaceKind::SE3) {
+    const double norm = std::sqrt(reals[3] * reals[3] + reals[4] * reals[4] + reals[5] * reals[5] + reals[6] * reals[6]);
+    if (norm < 1e-9) throw std::invalid_argument(what + " has a zero quaternion");
+    for (int i = 3; i < 7; ++i) reals[i] /= norm;
+  }
+  // Wrap the yaw into SO(2)'s range; enforceBounds() would also clamp x and y and so hide a start
+  // that lies out of bounds.
+  if (space_ == SpaceKind::SE2) reals[2] = std::remainder(reals[2], 2.0 * M_PI);
+  ob::ScopedState<> state(si);
+  si->getStateSpace()->copyFromReals(state.get(), reals);
+  return state;
+}
+
+std::vector<double> Problem::toValues(const ob::SpaceInformationPtr& si, const ob::State* state) const {
+  std::vector<double> reals;
+  si->getStateSpace()->copyToReals(reals, state);
+  return reals;
+}
+
+ob::ProblemDefinitionPtr Problem::makeProblemDefinition(const ob::SpaceInformationPtr& si,
+                                                        const Query& query) const {
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  pdef->setStartAndGoalStates(toState(si, query.start, "start"), toState(si, query.goal, "goal"));
+  return pdef;
+}
+
+}  // namespace rmpd

@@ -1,0 +1,70 @@
+#pragma once
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/core/Query.h"
+#include "common/core/Scene.h"
+#include "common/core/SpaceKind.h"
+
+namespace rmpd {
+
+/** One planning problem: a state space with bounds over a shared, read-only Scene, and a default
+ * query. Every planner — ours and OMPL's — is run through it, so all of them see the same validity
+ * checker, the same collision-check counting and the same motion-check resolution.
+ *
+ * Build one with buildProblem() (common/problems). Thread safe: all methods are const. */
+class Problem {
+ public:
+  /** `resolution` is the motion-check resolution as a fraction of the space's maximum extent (OMPL's
+   * setStateValidityCheckingResolution); the builder chooses it per scene kind and says why. */
+  Problem(std::string name, SpaceKind space, std::vector<double> lowerBounds, std::vector<double> upperBounds,
+          std::shared_ptr<const Scene> scene, std::optional<Query> defaultQuery, double resolution);
+
+  const std::string& name() const { return name_; }
+  SpaceKind space() const { return space_; }
+  std::size_t stateDimension() const;
+  const std::vector<double>& lowerBounds() const { return lower_; }
+  const std::vector<double>& upperBounds() const { return upper_; }
+  const std::optional<Query>& defaultQuery() const { return defaultQuery_; }
+  double resolution() const { return resolution_; }
+  const std::shared_ptr<const Scene>& scene() const { return scene_; }
+
+  /** A fresh, set-up SpaceInformation for one planner instance: its own state space (samplers seeded
+   * from `seed`, see SeededSamplerAllocator), its own CountingValidityChecker over the shared scene
+   * and OMPL's DiscreteMotionValidator at resolution(). */
+  ompl::base::SpaceInformationPtr makeSpaceInformation(std::uint64_t seed = 0) const;
+
+  /** `values` in OMPL's matrix format as a state of `si`'s space. Quaternions are normalised.
+   * Throws std::invalid_argument naming `what` on a wrong dimension, a non-finite value or a zero
+   * quaternion. Bounds are not checked: a state out of bounds is the planner's INVALID_START. */
+  ompl::base::ScopedState<> toState(const ompl::base::SpaceInformationPtr& si, const std::vector<double>& values,
+                                    const std::string& what = "state") const;
+  std::vector<double> toValues(const ompl::base::SpaceInformationPtr& si, const ompl::base::State* state) const;
+
+  /** A problem definition on `si` holding the query's start and goal (throws like toState()). */
+  ompl::base::ProblemDefinitionPtr makeProblemDefinition(const ompl::base::SpaceInformationPtr& si,
+                                                         const Query& query) const;
+
+ private:
+  ompl::base::StateSpacePtr makeStateSpace() const;
+
+  std::string name_;
+  SpaceKind space_;
+  std::vector<double> lower_;
+  std::vector<double> upper_;
+  std::shared_ptr<const Scene> scene_;
+  std::optional<Query> defaultQuery_;
+  double resolution_;
+};
+
+using ProblemPtr = std::shared_ptr<const Problem>;
+
+}  // namespace rmpd

@@ -1,0 +1,25 @@
+#pragma once
+
+#include <ompl/base/State.h>
+
+namespace rmpd {
+
+/** The obstacles and the robot of a problem, built once and then read-only.
+ *
+ * The implementation of this class must be thread safe: one Scene is shared by every planner
+ * instance, on every thread, of every request that plans on it. */
+class Scene {
+ public:
+  virtual ~Scene() = default;
+
+  /** True when the robot at `state` touches no obstacle. Bounds are not checked here (the validity
+   * checker does that first). `state` belongs to the Problem's state space. */
+  virtual bool isCollisionFree(const ompl::base::State* state) const = 0;
+
+  /** The paper's f_clr: positive in collision, negative in free space, its magnitude a workspace
+   * distance (penetration depth estimate or distance to the nearest obstacle). Must run in constant
+   * time per state: cRMPD evaluates it K times per mid-point iteration. */
+  virtual double signedClearance(const ompl::base::State* state) const = 0;
+};
+
+}  // namespace rmpd

@@ -1,0 +1,34 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/core/OccupancyGrid.h"
+#include "common/core/Query.h"
+#include "common/core/SpaceKind.h"
+#include "common/core/TriangleMesh.h"
+
+namespace rmpd {
+
+/** Everything needed to build a planning problem, as plain data: what a scene loader produces, what
+ * the wire carries and what the scene store persists. Building the collision structures from it is
+ * buildProblem()'s job (common/problems). */
+struct SceneDescription {
+  std::string name;
+  SpaceKind space = SpaceKind::SE3;
+  OccupancyGrid bitmap;             ///< the obstacles when space == R2 (a point robot)
+  TriangleMesh environment;         ///< the obstacles when space is SE2 or SE3, world frame
+  std::vector<TriangleMesh> robot;  ///< rigid parts moving together, robot frame (SE2/SE3)
+  /// Translation bounds, translationDimension(space) values each. Empty means "infer": the bitmap's
+  /// extent for R2, the environment's bounding box for meshes.
+  std::vector<double> lowerBounds;
+  std::vector<double> upperBounds;
+  std::optional<Query> defaultQuery;
+
+  /** Throws std::invalid_argument naming the first problem (empty mesh, index out of range, bad
+   * bounds, query of the wrong dimension, non-finite numbers). */
+  void validate() const;
+};
+
+}  // namespace rmpd

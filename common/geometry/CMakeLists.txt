@@ -1,0 +1,1 @@
+# rmpd::geometry — its owner fills this in.

@@ -1,0 +1,1 @@
+# rmpd::planners — its owner fills this in.

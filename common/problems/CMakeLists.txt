@@ -1,0 +1,1 @@
+# rmpd::problems — its owner fills this in.

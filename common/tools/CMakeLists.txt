@@ -1,0 +1,1 @@
+# rmpd::tools — its owner fills this in.

@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds into build/ and runs every test. Exit status is the tests'.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+"$root/deploy/install-deps.sh"
+"$root/deploy/build.sh"
+cd "$root/build"
+ctest --output-on-failure -j "${RMPD_TEST_JOBS:-2}" --timeout 600

@@ -1,0 +1,1 @@
+# rmpd::idl — its owner fills this in.

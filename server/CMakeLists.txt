@@ -1,0 +1,1 @@
+# rmpd::server — its owner fills this in.

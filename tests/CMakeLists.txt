@@ -1,0 +1,6 @@
+include(GoogleTest)
+
+# Data shared by tests that may use OMPL.app's problems; they skip with a message when it is absent.
+set(RMPD_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder beside the project")
+
+add_subdirectory(core)
