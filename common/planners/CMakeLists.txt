@@ -1,1 +1,7 @@
-# rmpd::planners — its owner fills this in.
+# rmpd::planners — RMPD, cRMPD, the complete cRMPD variant, and the registry that names them all.
+add_library(rmpd_planners
+  PlannerRegistry.cpp
+)
+add_library(rmpd::planners ALIAS rmpd_planners)
+target_include_directories(rmpd_planners PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rmpd_planners PUBLIC rmpd::core rmpd::ompl PRIVATE rmpd_warnings)
