@@ -4,3 +4,4 @@ include(GoogleTest)
 set(RMPD_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder beside the project")
 
 add_subdirectory(core)
+add_subdirectory(bitmap)
