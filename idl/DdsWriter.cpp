@@ -1,0 +1,70 @@
+#include "idl/DdsWriter.h"
+
+#include "idl/DdsError.h"
+#include "idl/DdsWaitSet.h"
+#include "idl/WireConversions.h"
+
+namespace rmpd::dds {
+
+template <class M>
+Writer<M>::Writer(const Participant& participant, const Topic<M>& topic, const WriterOptions& options) {
+  Qos publisherQos;
+  if (!options.partition.empty()) publisherQos.partition(options.partition);
+  publisher_ = DdsEntity(dds_create_publisher(participant.handle(), publisherQos.get(), nullptr), "dds_create_publisher");
+  Qos writerQos = topicQos<M>();
+  if (!options.autoDispose) writerQos.noAutoDispose();
+  writer_ = DdsEntity(dds_create_writer(publisher_.handle(), topic.handle(), writerQos.get(), nullptr), "dds_create_writer");
+}
+
+template <class M>
+void Writer<M>::write(const M& message) {
+  const typename wire::Traits<M>::OwnedWire wire(message);
+  check(dds_write(writer_.handle(), wire.get()), "dds_write");
+}
+
+template <class M>
+void Writer<M>::dispose(const M& message) {
+  const typename wire::Traits<M>::OwnedWire wire(message);
+  check(dds_dispose(writer_.handle(), wire.get()), "dds_dispose");
+}
+
+template <class M>
+void Writer<M>::unregisterInstance(const M& message) {
+  const typename wire::Traits<M>::OwnedWire wire(message);
+  check(dds_unregister_instance(writer_.handle(), wire.get()), "dds_unregister_instance");
+}
+
+template <class M>
+void Writer<M>::assertLiveliness() {
+  check(dds_assert_liveliness(writer_.handle()), "dds_assert_liveliness");
+}
+
+template <class M>
+int Writer<M>::matchedReaders() const {
+  dds_publication_matched_status_t status;
+  check(dds_get_publication_matched_status(writer_.handle(), &status), "dds_get_publication_matched_status");
+  return static_cast<int>(status.current_count);
+}
+
+template <class M>
+bool Writer<M>::waitForReaders(int count, dds_duration_t timeout) const {
+  const dds_time_t deadline = dds_time() + timeout;
+  check(dds_set_status_mask(writer_.handle(), DDS_PUBLICATION_MATCHED_STATUS), "dds_set_status_mask");
+  WaitSet waitSet(dds_get_participant(writer_.handle()));
+  waitSet.attach(writer_.handle(), 0);
+  while (matchedReaders() < count) {
+    const dds_time_t now = dds_time();
+    if (now >= deadline) return false;
+    // Reading the status above reset its trigger; the wait wakes on the next match or the deadline.
+    waitSet.wait(deadline - now);
+  }
+  return true;
+}
+
+template class Writer<msg::Scene>;
+template class Writer<msg::PlanRequest>;
+template class Writer<msg::PlanResult>;
+template class Writer<msg::Cancel>;
+template class Writer<msg::ServerStatus>;
+
+}  // namespace rmpd::dds

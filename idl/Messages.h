@@ -1,0 +1,102 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "common/core/SceneDescription.h"
+#include "common/tools/ParallelPlanner.h"
+
+/** The C++ view of the five rmpd topics (idl/rmpd.idl): plain value types that server and client use
+ * instead of the generated C structs. The Dds*<M> readers and writers convert on the way in and out;
+ * field meanings are documented once, in rmpd.idl. */
+namespace rmpd::msg {
+
+enum class PlanStatus {
+  SOLVED,
+  TIMEOUT,
+  NO_SOLUTION,
+  INVALID_START,
+  INVALID_GOAL,
+  UNKNOWN_SCENE,
+  SCENE_VERSION_MISMATCH,
+  BAD_REQUEST,
+  CANCELLED,
+  OVERLOADED,
+  SERVER_ERROR
+};
+
+/** "SOLVED", "TIMEOUT", ...: the names the CLI prints and its --json "status" carries. */
+std::string toString(PlanStatus status);
+std::optional<PlanStatus> planStatusFromString(std::string_view text);
+
+std::string toString(Objective objective);                        // "length" | "smoothness"
+std::optional<Objective> objectiveFromString(std::string_view text);
+
+/** Topic "rmpd_Scene", key: description.name. */
+struct Scene {
+  SceneDescription description;
+  std::uint64_t version = 0;  ///< a higher version replaces a lower one
+};
+
+/** Topic "rmpd_PlanRequest", key: (clientId, requestId). */
+struct PlanRequest {
+  std::string clientId;
+  std::uint64_t requestId = 0;
+  std::string scene;
+  std::uint64_t sceneVersion = 0;  ///< 0 = any
+  std::string planner;             ///< empty = the server's default
+  std::vector<double> start;       ///< empty (with goal empty) = the scene's default query
+  std::vector<double> goal;
+  unsigned instances = 0;   ///< 0 = the server's default
+  double timeBudget = 0.0;  ///< seconds, end to end on the server; must be > 0
+  Objective objective = Objective::LENGTH;
+  std::uint64_t seed = 0;
+  bool postProcess = true;
+};
+
+/** Topic "rmpd_PlanResult", key: (clientId, requestId), partition resultPartition(clientId). */
+struct PlanResult {
+  std::string clientId;
+  std::uint64_t requestId = 0;
+  PlanStatus status = PlanStatus::SERVER_ERROR;
+  std::string message;
+  std::vector<std::vector<double>> path;  ///< OMPL matrix format
+  double length = 0.0;
+  double qsmt = 0.0;
+  std::uint64_t collisionChecks = 0;
+  double planningTime = 0.0;  ///< the planners' own time, seconds
+  double serverTime = 0.0;    ///< receipt of the request to publication of the result, seconds
+  unsigned instancesRun = 0;
+  unsigned instancesSolved = 0;
+  std::string scene;
+  std::uint64_t sceneVersion = 0;  ///< the version actually used
+  std::string serverId;
+};
+
+/** Topic "rmpd_Cancel", key: (clientId, requestId) of the request to stop. */
+struct Cancel {
+  std::string clientId;
+  std::uint64_t requestId = 0;
+};
+
+struct SceneInfo {
+  std::string name;
+  std::uint64_t version = 0;
+  bool ready = false;  ///< collision structures and clearance field built
+};
+
+/** Topic "rmpd_ServerStatus", key: serverId. */
+struct ServerStatus {
+  std::string serverId;
+  unsigned threads = 0;
+  unsigned queueDepth = 0;
+  unsigned queueCapacity = 0;
+  unsigned activeRequests = 0;
+  std::uint64_t requestsServed = 0;
+  std::vector<SceneInfo> scenes;
+};
+
+}  // namespace rmpd::msg

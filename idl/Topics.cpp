@@ -1,0 +1,64 @@
+#include "idl/Topics.h"
+
+#include "idl/WireConversions.h"
+
+namespace rmpd::dds {
+
+std::string resultPartition(const std::string& clientId) { return "rmpd.client." + clientId; }
+
+template <>
+const char* topicName<msg::Scene>() {
+  return "rmpd_Scene";
+}
+template <>
+const char* topicName<msg::PlanRequest>() {
+  return "rmpd_PlanRequest";
+}
+template <>
+const char* topicName<msg::PlanResult>() {
+  return "rmpd_PlanResult";
+}
+template <>
+const char* topicName<msg::Cancel>() {
+  return "rmpd_Cancel";
+}
+template <>
+const char* topicName<msg::ServerStatus>() {
+  return "rmpd_ServerStatus";
+}
+
+// A scene can be several MB: a writer may block while earlier fragments are acknowledged.
+template <>
+Qos topicQos<msg::Scene>() {
+  return std::move(Qos().reliable(DDS_SECS(10)).transientLocal().keepLast(1));
+}
+template <>
+Qos topicQos<msg::PlanRequest>() {
+  return std::move(Qos().reliable(DDS_SECS(1)).volatileDurability().keepAll());
+}
+template <>
+Qos topicQos<msg::PlanResult>() {
+  return std::move(Qos().reliable(DDS_SECS(1)).volatileDurability().keepAll());
+}
+template <>
+Qos topicQos<msg::Cancel>() {
+  return std::move(Qos().reliable(DDS_SECS(1)).volatileDurability().keepAll());
+}
+template <>
+Qos topicQos<msg::ServerStatus>() {
+  return std::move(Qos().reliable(DDS_SECS(1)).transientLocal().keepLast(1).manualByTopicLiveliness(kStatusLease));
+}
+
+template <class M>
+Topic<M>::Topic(const Participant& participant)
+    : topic_(dds_create_topic(participant.handle(), wire::Traits<M>::descriptor(), topicName<M>(), topicQos<M>().get(),
+                              nullptr),
+             "dds_create_topic") {}
+
+template class Topic<msg::Scene>;
+template class Topic<msg::PlanRequest>;
+template class Topic<msg::PlanResult>;
+template class Topic<msg::Cancel>;
+template class Topic<msg::ServerStatus>;
+
+}  // namespace rmpd::dds

@@ -1,0 +1,73 @@
+#pragma once
+
+#include <dds/dds.h>
+
+#include <string>
+
+#include "idl/DdsEntity.h"
+#include "idl/DdsParticipant.h"
+#include "idl/DdsQos.h"
+#include "idl/Messages.h"
+
+/** How to use rmpd::idl (server and client alike)
+ *
+ *   rmpd::dds::Participant participant(domain, configFile);        // configFile "" = CYCLONEDDS_URI
+ *   rmpd::dds::Topic<rmpd::msg::PlanRequest> requests(participant);  // name and QoS per topic below
+ *   rmpd::dds::Writer<rmpd::msg::PlanRequest> writer(participant, requests);
+ *   writer.waitForReaders(1, DDS_SECS(5));                           // a server's reader is matched
+ *   writer.write(request);                                           // converts msg -> wire
+ *
+ *   rmpd::dds::Topic<rmpd::msg::PlanResult> results(participant);
+ *   rmpd::dds::Reader<rmpd::msg::PlanResult> reader(participant, results,
+ *                                                   {.partition = rmpd::dds::resultPartition(clientId)});
+ *   rmpd::dds::WaitSet waitSet(participant);
+ *   rmpd::dds::ReadCondition ready(reader);                         // triggers while samples wait
+ *   waitSet.attach(ready.handle(), 1);
+ *   for (auto& sample : reader.take()) if (sample.validData && sample.error.empty()) use(sample.message);
+ *
+ * Core conversions (SceneDescription, Query/PlanOptions, PlanOutcome, status mapping) are in
+ * CoreConversions.h; the scene store's file format in SceneStoreFile.h; .pbtxt manifests in
+ * SceneManifest.h. Nothing outside idl/ sees the generated C types.
+ *
+ * Topics and their deliberate QoS (set on the topic, so readers and writers inherit the same;
+ * everything else — transport, fragment sizes, buffers — is in deploy/cyclonedds-*.xml):
+ *   rmpd_Scene         RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 per scene name. Late-joining servers
+ *                      get every scene already published by a live writer (a client's, or another
+ *                      server's: servers re-publish the scenes they hold).
+ *   rmpd_PlanRequest   RELIABLE, VOLATILE, KEEP_ALL. A client must create its result reader first and
+ *                      wait for a matched request reader (waitForReaders) before its first write.
+ *   rmpd_PlanResult    RELIABLE, VOLATILE, KEEP_ALL, in partition resultPartition(clientId) only:
+ *                      a client's subscriber joins its own partition and so never receives others'.
+ *   rmpd_Cancel        RELIABLE, VOLATILE, KEEP_ALL.
+ *   rmpd_ServerStatus  RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1, liveliness MANUAL_BY_TOPIC with a
+ *                      lease of kStatusLease (the server writes every kStatusPeriod). A server that
+ *                      exits cleanly disposes its instance (DISPOSED); one that dies loses liveliness
+ *                      and its instance becomes NOT_ALIVE_NO_WRITERS within the lease. */
+namespace rmpd::dds {
+
+inline constexpr dds_duration_t kStatusPeriod = DDS_MSECS(1000);
+inline constexpr dds_duration_t kStatusLease = DDS_MSECS(3000);
+
+/** "rmpd.client.<clientId>": the partition a client's results are published in. */
+std::string resultPartition(const std::string& clientId);
+
+template <class M>
+const char* topicName();
+/** The topic's QoS as documented above. */
+template <class M>
+Qos topicQos();
+
+/** One topic of the participant, typed by its message. M is one of msg::Scene, msg::PlanRequest,
+ * msg::PlanResult, msg::Cancel, msg::ServerStatus. */
+template <class M>
+class Topic {
+ public:
+  explicit Topic(const Participant& participant);
+  dds_entity_t handle() const { return topic_.handle(); }
+  const char* name() const { return topicName<M>(); }
+
+ private:
+  DdsEntity topic_;
+};
+
+}  // namespace rmpd::dds
