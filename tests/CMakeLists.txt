@@ -5,3 +5,4 @@ set(RMPD_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ fo
 
 add_subdirectory(core)
 add_subdirectory(bitmap)
+add_subdirectory(benchmarks)

@@ -1,0 +1,46 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rmpd::bench {
+
+/** The parallel best-of-N runner's name on the command line. It is not an OMPL planner: the bench
+ * runs it through planParallel() over instances of defaultPlannerName(). */
+inline constexpr const char* kParallelPlannerName = "crmpd-par";
+
+/** Time limit per run when --time is not given. The paper's 2D bitmap protocol is 0.5 s; for rigid
+ * bodies (SE2/SE3) the paper only says "long enough for RRT* to converge", so 60 s — enough for
+ * RRT* to find and improve a first solution on Apartment on this machine. Per space kind, never
+ * per problem. */
+inline constexpr double kDefaultTimeBitmap = 0.5;
+inline constexpr double kDefaultTimeRigidBody = 60.0;
+
+struct BenchOptions {
+  std::string problem;                ///< built-in name or OMPL.app .cfg (anything loadScene() takes)
+  std::vector<std::string> planners;  ///< in the order given
+  unsigned runs = 30;
+  std::optional<double> timeLimit;  ///< seconds per run; unset = by space kind (see above)
+  std::uint64_t seed = 1;
+  unsigned instances = 4;  ///< for crmpd-par
+  /// Planners that keep improving until the time limit (asymptotically optimal ones). Every other
+  /// planner stops at its first exact solution. Their Time is still the time to the first solution.
+  std::vector<std::string> optimizeUntilLimit = {"rrtstar"};
+  std::string jsonFile;
+  std::string logFile;
+  std::string plotFile;
+  std::string savePathsDir;
+  bool quiet = false;    ///< no progress line
+  bool verbose = false;  ///< OMPL's informational messages too
+  bool help = false;
+};
+
+/** Parses argv. Throws std::invalid_argument naming the offending flag or value. Planner names are
+ * checked later, against the registry (see BenchmarkRunner). */
+BenchOptions parseBenchOptions(int argc, const char* const* argv);
+
+std::string benchUsage();
+
+}  // namespace rmpd::bench

@@ -1,0 +1,130 @@
+// Unit tests of the bench's parts that need no planner: JSON, options, statistics, path files.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+#include "tests/benchmarks/BenchOptions.h"
+#include "tests/benchmarks/Json.h"
+#include "tests/benchmarks/JsonReport.h"
+#include "tests/benchmarks/PathFile.h"
+#include "tests/benchmarks/PlannerSummary.h"
+
+namespace rb = rmpd::bench;
+
+namespace {
+
+rb::BenchOptions parse(std::vector<const char*> args) {
+  args.insert(args.begin(), "rmpd-bench");
+  return rb::parseBenchOptions(static_cast<int>(args.size()), args.data());
+}
+
+std::string parseError(std::vector<const char*> args) {
+  try {
+    parse(std::move(args));
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(BenchJson, KeepsRealsRealAndIntegersInteger) {
+  rb::JsonValue value;
+  value.set("int", 30);
+  value.set("whole real", 12.0);
+  value.set("nan", std::numeric_limits<double>::quiet_NaN());
+  value.set("text", "a \"quoted\"\nline");
+  const std::string text = value.dump();
+  EXPECT_NE(text.find("\"whole real\": 12.0"), std::string::npos) << text;
+  const auto back = rb::JsonValue::parse(text);
+  EXPECT_EQ(back.find("int")->type(), rb::JsonValue::Type::INTEGER);
+  EXPECT_EQ(back.find("int")->asInteger(), 30);
+  EXPECT_EQ(back.find("whole real")->type(), rb::JsonValue::Type::REAL);
+  EXPECT_TRUE(back.find("nan")->isNull());
+  EXPECT_EQ(back.find("text")->asString(), "a \"quoted\"\nline");
+}
+
+TEST(BenchJson, RejectsMalformedDocumentsWithTheOffset) {
+  EXPECT_THROW(rb::JsonValue::parse("{\"a\": }"), std::invalid_argument);
+  EXPECT_THROW(rb::JsonValue::parse("[1, 2"), std::invalid_argument);
+  EXPECT_THROW(rb::JsonValue::parse("01"), std::invalid_argument);
+  EXPECT_THROW(rb::JsonValue::parse("{} x"), std::invalid_argument);
+  try {
+    rb::JsonValue::parse("[1, tru]");
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("offset 4"), std::string::npos) << e.what();
+  }
+}
+
+TEST(BenchJson, ReportHasNullMediansWithoutSolvedRuns) {
+  rb::PlannerSummary none;
+  none.name = "rrt";
+  none.runs = 3;
+  const auto report = rb::JsonValue::parse(rb::makeJsonReport("narrow2d", 3, 0.5, {none}).dump());
+  const auto& planner = report.find("planners")->asArray().at(0);
+  EXPECT_EQ(planner.find("solved")->asInteger(), 0);
+  for (const char* key : {"time_median_s", "time_mean_s", "length_median", "qsmt_median", "cc_median"})
+    EXPECT_TRUE(planner.find(key)->isNull()) << key;
+  EXPECT_EQ(report.find("time_limit")->type(), rb::JsonValue::Type::REAL);
+}
+
+TEST(BenchOptions, ParsesTheFlags) {
+  const auto options = parse({"--problem", "narrow2d", "--planners", "rrt,crmpd-par", "--runs", "5", "--time",
+                              "0.25", "--seed", "9", "--instances", "3", "--json", "out.json"});
+  EXPECT_EQ(options.problem, "narrow2d");
+  EXPECT_EQ(options.planners, (std::vector<std::string>{"rrt", "crmpd-par"}));
+  EXPECT_EQ(options.runs, 5u);
+  EXPECT_DOUBLE_EQ(*options.timeLimit, 0.25);
+  EXPECT_EQ(options.seed, 9u);
+  EXPECT_EQ(options.instances, 3u);
+  EXPECT_EQ(options.jsonFile, "out.json");
+  EXPECT_FALSE(parse({"--problem", "x", "--planners", "rrt"}).timeLimit.has_value());
+}
+
+TEST(BenchOptions, NamesTheBadFlag) {
+  EXPECT_NE(parseError({"--problem", "x", "--planners", "rrt", "--runs", "0"}).find("--runs"), std::string::npos);
+  EXPECT_NE(parseError({"--problem", "x", "--planners", "rrt", "--time", "-1"}).find("--time"), std::string::npos);
+  EXPECT_NE(parseError({"--problem", "x", "--planners", "rrt", "--bogus"}).find("--bogus"), std::string::npos);
+  EXPECT_NE(parseError({"--planners", "rrt"}).find("--problem"), std::string::npos);
+  EXPECT_NE(parseError({"--problem", "x"}).find("--planners"), std::string::npos);
+  EXPECT_NE(parseError({"--problem", "x", "--planners", "rrt", "--json"}).find("--json"), std::string::npos);
+}
+
+TEST(BenchSummary, MediansOverSolvedRunsOnly) {
+  rb::PlannerRuns planner;
+  planner.name = "p";
+  for (double t : {3.0, 1.0, 2.0, 10.0}) {
+    rb::RunRecord run;
+    run.solved = t < 5.0;
+    run.time = t;
+    run.length = 2 * t;
+    run.qsmt = t / 10;
+    run.collisionChecks = static_cast<std::uint64_t>(100 * t);
+    planner.runs.push_back(run);
+  }
+  const auto summary = rb::summarize(planner);
+  EXPECT_EQ(summary.runs, 4u);
+  EXPECT_EQ(summary.solved, 3u);
+  EXPECT_DOUBLE_EQ(*summary.timeMedian, 2.0);
+  EXPECT_DOUBLE_EQ(*summary.timeMean, 2.0);
+  EXPECT_DOUBLE_EQ(*summary.lengthMedian, 4.0);
+  EXPECT_DOUBLE_EQ(*summary.ccMedian, 200.0);
+  EXPECT_DOUBLE_EQ(*rb::median({4.0, 1.0, 3.0, 2.0}), 2.5);
+  EXPECT_FALSE(rb::median({}).has_value());
+}
+
+TEST(BenchPathFile, RoundTripsExactly) {
+  const std::vector<std::vector<double>> path = {{0.1, -2.5, 1e-12, 0.0, 0.0, 0.7071067811865476, 0.7071067811865476},
+                                                 {1.0 / 3.0, 2.0, 3.0, 0.0, 0.0, 0.0, 1.0}};
+  const auto file = (std::filesystem::path(testing::TempDir()) / "rmpd-bench-roundtrip.path").string();
+  rb::writePathFile(file, path);
+  EXPECT_EQ(rb::readPathFile(file), path);
+  std::filesystem::remove(file);
+  EXPECT_THROW(rb::readPathFile(file), std::runtime_error);
+}

@@ -1,0 +1,229 @@
+// The benchmark's smoke test: a few short runs of rmpd-bench on narrow2d and wallhole with every
+// registered planner and crmpd-par. Checks the JSON report's schema (every key, every type), that
+// the OMPL log goes through ompl_benchmark_statistics, and re-validates every saved path with a
+// check of its own: each state in bounds and collision-free through the Problem's Scene, and states
+// interpolated between consecutive ones at a quarter of the planning resolution. No timing asserts.
+
+#include <gtest/gtest.h>
+
+#include <ompl/base/ScopedState.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+#include "common/planners/PlannerRegistry.h"
+#include "common/problems/ProblemBuilder.h"
+#include "common/problems/SceneLoader.h"
+#include "tests/benchmarks/Json.h"
+#include "tests/benchmarks/PathFile.h"
+
+namespace fs = std::filesystem;
+namespace rb = rmpd::bench;
+using Type = rb::JsonValue::Type;
+
+namespace {
+
+constexpr unsigned kRuns = 2;
+// The post-processor validates at the planning resolution; this check looks 4 times closer.
+constexpr double kFinerBy = 4.0;
+
+std::string readFile(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string allPlanners() {
+  std::string list;
+  for (const auto& name : rmpd::plannerNames()) list += name + ",";
+  return list + "crmpd-par";
+}
+
+bool onPath(const std::string& program) { return std::system(("command -v " + program + " >/dev/null 2>&1").c_str()) == 0; }
+
+class BenchSmoke : public ::testing::TestWithParam<std::pair<std::string, double>> {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(testing::TempDir()) / ("rmpd-bench-smoke-" + GetParam().first + "-" + std::to_string(getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
+
+  /** Runs the tool; returns its exit status. */
+  int runBench() {
+    std::ostringstream command;
+    command << RMPD_BENCH_EXE << " --problem " << GetParam().first << " --planners " << allPlanners() << " --runs "
+            << kRuns << " --time " << GetParam().second << " --seed 7 --instances 2 --quiet"
+            << " --json " << dir_ / "report.json" << " --log " << dir_ / "bench.log" << " --plot "
+            << dir_ / "plot.svg" << " --save-paths " << dir_ / "paths" << " >" << dir_ / "table.txt" << " 2>"
+            << dir_ / "stderr.txt";
+    const int status = std::system(command.str().c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+
+  fs::path dir_;
+};
+
+void expectKeys(const rb::JsonValue& object, const std::set<std::string>& keys, const std::string& what) {
+  ASSERT_EQ(object.type(), Type::OBJECT) << what;
+  std::set<std::string> seen;
+  for (const auto& member : object.asObject()) {
+    EXPECT_TRUE(keys.count(member.first)) << what << " has an unexpected key '" << member.first << "'";
+    EXPECT_TRUE(seen.insert(member.first).second) << what << " repeats '" << member.first << "'";
+  }
+  for (const auto& key : keys) EXPECT_TRUE(seen.count(key)) << what << " lacks '" << key << "'";
+}
+
+/** The dense, independent re-check of one saved path. */
+void validatePath(const rmpd::Problem& problem, const std::vector<std::vector<double>>& values,
+                  const std::string& what) {
+  ASSERT_GE(values.size(), 2u) << what;
+  const auto si = problem.makeSpaceInformation();
+  const auto& space = si->getStateSpace();
+  const auto& scene = *problem.scene();
+  const std::size_t translation = problem.lowerBounds().size();
+  const double step = problem.resolution() * space->getMaximumExtent() / kFinerBy;
+
+  std::vector<ompl::base::ScopedState<>> states;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    ASSERT_EQ(values[i].size(), problem.stateDimension()) << what << " state " << i;
+    states.push_back(problem.toState(si, values[i]));
+  }
+  const auto& query = *problem.defaultQuery();
+  EXPECT_LT(si->distance(states.front().get(), problem.toState(si, query.start).get()), 1e-6) << what << ": start";
+  EXPECT_LT(si->distance(states.back().get(), problem.toState(si, query.goal).get()), 1e-6) << what << ": goal";
+
+  const auto checkState = [&](const ompl::base::State* state, const std::string& where) {
+    const auto reals = problem.toValues(si, state);
+    for (std::size_t d = 0; d < translation; ++d) {
+      const double slack = 1e-9 * (problem.upperBounds()[d] - problem.lowerBounds()[d]);
+      if (reals[d] < problem.lowerBounds()[d] - slack || reals[d] > problem.upperBounds()[d] + slack) {
+        ADD_FAILURE() << what << ": " << where << " is out of bounds in dimension " << d << " (" << reals[d] << ")";
+        return false;
+      }
+    }
+    if (!scene.isCollisionFree(state)) {
+      ADD_FAILURE() << what << ": " << where << " collides";
+      return false;
+    }
+    return true;
+  };
+
+  ompl::base::ScopedState<> between(si);
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    if (!checkState(states[i].get(), "state " + std::to_string(i))) return;
+    if (i + 1 == states.size()) break;
+    const double distance = si->distance(states[i].get(), states[i + 1].get());
+    const auto steps = static_cast<unsigned>(std::ceil(distance / step));
+    for (unsigned j = 1; j < steps; ++j) {
+      space->interpolate(states[i].get(), states[i + 1].get(), static_cast<double>(j) / steps, between.get());
+      if (!checkState(between.get(), "segment " + std::to_string(i) + " at " + std::to_string(j) + "/" +
+                                         std::to_string(steps)))
+        return;
+    }
+  }
+}
+
+}  // namespace
+
+TEST_P(BenchSmoke, WritesTheReportLogPlotAndValidPaths) {
+  const std::string problemName = GetParam().first;
+  const double timeLimit = GetParam().second;
+  ASSERT_EQ(runBench(), 0) << readFile(dir_ / "stderr.txt");
+
+  // The JSON schema of the benchmark issue, key for key and type for type.
+  const auto report = rb::JsonValue::parse(readFile(dir_ / "report.json"));
+  expectKeys(report, {"problem", "runs", "time_limit", "planners"}, "report");
+  ASSERT_FALSE(HasFailure());
+  EXPECT_EQ(report.find("problem")->asString(), problemName);
+  ASSERT_EQ(report.find("runs")->type(), Type::INTEGER);
+  EXPECT_EQ(report.find("runs")->asInteger(), kRuns);
+  ASSERT_EQ(report.find("time_limit")->type(), Type::REAL);
+  EXPECT_DOUBLE_EQ(report.find("time_limit")->asNumber(), timeLimit);
+  const auto& planners = report.find("planners")->asArray();
+  ASSERT_EQ(planners.size(), rmpd::plannerNames().size() + 1);
+
+  const auto problem = rmpd::buildProblem(rmpd::loadScene(problemName));
+  unsigned pathsChecked = 0;
+  for (const auto& planner : planners) {
+    expectKeys(planner, {"name", "runs", "solved", "time_median_s", "time_mean_s", "length_median", "qsmt_median",
+                         "cc_median"},
+               "planner entry");
+    ASSERT_FALSE(HasFailure());
+    ASSERT_EQ(planner.find("name")->type(), Type::STRING);
+    const std::string name = planner.find("name")->asString();
+    ASSERT_EQ(planner.find("runs")->type(), Type::INTEGER) << name;
+    ASSERT_EQ(planner.find("solved")->type(), Type::INTEGER) << name;
+    EXPECT_EQ(planner.find("runs")->asInteger(), kRuns) << name;
+    const auto solved = planner.find("solved")->asInteger();
+    EXPECT_GE(solved, 0) << name;
+    EXPECT_LE(solved, kRuns) << name;
+    for (const char* key : {"time_median_s", "time_mean_s", "length_median", "qsmt_median", "cc_median"}) {
+      const auto* value = planner.find(key);
+      if (solved == 0) {
+        EXPECT_TRUE(value->isNull()) << name << "." << key << " must be null without a solved run";
+      } else {
+        ASSERT_EQ(value->type(), Type::REAL) << name << "." << key;
+        EXPECT_TRUE(std::isfinite(value->asNumber())) << name << "." << key;
+        EXPECT_GE(value->asNumber(), 0.0) << name << "." << key;
+      }
+    }
+    if (solved > 0) {
+      EXPECT_GT(planner.find("time_median_s")->asNumber(), 0.0) << name;
+      EXPECT_GE(planner.find("cc_median")->asNumber(), 1.0) << name;
+    }
+
+    // One saved path per solved run, and each one valid.
+    long saved = 0;
+    for (unsigned run = 0; run < kRuns; ++run) {
+      const fs::path file = dir_ / "paths" / (name + "-" + std::to_string(run) + ".path");
+      if (!fs::exists(file)) continue;
+      ++saved;
+      validatePath(*problem, rb::readPathFile(file.string()), file.filename().string());
+      ++pathsChecked;
+    }
+    EXPECT_EQ(saved, solved) << name << ": one .path file per solved run";
+  }
+  std::cout << "[ smoke    ] " << problemName << ": " << pathsChecked << " saved paths re-validated\n"
+            << readFile(dir_ / "table.txt");
+
+  const std::string svg = readFile(dir_ / "plot.svg");
+  EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+  if (problem->space() == rmpd::SpaceKind::R2 && pathsChecked > 0) {
+    EXPECT_NE(svg.find("<polyline"), std::string::npos);
+  }
+
+  // The log is OMPL's format: ompl_benchmark_statistics (ompl-demos) turns it into a database.
+  const std::string log = readFile(dir_ / "bench.log");
+  EXPECT_EQ(log.rfind("OMPL version", 0), 0u);
+  if (!onPath("ompl_benchmark_statistics") || !onPath("python3")) {
+    GTEST_SKIP() << "ompl_benchmark_statistics (Debian package ompl-demos) is not installed: log not converted";
+  }
+  const fs::path db = dir_ / "bench.db";
+  const std::string convert = "ompl_benchmark_statistics " + (dir_ / "bench.log").string() + " -d " + db.string() +
+                              " >" + (dir_ / "stats.txt").string() + " 2>&1";
+  ASSERT_EQ(std::system(convert.c_str()), 0) << readFile(dir_ / "stats.txt");
+  const std::string count = "python3 -c \"import sqlite3,sys; c=sqlite3.connect(sys.argv[1]); "
+                            "print(c.execute('select count(*) from runs').fetchone()[0])\" " +
+                            db.string() + " >" + (dir_ / "count.txt").string();
+  ASSERT_EQ(std::system(count.c_str()), 0);
+  EXPECT_EQ(std::stoul(readFile(dir_ / "count.txt")), planners.size() * kRuns);
+}
+
+// narrow2d at the paper's 0.5 s; wallhole (SE3) with a short limit: failures are allowed, only the
+// outputs' form and the paths' validity are asserted.
+INSTANTIATE_TEST_SUITE_P(Problems, BenchSmoke,
+                         ::testing::Values(std::make_pair(std::string("narrow2d"), 0.5),
+                                           std::make_pair(std::string("wallhole"), 1.0)),
+                         [](const auto& info) { return info.param.first; });

@@ -1,0 +1,190 @@
+#include "tests/benchmarks/BenchmarkRunner.h"
+
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+
+#include "common/core/CountingValidityChecker.h"
+#include "common/core/SeededStateSampler.h"
+#include "common/planners/PlannerRegistry.h"
+#include "common/planners/SeedablePlanner.h"
+#include "common/tools/ParallelPlanner.h"
+#include "common/tools/PathMetrics.h"
+#include "common/tools/PathPostProcessor.h"
+#include "tests/benchmarks/BenchOptions.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace rmpd::bench {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
+
+}  // namespace
+
+BenchmarkRunner::BenchmarkRunner(ProblemPtr problem, Settings settings)
+    : problem_(std::move(problem)), settings_(std::move(settings)) {
+  if (!problem_) throw std::invalid_argument("benchmark: no problem");
+  if (!problem_->defaultQuery())
+    throw std::invalid_argument("problem '" + problem_->name() + "' has no default start and goal to benchmark");
+  query_ = *problem_->defaultQuery();
+  if (!(settings_.timeLimit > 0.0)) throw std::invalid_argument("benchmark: the time limit must be positive");
+  if (settings_.instances == 0) throw std::invalid_argument("benchmark: crmpd-par needs at least one instance");
+}
+
+void BenchmarkRunner::checkPlannerName(const std::string& name) const {
+  if (name == kParallelPlannerName || isKnownPlanner(name)) return;
+  std::string known;
+  for (const auto& planner : plannerNames()) known += planner + ", ";
+  throw std::invalid_argument("unknown planner '" + name + "' (known: " + known + kParallelPlannerName + ")");
+}
+
+bool BenchmarkRunner::optimizesUntilLimit(const std::string& name) const {
+  const auto& list = settings_.optimizeUntilLimit;
+  return std::find(list.begin(), list.end(), name) != list.end();
+}
+
+std::map<std::string, std::string> BenchmarkRunner::plannerSettings(const std::string& name) const {
+  std::map<std::string, std::string> settings;
+  if (name == kParallelPlannerName) {
+    settings["planner"] = defaultPlannerName();
+    settings["instances"] = std::to_string(settings_.instances);
+    settings["objective"] = "length";
+    return settings;
+  }
+  auto planner = allocatePlanner(name, problem_->makeSpaceInformation(settings_.seed));
+  planner->params().getParams(settings);
+  settings["optimize_until_limit"] = optimizesUntilLimit(name) ? "1" : "0";
+  return settings;
+}
+
+RunRecord BenchmarkRunner::run(const std::string& name, unsigned runIndex) const {
+  checkPlannerName(name);
+  const std::uint64_t seed = SeededSamplerAllocator::deriveSeed(settings_.seed, runIndex);
+  RunRecord record = name == kParallelPlannerName ? runParallel(seed) : runPlanner(name, seed);
+  // The paper's protocol: an unsolved run is a failure at the time limit.
+  if (!record.solved) record.time = settings_.timeLimit;
+  return record;
+}
+
+RunRecord BenchmarkRunner::runPlanner(const std::string& name, std::uint64_t seed) const {
+  RunRecord record;
+  auto si = problem_->makeSpaceInformation(seed);
+  auto pdef = problem_->makeProblemDefinition(si, query_);
+
+  // Path length for everyone. A threshold nothing beats keeps an optimising planner improving until
+  // the limit; an infinite threshold makes its first exact solution good enough (PRM would otherwise
+  // keep densifying its roadmap for the whole limit).
+  auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+  objective->setCostThreshold(optimizesUntilLimit(name) ? ob::Cost(0.0) : objective->infiniteCost());
+  pdef->setOptimizationObjective(objective);
+
+  auto planner = allocatePlanner(name, si);
+  if (auto* seedable = dynamic_cast<SeedablePlanner*>(planner.get())) seedable->setLocalSeed(seed);
+  planner->setProblemDefinition(pdef);
+
+  const auto start = Clock::now();
+  // Planners that report improvements (RRT*) tell us when the first one came; for the others the
+  // first solution is the one they return.
+  std::optional<double> firstSolution;
+  pdef->setIntermediateSolutionCallback([&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost) {
+    if (!firstSolution) firstSolution = secondsSince(start);
+  });
+
+  ob::PlannerStatus status;
+  const ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(settings_.timeLimit);
+  try {
+    planner->setup();
+    status = planner->solve(ptc);
+  } catch (const std::exception& e) {
+    status = ob::PlannerStatus::CRASH;
+    record.status = std::string("crash: ") + e.what();
+  }
+  record.planningTime = secondsSince(start);
+  record.statusCode = static_cast<int>(ob::PlannerStatus::StatusType(status));
+  if (record.status.empty()) record.status = status.asString();
+  record.solved = status == ob::PlannerStatus::EXACT_SOLUTION && pdef->hasExactSolution();
+  record.firstSolutionTime = record.solved ? firstSolution.value_or(record.planningTime) : kUnknown;
+  if (!record.solved) {
+    record.rawLength = record.length = record.qsmt = record.postProcessingTime = kUnknown;
+    record.collisionChecks = collisionChecks(*si);
+    return record;
+  }
+
+  const og::PathGeometric raw = *pdef->getSolutionPath()->as<og::PathGeometric>();
+  record.rawLength = pathLength(raw);
+  const auto postStart = Clock::now();
+  const PathPostProcessor postProcessor(si, seed);
+  auto processed = postProcessor.process(raw, ob::plannerNonTerminatingCondition());
+  record.postProcessingTime = secondsSince(postStart);
+  record.collisionChecks = collisionChecks(*si);
+  if (!processed.valid) {
+    // The planner's own path failed the check: not a solution, whatever the planner said.
+    record.solved = false;
+    record.status = "invalid path returned";
+    record.length = record.qsmt = kUnknown;
+    return record;
+  }
+  record.time = record.firstSolutionTime + record.postProcessingTime;
+  record.postProcessingStage = processed.stage;
+  record.length = pathLength(processed.path);
+  record.qsmt = smoothnessQsmt(processed.path);
+  for (const auto* state : processed.path.getStates()) record.path.push_back(problem_->toValues(si, state));
+  return record;
+}
+
+RunRecord BenchmarkRunner::runParallel(std::uint64_t seed) const {
+  PlanOptions options;
+  options.planner = defaultPlannerName();
+  options.instances = settings_.instances;
+  options.timeLimit = settings_.timeLimit;
+  options.objective = Objective::LENGTH;
+  options.firstSolutionWins = false;
+  options.seed = seed;
+  options.postProcess = true;
+
+  RunRecord record;
+  PlanOutcome outcome;
+  try {
+    outcome = planParallel(*problem_, query_, options);
+    record.status = ob::PlannerStatus(outcome.status).asString();
+    if (!outcome.message.empty()) record.status += ": " + outcome.message;
+  } catch (const std::exception& e) {
+    outcome.status = ob::PlannerStatus::CRASH;
+    record.status = std::string("crash: ") + e.what();
+  }
+  record.statusCode = static_cast<int>(outcome.status);
+  record.solved = outcome.status == ob::PlannerStatus::EXACT_SOLUTION && !outcome.path.empty();
+  // planParallel() measures the whole call: every instance's planning and post-processing. That is
+  // the best-of-N's time to its (best) post-processed solution; its parts are not reported.
+  record.planningTime = outcome.planningTime;
+  record.time = outcome.planningTime;
+  record.firstSolutionTime = record.postProcessingTime = record.rawLength = kUnknown;
+  record.collisionChecks = outcome.collisionChecks;
+  if (record.solved) {
+    record.length = outcome.length;
+    record.qsmt = outcome.qsmt;
+    record.postProcessingStage = "best of " + std::to_string(outcome.instancesSolved) + "/" +
+                                 std::to_string(outcome.instancesRun);
+    record.path = outcome.path;
+  } else {
+    record.length = record.qsmt = kUnknown;
+  }
+  return record;
+}
+
+}  // namespace rmpd::bench

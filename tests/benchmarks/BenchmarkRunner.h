@@ -1,0 +1,53 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/core/Problem.h"
+#include "tests/benchmarks/RunRecord.h"
+
+namespace rmpd::bench {
+
+/** Runs one planner once on a problem's query and measures it the paper's way: every planner gets a
+ * fresh SpaceInformation (own counting checker, own seeded samplers), the same time limit, and the
+ * same PathPostProcessor; success means an exact solution; the metrics are taken on the
+ * post-processed path. OMPL planners and ours run single-threaded on the calling thread (OMPL's PRM
+ * adds its own solution-checking thread); crmpd-par runs its instances on threads of its own. */
+class BenchmarkRunner {
+ public:
+  struct Settings {
+    double timeLimit = 0.5;
+    std::uint64_t seed = 1;
+    unsigned instances = 4;
+    std::vector<std::string> optimizeUntilLimit;
+  };
+
+  /** Throws std::invalid_argument when the problem has no default query. */
+  BenchmarkRunner(ProblemPtr problem, Settings settings);
+
+  /** Throws std::invalid_argument naming an unknown planner and listing the known ones. */
+  void checkPlannerName(const std::string& name) const;
+
+  /** The planner's parameters (or the runner's, for crmpd-par), for the log's common properties. */
+  std::map<std::string, std::string> plannerSettings(const std::string& name) const;
+
+  /** Run `runIndex` of `name`. Its seed is derived from the base seed and the run index only, so
+   * run i of every planner starts from the same seed. */
+  RunRecord run(const std::string& name, unsigned runIndex) const;
+
+  const Problem& problem() const { return *problem_; }
+  const Query& query() const { return query_; }
+  const Settings& settings() const { return settings_; }
+
+ private:
+  RunRecord runPlanner(const std::string& name, std::uint64_t seed) const;
+  RunRecord runParallel(std::uint64_t seed) const;
+  bool optimizesUntilLimit(const std::string& name) const;
+
+  ProblemPtr problem_;
+  Query query_;
+  Settings settings_;
+};
+
+}  // namespace rmpd::bench

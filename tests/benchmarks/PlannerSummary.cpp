@@ -1,0 +1,49 @@
+#include "tests/benchmarks/PlannerSummary.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace rmpd::bench {
+
+std::optional<double> median(std::vector<double> values) {
+  if (values.empty()) return std::nullopt;
+  std::sort(values.begin(), values.end());
+  return quantileSorted(values, 0.5);
+}
+
+std::optional<double> mean(const std::vector<double>& values) {
+  if (values.empty()) return std::nullopt;
+  return std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
+}
+
+double quantileSorted(const std::vector<double>& sorted, double q) {
+  const double position = q * static_cast<double>(sorted.size() - 1);
+  const auto below = static_cast<std::size_t>(std::floor(position));
+  const std::size_t above = std::min(below + 1, sorted.size() - 1);
+  const double fraction = position - static_cast<double>(below);
+  return sorted[below] + fraction * (sorted[above] - sorted[below]);
+}
+
+PlannerSummary summarize(const PlannerRuns& planner) {
+  PlannerSummary summary;
+  summary.name = planner.name;
+  summary.runs = static_cast<unsigned>(planner.runs.size());
+  std::vector<double> times, lengths, qsmts, checks;
+  for (const auto& run : planner.runs) {
+    if (!run.solved) continue;
+    ++summary.solved;
+    times.push_back(run.time);
+    lengths.push_back(run.length);
+    qsmts.push_back(run.qsmt);
+    checks.push_back(static_cast<double>(run.collisionChecks));
+  }
+  summary.timeMedian = median(times);
+  summary.timeMean = mean(times);
+  summary.lengthMedian = median(lengths);
+  summary.qsmtMedian = median(qsmts);
+  summary.ccMedian = median(checks);
+  return summary;
+}
+
+}  // namespace rmpd::bench

@@ -1,0 +1,35 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tests/benchmarks/RunRecord.h"
+
+namespace rmpd::bench {
+
+/** What the JSON report and the table show of one planner: medians (and the mean time) over its
+ * solved runs; empty when no run solved. */
+struct PlannerSummary {
+  std::string name;
+  unsigned runs = 0;
+  unsigned solved = 0;
+  std::optional<double> timeMedian;
+  std::optional<double> timeMean;
+  std::optional<double> lengthMedian;
+  std::optional<double> qsmtMedian;
+  std::optional<double> ccMedian;
+
+  double successRate() const { return runs == 0 ? 0.0 : static_cast<double>(solved) / runs; }
+};
+
+PlannerSummary summarize(const PlannerRuns& planner);
+
+/** The median of `values` (the mean of the middle two for an even count); empty for no values. */
+std::optional<double> median(std::vector<double> values);
+std::optional<double> mean(const std::vector<double>& values);
+
+/** Linear-interpolation quantile (q in [0, 1]) of sorted, non-empty values. */
+double quantileSorted(const std::vector<double>& sorted, double q);
+
+}  // namespace rmpd::bench

@@ -1,0 +1,35 @@
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace rmpd::bench {
+
+/** One run of one planner, as measured. Times are wall-clock seconds from the start of the run
+ * (planner set-up included). */
+struct RunRecord {
+  bool solved = false;       ///< an exact solution was found within the time limit
+  std::string status;        ///< OMPL's PlannerStatus as text
+  int statusCode = 0;        ///< the PlannerStatus::StatusType value (the log's ENUM)
+  double time = 0.0;         ///< solved: first exact solution + post-processing; else the run's wall time
+  double firstSolutionTime = 0.0;
+  double planningTime = 0.0;        ///< until the planner returned (the time limit for RRT*)
+  double postProcessingTime = 0.0;
+  double rawLength = 0.0;           ///< of the planner's own path
+  double length = 0.0;              ///< of the post-processed path
+  double qsmt = 0.0;                ///< of the post-processed path
+  std::uint64_t collisionChecks = 0;  ///< planning and post-processing
+  std::string postProcessingStage;    ///< "raw", "shortcut" or "smoothed"
+  std::vector<std::vector<double>> path;  ///< post-processed, OMPL matrix format
+};
+
+/** Every run of one planner, in run order. */
+struct PlannerRuns {
+  std::string name;
+  std::map<std::string, std::string> settings;  ///< planner parameters, for the log
+  std::vector<RunRecord> runs;
+};
+
+}  // namespace rmpd::bench

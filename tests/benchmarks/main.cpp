@@ -1,0 +1,155 @@
+// rmpd-bench: the paper's benchmark (Section 4, Tables 1-3), every planner through the same Problem,
+// validity checker, collision-check counting and post-processing. See tests/benchmarks/README.md.
+
+#include <ompl/util/RandomNumbers.h>
+#include <ompl/util/Time.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "common/core/SeededStateSampler.h"
+#include "common/planners/PlannerRegistry.h"
+#include "common/problems/ProblemBuilder.h"
+#include "common/problems/SceneLoader.h"
+#include "common/tools/SpdlogOutputHandler.h"
+#include "tests/benchmarks/BenchOptions.h"
+#include "tests/benchmarks/BenchmarkRunner.h"
+#include "tests/benchmarks/JsonReport.h"
+#include "tests/benchmarks/OmplBenchmarkLog.h"
+#include "tests/benchmarks/PathFile.h"
+#include "tests/benchmarks/PlannerSummary.h"
+#include "tests/benchmarks/ProgressLine.h"
+#include "tests/benchmarks/ResultTable.h"
+#include "tests/benchmarks/SvgPlot.h"
+
+namespace {
+
+using namespace rmpd;
+using namespace rmpd::bench;
+
+std::string displayName(const std::string& planner, const BenchOptions& options) {
+  if (planner != kParallelPlannerName) return planner;
+  return planner + " (" + std::to_string(options.instances) + "x " + defaultPlannerName() + ")";
+}
+
+/** Writes whatever outputs were asked for; called after every planner so that a long benchmark that
+ * is stopped keeps the planners it finished. */
+void writeOutputs(const BenchOptions& options, const SceneDescription& scene, const Problem& problem,
+                  double timeLimit, const std::vector<PlannerRuns>& results, const ExperimentInfo& info) {
+  std::vector<PlannerSummary> summaries;
+  for (const auto& planner : results) summaries.push_back(summarize(planner));
+  if (!options.jsonFile.empty())
+    writeTextFile(options.jsonFile, makeJsonReport(options.problem, options.runs, timeLimit, summaries).dump());
+  if (!options.logFile.empty()) writeOmplBenchmarkLog(options.logFile, problem, info, results);
+  if (!options.plotFile.empty()) {
+    PlotInput plot;
+    plot.title = "rmpd-bench: " + problem.name() + ", " + std::to_string(options.runs) + " runs";
+    plot.timeLimit = timeLimit;
+    plot.planners = results;
+    if (problem.space() == SpaceKind::R2) plot.bitmap = scene.bitmap;
+    plot.query = problem.defaultQuery();
+    writeTextFile(options.plotFile, renderSvgPlot(plot));
+  }
+}
+
+int runBenchmark(const BenchOptions& options) {
+  // Before any OMPL RNG exists: OMPL's planners seed their private RNGs from this one.
+  ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(SeededSamplerAllocator::deriveSeed(options.seed, 1u << 20) | 1u));
+  // stdout carries only the table; OMPL's messages go to stderr with the progress line.
+  spdlog::set_default_logger(spdlog::stderr_color_mt("rmpd-bench"));
+  spdlog::set_level(options.verbose ? spdlog::level::info : spdlog::level::warn);
+  useSpdlogForOmpl();  // after set_level: it gives OMPL spdlog's level
+
+  const auto wallStart = std::chrono::steady_clock::now();
+  const SceneDescription scene = loadScene(options.problem);
+  const ProblemPtr problem = buildProblem(scene);
+  const double timeLimit = options.timeLimit.value_or(problem->space() == SpaceKind::R2 ? kDefaultTimeBitmap
+                                                                                         : kDefaultTimeRigidBody);
+
+  BenchmarkRunner::Settings settings;
+  settings.timeLimit = timeLimit;
+  settings.seed = options.seed;
+  settings.instances = options.instances;
+  settings.optimizeUntilLimit = options.optimizeUntilLimit;
+  const BenchmarkRunner runner(problem, settings);
+  std::set<std::string> seen;
+  for (const auto& name : options.planners) {
+    runner.checkPlannerName(name);
+    if (!seen.insert(name).second) throw std::invalid_argument("planner '" + name + "' is listed twice");
+  }
+  if (!options.savePathsDir.empty()) std::filesystem::create_directories(options.savePathsDir);
+
+  ExperimentInfo info;
+  info.name = "rmpd-bench " + problem->name();
+  info.timeLimit = timeLimit;
+  info.runs = options.runs;
+  info.seed = options.seed;
+  info.startTime = ompl::time::now();
+  info.parameters["instances INTEGER"] = std::to_string(options.instances);
+
+  std::cerr << "[rmpd-bench] " << problem->name() << " (" << toString(problem->space()) << "): "
+            << options.planners.size() << " planners x " << options.runs << " runs, " << timeLimit
+            << " s per run, seed " << options.seed << "\n";
+
+  std::vector<PlannerRuns> results;
+  ProgressLine progress(!options.quiet);
+  for (const auto& name : options.planners) {
+    PlannerRuns planner;
+    planner.name = name;
+    planner.settings = runner.plannerSettings(name);
+    progress.beginPlanner(name, options.runs);
+    for (unsigned i = 0; i < options.runs; ++i) {
+      progress.beginRun(i);
+      RunRecord record = runner.run(name, i);
+      progress.endRun(record.solved);
+      if (record.solved && !options.savePathsDir.empty())
+        writePathFile((std::filesystem::path(options.savePathsDir) / (name + "-" + std::to_string(i) + ".path")).string(),
+                      record.path);
+      planner.runs.push_back(std::move(record));
+    }
+    progress.endPlanner();
+    results.push_back(std::move(planner));
+    info.totalDuration = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+    writeOutputs(options, scene, *problem, timeLimit, results, info);
+  }
+
+  std::vector<PlannerSummary> summaries;
+  for (const auto& planner : results) {
+    summaries.push_back(summarize(planner));
+    summaries.back().name = displayName(planner.name, options);
+  }
+  std::ostringstream title;
+  title << "rmpd-bench " << options.problem << " (" << toString(problem->space()) << "): " << options.runs
+        << " runs per planner, " << timeLimit << " s per run, seed " << options.seed
+        << "; columns normalised to the best (*), medians over solved runs; wall time " << info.totalDuration << " s";
+  printResultTable(std::cout, title.str(), summaries);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  BenchOptions options;
+  try {
+    options = parseBenchOptions(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "rmpd-bench: " << e.what() << "\n";
+    return 2;
+  }
+  if (options.help) {
+    std::cout << benchUsage();
+    return 0;
+  }
+  try {
+    return runBenchmark(options);
+  } catch (const std::exception& e) {
+    std::cerr << "\nrmpd-bench: error: " << e.what() << "\n";
+    return 1;
+  }
+}
