@@ -88,6 +88,13 @@ struct SceneInfo {
   bool ready = false;  ///< collision structures and clearance field built
 };
 
+/** A scene upload the server refused: malformed, or its collision structures could not be built. */
+struct SceneRejection {
+  std::string name;
+  std::uint64_t version = 0;
+  std::string reason;
+};
+
 /** Topic "rmpd_ServerStatus", key: serverId. */
 struct ServerStatus {
   std::string serverId;
@@ -97,6 +104,7 @@ struct ServerStatus {
   unsigned activeRequests = 0;
   std::uint64_t requestsServed = 0;
   std::vector<SceneInfo> scenes;
+  std::vector<SceneRejection> rejectedScenes;  ///< latest per scene name, newest first
 };
 
 }  // namespace rmpd::msg

@@ -99,6 +99,7 @@ rmpd_wire_SpaceKind spaceToWire(SpaceKind space) {
 msg::Scene Traits<msg::Scene>::keyOf(const Wire& wire) {
   msg::Scene scene;
   scene.description.name = text(wire.name);
+  scene.version = wire.version;  // not a key, but what a rejection of a malformed scene must name
   return scene;
 }
 
@@ -302,6 +303,10 @@ msg::ServerStatus Traits<msg::ServerStatus>::fromWire(const Wire& wire) {
     const auto& info = wire.scenes._buffer[i];
     s.scenes.push_back(msg::SceneInfo{text(info.name), info.version, info.ready});
   }
+  for (std::uint32_t i = 0; i < wire.rejected_scenes._length; ++i) {
+    const auto& rejection = wire.rejected_scenes._buffer[i];
+    s.rejectedScenes.push_back(msg::SceneRejection{text(rejection.name), rejection.version, text(rejection.reason)});
+  }
   return s;
 }
 
@@ -319,6 +324,13 @@ Traits<msg::ServerStatus>::OwnedWire::OwnedWire(const msg::ServerStatus& s) {
     scenes_[i].ready = s.scenes[i].ready;
   }
   lend(wire_.scenes, scenes_, "scenes");
+  rejections_.resize(s.rejectedScenes.size());
+  for (std::size_t i = 0; i < s.rejectedScenes.size(); ++i) {
+    rejections_[i].name = lend(s.rejectedScenes[i].name);
+    rejections_[i].version = s.rejectedScenes[i].version;
+    rejections_[i].reason = lend(s.rejectedScenes[i].reason);
+  }
+  lend(wire_.rejected_scenes, rejections_, "rejected scenes");
 }
 
 }  // namespace rmpd::wire

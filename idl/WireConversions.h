@@ -123,6 +123,7 @@ struct Traits<msg::ServerStatus> {
 
    private:
     std::vector<rmpd_wire_SceneInfo> scenes_;
+    std::vector<rmpd_wire_SceneRejection> rejections_;
     Wire wire_{};
   };
 };
