@@ -5,4 +5,7 @@ set(RMPD_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ fo
 
 add_subdirectory(core)
 add_subdirectory(bitmap)
+add_subdirectory(planners)
 add_subdirectory(benchmarks)
+add_subdirectory(geometry)
+add_subdirectory(problems)

@@ -1,6 +1,14 @@
 # rmpd::planners — RMPD, cRMPD, the complete cRMPD variant, and the registry that names them all.
 add_library(rmpd_planners
+  BidirectionalSegmentChecker.cpp
+  CostAwareFreeStateSampler.cpp
+  Crmpd.cpp
+  GaussianFreeStateSampler.cpp
+  LocalGaussianSampler.cpp
+  MidpointCost.cpp
+  MidpointDisplacement.cpp
   PlannerRegistry.cpp
+  Rmpd.cpp
 )
 add_library(rmpd::planners ALIAS rmpd_planners)
 target_include_directories(rmpd_planners PUBLIC ${PROJECT_SOURCE_DIR})

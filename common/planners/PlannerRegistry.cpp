@@ -10,21 +10,27 @@
 #include <stdexcept>
 #include <utility>
 
+#include "common/planners/Crmpd.h"
+#include "common/planners/EndpointCheckedPlanner.h"
+#include "common/planners/Rmpd.h"
+
 namespace rmpd {
 
 namespace {
 
 using Factory = std::function<ompl::base::PlannerPtr(const ompl::base::SpaceInformationPtr&)>;
 
-// One table, in the order users see the names; the first cRMPD-based entry added later becomes the
-// default through defaultPlannerName().
+// One table, in the order users see the names: ours, then OMPL's (their start and goal checked first,
+// see EndpointCheckedPlanner).
 const std::vector<std::pair<std::string, Factory>>& registry() {
   namespace og = ompl::geometric;
   static const std::vector<std::pair<std::string, Factory>> table = {
-      {"rrt", [](const auto& si) { return std::make_shared<og::RRT>(si); }},
-      {"rrtconnect", [](const auto& si) { return std::make_shared<og::RRTConnect>(si); }},
-      {"rrtstar", [](const auto& si) { return std::make_shared<og::RRTstar>(si); }},
-      {"prm", [](const auto& si) { return std::make_shared<og::PRM>(si); }},
+      {"crmpd", [](const auto& si) { return std::make_shared<Crmpd>(si); }},
+      {"rmpd", [](const auto& si) { return std::make_shared<Rmpd>(si); }},
+      {"rrt", [](const auto& si) { return std::make_shared<EndpointCheckedPlanner<og::RRT>>(si); }},
+      {"rrtconnect", [](const auto& si) { return std::make_shared<EndpointCheckedPlanner<og::RRTConnect>>(si); }},
+      {"rrtstar", [](const auto& si) { return std::make_shared<EndpointCheckedPlanner<og::RRTstar>>(si); }},
+      {"prm", [](const auto& si) { return std::make_shared<EndpointCheckedPlanner<og::PRM>>(si); }},
   };
   return table;
 }

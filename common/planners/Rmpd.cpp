@@ -1,0 +1,132 @@
+#include "common/planners/Rmpd.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Exception.h>
+
+#include <stdexcept>
+
+#include "common/planners/GaussianFreeStateSampler.h"
+
+namespace rmpd {
+
+namespace ob = ompl::base;
+
+Rmpd::Rmpd(const ob::SpaceInformationPtr& si) : Rmpd(si, "rmpd") {
+  declareParam<unsigned>("sampling_attempts", this, &Rmpd::setSamplingAttempts, &Rmpd::getSamplingAttempts,
+                         "1:1:100000");
+}
+
+Rmpd::Rmpd(const ob::SpaceInformationPtr& si, const std::string& name) : ob::Planner(si, name) {
+  specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;
+  specs_.approximateSolutions = false;
+  specs_.optimizingPaths = false;
+  specs_.directed = true;
+  declareParam<unsigned>("max_waypoints", this, &Rmpd::setMaxWaypoints, &Rmpd::getMaxWaypoints, "3:1:100000");
+  declareParam<double>("sigma_fraction", this, &Rmpd::setSigmaFraction, &Rmpd::getSigmaFraction, "0.01:0.01:2.");
+  declareParam<unsigned>("attempts", this, &Rmpd::setAttempts, &Rmpd::getAttempts, "0:1:1000000");
+  addPlannerProgressProperty("attempts INTEGER", [this] { return std::to_string(attemptsMade_); });
+}
+
+Rmpd::~Rmpd() { freePath(); }
+
+void Rmpd::setSigmaFraction(double f) {
+  if (!(f > 0.0)) throw std::invalid_argument(getName() + ": sigma_fraction must be positive");
+  sigmaFraction_ = f;
+}
+
+void Rmpd::setLocalSeed(std::uint64_t seed) {
+  rng_.setLocalSeed(static_cast<std::uint_fast32_t>(seed ^ (seed >> 32)));
+}
+
+std::unique_ptr<MidpointSampler> Rmpd::allocMidpointSampler() {
+  GaussianFreeStateSampler::Settings settings;
+  settings.sigmaFraction = sigmaFraction_;
+  settings.maxAttempts = samplingAttempts_;
+  return std::make_unique<GaussianFreeStateSampler>(si_, *gaussian_, settings);
+}
+
+MidpointDisplacement::Settings Rmpd::displacementSettings() const {
+  MidpointDisplacement::Settings settings;
+  settings.maxWaypoints = maxWaypoints_;
+  return settings;
+}
+
+void Rmpd::setup() {
+  ob::Planner::setup();
+  if (!gaussian_) gaussian_ = std::make_unique<LocalGaussianSampler>(si_);
+}
+
+void Rmpd::freePath() {
+  for (auto* state : lastPath_) si_->freeState(state);
+  lastPath_.clear();
+}
+
+void Rmpd::clear() {
+  ob::Planner::clear();
+  freePath();
+  attemptsMade_ = 0;
+}
+
+ob::PlannerStatus Rmpd::solve(const ob::PlannerTerminationCondition& ptc) {
+  checkValidity();
+  // Built per solve() so that parameters set after setup() (params().setParams) take effect.
+  displacement_.reset();
+  midpointSampler_ = allocMidpointSampler();
+  displacement_ = std::make_unique<MidpointDisplacement>(si_, *midpointSampler_, displacementSettings());
+
+  // Algorithm 1, lines 1-2. restart() so that a second solve() sees the same start and goal again.
+  pis_.restart();
+  const ob::State* start = pis_.nextStart();
+  if (start == nullptr) {
+    OMPL_ERROR("%s: no valid start state (in collision or out of bounds)", getName().c_str());
+    return ob::PlannerStatus::INVALID_START;
+  }
+  if (dynamic_cast<const ob::GoalSampleableRegion*>(pdef_->getGoal().get()) == nullptr) {
+    OMPL_ERROR("%s: the goal cannot be sampled: RMPD plans to one goal state", getName().c_str());
+    return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+  }
+  ob::State* startCopy = si_->cloneState(start);
+  const ob::State* goal = pis_.nextGoal();
+  if (goal == nullptr) {
+    si_->freeState(startCopy);
+    OMPL_ERROR("%s: no valid goal state (in collision or out of bounds)", getName().c_str());
+    return ob::PlannerStatus::INVALID_GOAL;
+  }
+  ob::State* goalCopy = si_->cloneState(goal);
+
+  ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
+  for (unsigned attempt = 0; (attempts_ == 0 || attempt < attempts_) && !ptc(); ++attempt) {
+    ++attemptsMade_;
+    const auto outcome = displacement_->plan(startCopy, goalCopy, ptc);
+    if (outcome == MidpointDisplacement::Outcome::CONNECTED) {
+      freePath();
+      auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
+      for (const auto* state : displacement_->path()) {
+        lastPath_.push_back(si_->cloneState(state));
+        path->append(state);
+      }
+      pdef_->addSolutionPath(path, false, 0.0, getName());
+      status = ob::PlannerStatus::EXACT_SOLUTION;
+      break;
+    }
+    if (outcome == MidpointDisplacement::Outcome::STOPPED) break;
+  }
+  si_->freeState(startCopy);
+  si_->freeState(goalCopy);
+  return status;
+}
+
+void Rmpd::getPlannerData(ob::PlannerData& data) const {
+  ob::Planner::getPlannerData(data);
+  for (std::size_t i = 0; i < lastPath_.size(); ++i) {
+    if (i == 0)
+      data.addStartVertex(ob::PlannerDataVertex(lastPath_[i]));
+    else if (i + 1 == lastPath_.size())
+      data.addGoalVertex(ob::PlannerDataVertex(lastPath_[i]));
+    if (i > 0) data.addEdge(ob::PlannerDataVertex(lastPath_[i - 1]), ob::PlannerDataVertex(lastPath_[i]));
+  }
+}
+
+}  // namespace rmpd

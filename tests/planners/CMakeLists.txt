@@ -1,0 +1,10 @@
+# Planner tests: the contract every planner keeps, RMPD/cRMPD specifics, and narrow passages.
+add_library(rmpd_planner_test_scenes STATIC TestScenes.cpp)
+target_link_libraries(rmpd_planner_test_scenes PUBLIC rmpd::core PRIVATE rmpd_warnings)
+
+add_executable(test_planners
+  PlannerContractTest.cpp
+  RmpdTest.cpp
+)
+target_link_libraries(test_planners PRIVATE rmpd::planners rmpd_planner_test_scenes GTest::gtest_main rmpd_warnings)
+gtest_discover_tests(test_planners DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
