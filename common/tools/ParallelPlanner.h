@@ -25,28 +25,49 @@ struct PlanOptions {
   std::map<std::string, std::string> params;  ///< planner parameters (OMPL ParamSet keys)
 };
 
+/** What one instance did: its seed and status, and its post-processed path when it solved. */
+struct InstanceOutcome {
+  std::uint64_t seed = 0;  ///< the instance's seed: its SpaceInformation's (samplers) and planner's
+  ompl::base::PlannerStatus::StatusType status = ompl::base::PlannerStatus::UNKNOWN;  ///< the planner's
+  std::string message;
+  bool solved = false;  ///< an exact solution that passed the validity check
+  std::string stage;    ///< the post-processing stage kept (PathPostProcessor), "raw" without it
+  std::vector<std::vector<double>> path;  ///< OMPL matrix format, empty unless solved
+  double length = 0.0;
+  double qsmt = 0.0;
+  std::uint64_t collisionChecks = 0;       ///< planning and post-processing
+  std::uint64_t postProcessingChecks = 0;  ///< the part of collisionChecks spent post-processing
+  double time = 0.0;                       ///< wall time of this instance, seconds
+};
+
 struct PlanOutcome {
   ompl::base::PlannerStatus::StatusType status = ompl::base::PlannerStatus::UNKNOWN;
   std::string message;
   std::vector<std::vector<double>> path;  ///< OMPL matrix format, empty unless solved
   double length = 0.0;
   double qsmt = 0.0;
-  std::uint64_t collisionChecks = 0;  ///< all instances, planning and post-processing
-  double planningTime = 0.0;          ///< wall time of the whole call, seconds
+  std::uint64_t collisionChecks = 0;       ///< all instances, planning and post-processing
+  std::uint64_t postProcessingChecks = 0;  ///< the part of collisionChecks spent post-processing
+  double planningTime = 0.0;               ///< wall time of the whole call, seconds
   unsigned instancesRun = 0;
   unsigned instancesSolved = 0;
+  int bestInstance = -1;  ///< index into instanceOutcomes of the path returned, -1 if none
+  std::vector<InstanceOutcome> instanceOutcomes;  ///< one per instance run, in instance order
 };
 
 /** Runs `options.instances` independent instances of one planner on as many threads over the
  * problem's shared read-only scene. Each instance has its own SpaceInformation, seed (derived from
  * options.seed and its index), RNG and collision-check counter. Keeps the best post-processed exact
- * solution by the objective. `cancel` (e.g. a client's Cancel) stops every instance.
+ * solution by the objective. `cancel` (e.g. a client's Cancel) stops every instance; it is evaluated
+ * from every instance's thread, so it must be thread safe.
  *
  * Status: EXACT_SOLUTION; INVALID_START / INVALID_GOAL; TIMEOUT when the budget ran out with no
- * solution; ABORT when cancelled; CRASH when a planner threw (message says what). Bad options (unknown
- * planner, zero instances, bad parameter) throw std::invalid_argument naming the problem. */
-PlanOutcome planParallel(const Problem& problem, const Query& query, const PlanOptions& options,
-                         const ompl::base::PlannerTerminationCondition& cancel =
-                             ompl::base::plannerNonTerminatingCondition());
+ * solution; ABORT when cancelled before any instance had a solution (a solution found before the
+ * cancel is still returned, with EXACT_SOLUTION); CRASH when a planner threw (message says what). Bad
+ * options (unknown planner, zero instances, bad parameter) throw std::invalid_argument naming the
+ * problem. */
+PlanOutcome planParallel(
+    const Problem& problem, const Query& query, const PlanOptions& options,
+    const ompl::base::PlannerTerminationCondition& cancel = ompl::base::plannerNonTerminatingCondition());
 
 }  // namespace rmpd

@@ -3,6 +3,7 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include <cstdint>
 #include <string>
 
 namespace rmpd {
@@ -10,21 +11,50 @@ namespace rmpd {
 /** The paper's post-processing, identical for every planner: OMPL's PathSimplifier shortcutting,
  * then B-spline smoothing. Each stage's result is re-checked at the planning resolution (every state
  * and every motion); when a stage breaks validity, the last valid stage is kept. So the returned path
- * is never in collision when the input was valid. */
+ * is never in collision when the input was valid.
+ *
+ * The shortcutting and smoothing operators, and the check of their results, run with motion checks
+ * `refinement` times finer than planning (OMPL's valid-segment-count factor: the finer samples include
+ * the planning ones, so a stage that passes also passes at the planning resolution, which is checked
+ * as well). Why: shortcuts hug obstacle corners, and at the planning resolution alone many of them
+ * clip a corner between two samples (see the .cpp for the figures).
+ *
+ * process() changes that factor on the SpaceInformation's state space while it runs and restores it
+ * after: do not plan on the same SpaceInformation concurrently (the parallel runner gives each
+ * instance its own). */
 class PathPostProcessor {
  public:
   struct Result {
     ompl::geometric::PathGeometric path;
-    std::string stage;  ///< "raw", "shortcut" or "smoothed": the last stage that stayed valid
+    std::string stage;   ///< "raw", "shortcut" or "smoothed": the last stage that stayed valid;
+                         ///< "invalid" when the input itself failed the check (path is the input)
+    bool valid = false;  ///< false only when the input was invalid
   };
 
-  explicit PathPostProcessor(ompl::base::SpaceInformationPtr si);
+  static constexpr unsigned kDefaultRefinement = 10;
+
+  /** `seed` seeds the simplifier's own RNG (shortcutting picks random points), so that the same raw
+   * path always gives the same result; OMPL would seed it from its process-wide generator.
+   * `refinement` >= 1, see above. */
+  explicit PathPostProcessor(ompl::base::SpaceInformationPtr si, std::uint64_t seed = 0,
+                             unsigned refinement = kDefaultRefinement);
 
   /** Stops early (keeping the last valid stage) when `ptc` fires. */
-  Result process(const ompl::geometric::PathGeometric& raw, const ompl::base::PlannerTerminationCondition& ptc) const;
+  Result process(const ompl::geometric::PathGeometric& raw,
+                 const ompl::base::PlannerTerminationCondition& ptc) const;
+
+  /** The check at the planning resolution: OMPL's PathGeometric::check() plus every state's bounds
+   * and validity and every consecutive motion through the SpaceInformation's motion validator. An
+   * empty path is invalid. Collision checks count on the SpaceInformation's checker. */
+  bool isValid(const ompl::geometric::PathGeometric& path) const;
 
  private:
+  /** isValid() with motion checks `refinement_` times finer, then isValid() itself. */
+  bool isValidRefined(const ompl::geometric::PathGeometric& path) const;
+
   ompl::base::SpaceInformationPtr si_;
+  std::uint64_t seed_;
+  unsigned refinement_;
 };
 
 }  // namespace rmpd

@@ -1,0 +1,291 @@
+#include "common/tools/ParallelPlanner.h"
+
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <stdexcept>
+#include <thread>
+
+#include "common/core/CountingValidityChecker.h"
+#include "common/core/SeededStateSampler.h"
+#include "common/planners/PlannerRegistry.h"
+#include "common/planners/SeedablePlanner.h"
+#include "common/tools/PathMetrics.h"
+#include "common/tools/PathPostProcessor.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace rmpd {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The budget is end to end. Planning may use this share of it; post-processing may use the rest plus
+// whatever planning left unused. A planner that stops at its first solution (RRT-Connect, RMPD)
+// leaves post-processing nearly all of it; an anytime planner (RRT*) plans for 80% and still has
+// 20% for shortcutting and smoothing, which take milliseconds on a bitmap and well under that share
+// on the mesh scenes at the default 5 s. Without post-processing planning gets the whole budget.
+constexpr double kPlanningShare = 0.8;
+
+// One thread per instance; beyond this the request is a mistake (the machine has a few cores).
+constexpr unsigned kMaxInstances = 64;
+
+// Each instance's seed s seeds its SpaceInformation, whose samplers draw the seeds deriveSeed(s, 0),
+// deriveSeed(s, 1), ... in allocation order. The planner's own RNG and the post-processor's take
+// indices far beyond any sampler count, so that no two streams coincide.
+constexpr std::uint64_t kPlannerSeedIndex = 1ULL << 40;
+constexpr std::uint64_t kPostProcessSeedIndex = (1ULL << 40) + 1;
+
+struct Instance {
+  ob::SpaceInformationPtr si;
+  ob::ProblemDefinitionPtr pdef;
+  ob::PlannerPtr planner;
+  InstanceOutcome outcome;
+};
+
+double secondsSince(Clock::time_point begin) {
+  return std::chrono::duration<double>(Clock::now() - begin).count();
+}
+
+std::string statusName(ob::PlannerStatus::StatusType status) {
+  return ob::PlannerStatus(status).asString();
+}
+
+void setParameters(ob::Planner& planner, const std::string& name,
+                   const std::map<std::string, std::string>& params) {
+  // Key by key rather than one setParams(kv, false), so that the error names the offending key.
+  for (const auto& [key, value] : params) {
+    if (!planner.params().hasParam(key)) {
+      std::vector<std::string> known;
+      planner.params().getParamNames(known);
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw std::invalid_argument("planner '" + name + "' has no parameter '" + key +
+                                  "' (its parameters: " + list + ")");
+    }
+    bool ok = false;
+    try {
+      ok = planner.params().setParam(key, value);
+    } catch (const std::exception& e) {
+      throw std::invalid_argument("planner '" + name + "': parameter '" + key + "' = '" + value +
+                                  "': " + e.what());
+    }
+    if (!ok)
+      throw std::invalid_argument("planner '" + name + "': invalid value '" + value + "' for parameter '" +
+                                  key + "'");
+  }
+}
+
+/** Empty when `state` is a valid start/goal of `si`, else what is wrong with it. */
+std::string endpointProblem(const ob::SpaceInformation& si, const ob::State* state) {
+  if (!si.satisfiesBounds(state)) return "is out of bounds";
+  if (!si.isValid(state)) return "is in collision";
+  return {};
+}
+
+void runInstance(Instance& instance, const Problem& problem, const PlanOptions& options,
+                 const std::string& name, const ob::PlannerTerminationCondition& planPtc,
+                 const ob::PlannerTerminationCondition& finishPtc, std::atomic<bool>& someoneSolved) {
+  const auto begin = Clock::now();
+  InstanceOutcome& out = instance.outcome;
+  std::uint64_t planningChecks = 0;  // set once planning is over and post-processing starts
+  try {
+    instance.planner->setup();
+    out.status = instance.planner->solve(planPtc);
+    if (out.status == ob::PlannerStatus::EXACT_SOLUTION && instance.pdef->hasExactSolution()) {
+      const auto solution = std::dynamic_pointer_cast<og::PathGeometric>(instance.pdef->getSolutionPath());
+      if (!solution) throw std::runtime_error("planner '" + name + "' returned a path that is not geometric");
+      const PathPostProcessor processor(instance.si,
+                                        SeededSamplerAllocator::deriveSeed(out.seed, kPostProcessSeedIndex));
+      og::PathGeometric path(*solution);
+      planningChecks = collisionChecks(*instance.si);
+      bool valid = false;
+      if (options.postProcess) {
+        PathPostProcessor::Result processed = processor.process(path, finishPtc);
+        valid = processed.valid;
+        out.stage = processed.stage;
+        path = processed.path;
+      } else {
+        valid = processor.isValid(path);
+        out.stage = valid ? "raw" : "invalid";
+      }
+      if (valid) {
+        out.solved = true;
+        out.length = pathLength(path);
+        out.qsmt = smoothnessQsmt(path);
+        out.path.reserve(path.getStateCount());
+        for (const ob::State* state : path.getStates())
+          out.path.push_back(problem.toValues(instance.si, state));
+        someoneSolved.store(true);
+      } else {
+        out.message = "the planner's path failed the validity check";
+      }
+    } else if (out.status == ob::PlannerStatus::EXACT_SOLUTION ||
+               out.status == ob::PlannerStatus::APPROXIMATE_SOLUTION) {
+      // An approximate solution does not reach the goal: not solved.
+      out.message = "no exact solution";
+    }
+  } catch (const std::exception& e) {
+    out.status = ob::PlannerStatus::CRASH;
+    out.message = "planner '" + name + "' threw: " + e.what();
+  } catch (...) {
+    out.status = ob::PlannerStatus::CRASH;
+    out.message = "planner '" + name + "' threw an unknown exception";
+  }
+  out.collisionChecks = collisionChecks(*instance.si);
+  if (planningChecks > 0) out.postProcessingChecks = out.collisionChecks - planningChecks;
+  out.time = secondsSince(begin);
+}
+
+double objectiveValue(const InstanceOutcome& o, Objective objective) {
+  return objective == Objective::SMOOTHNESS ? o.qsmt : o.length;
+}
+
+/** The status of a run in which no instance solved and no cancel came: the most telling one. */
+ob::PlannerStatus::StatusType failureStatus(const std::vector<Instance>& instances) {
+  for (auto status : {ob::PlannerStatus::CRASH, ob::PlannerStatus::INVALID_START,
+                      ob::PlannerStatus::INVALID_GOAL, ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE})
+    for (const auto& instance : instances)
+      if (instance.outcome.status == status) return status;
+  return ob::PlannerStatus::TIMEOUT;
+}
+
+}  // namespace
+
+PlanOutcome planParallel(const Problem& problem, const Query& query, const PlanOptions& options,
+                         const ob::PlannerTerminationCondition& cancel) {
+  const auto begin = Clock::now();
+  if (options.instances == 0 || options.instances > kMaxInstances)
+    throw std::invalid_argument("instances must be in 1.." + std::to_string(kMaxInstances) + ", got " +
+                                std::to_string(options.instances));
+  if (!(options.timeLimit > 0.0) || !std::isfinite(options.timeLimit))
+    throw std::invalid_argument("time limit must be positive and finite, got " +
+                                std::to_string(options.timeLimit));
+  const std::string name = options.planner.empty() ? defaultPlannerName() : options.planner;
+
+  // Everything that can be rejected is built here, before any thread starts: the planner name, its
+  // parameters and the query (toState() throws std::invalid_argument on a malformed one).
+  std::vector<Instance> instances(options.instances);
+  for (unsigned i = 0; i < options.instances; ++i) {
+    Instance& instance = instances[i];
+    instance.outcome.seed = SeededSamplerAllocator::deriveSeed(options.seed, i);
+    instance.si = problem.makeSpaceInformation(instance.outcome.seed);
+    instance.pdef = problem.makeProblemDefinition(instance.si, query);
+    instance.planner = allocatePlanner(name, instance.si);
+    setParameters(*instance.planner, name, options.params);
+    if (auto* seedable = dynamic_cast<SeedablePlanner*>(instance.planner.get()))
+      seedable->setLocalSeed(SeededSamplerAllocator::deriveSeed(instance.outcome.seed, kPlannerSeedIndex));
+    instance.planner->setProblemDefinition(instance.pdef);
+  }
+
+  PlanOutcome outcome;
+  // Start and goal are checked once, here, so that every planner reports them the same way.
+  {
+    const Instance& first = instances.front();
+    const ob::State* start = first.pdef->getStartState(0);
+    const ob::State* goal = first.pdef->getGoal()->as<ob::GoalState>()->getState();
+    std::string problemText = endpointProblem(*first.si, start);
+    if (!problemText.empty()) {
+      outcome.status = ob::PlannerStatus::INVALID_START;
+      outcome.message = "start " + problemText;
+    } else if (!(problemText = endpointProblem(*first.si, goal)).empty()) {
+      outcome.status = ob::PlannerStatus::INVALID_GOAL;
+      outcome.message = "goal " + problemText;
+    }
+    if (!problemText.empty()) {
+      outcome.collisionChecks = collisionChecks(*first.si);
+      outcome.planningTime = secondsSince(begin);
+      return outcome;
+    }
+  }
+
+  const auto limit =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.timeLimit));
+  const auto finalDeadline = begin + limit;
+  const auto planDeadline = options.postProcess
+                                ? begin + std::chrono::duration_cast<Clock::duration>(limit * kPlanningShare)
+                                : finalDeadline;
+  std::atomic<bool> cancelled{false};
+  std::atomic<bool> someoneSolved{false};
+  // Once seen, a cancel stays seen: the caller's condition need not be latching.
+  auto isCancelled = [&] {
+    if (cancelled.load()) return true;
+    if (!cancel()) return false;
+    cancelled.store(true);
+    return true;
+  };
+  const bool firstWins = options.firstSolutionWins;
+
+  std::vector<std::thread> threads;
+  threads.reserve(instances.size());
+  for (auto& instance : instances) {
+    // One condition object per thread; they share only the atomics and the caller's cancel.
+    ob::PlannerTerminationCondition planPtc([&, planDeadline, firstWins] {
+      return isCancelled() || (firstWins && someoneSolved.load()) || Clock::now() >= planDeadline;
+    });
+    ob::PlannerTerminationCondition finishPtc(
+        [&, finalDeadline] { return isCancelled() || Clock::now() >= finalDeadline; });
+    try {
+      threads.emplace_back([&instance, &problem, &options, &name, planPtc, finishPtc, &someoneSolved] {
+        runInstance(instance, problem, options, name, planPtc, finishPtc, someoneSolved);
+      });
+    } catch (const std::system_error& e) {
+      instance.outcome.status = ob::PlannerStatus::CRASH;
+      instance.outcome.message = std::string("could not start a thread: ") + e.what();
+    }
+  }
+  for (auto& thread : threads) thread.join();
+
+  outcome.instancesRun = static_cast<unsigned>(instances.size());
+  std::map<std::string, unsigned> statusCounts;
+  for (std::size_t i = 0; i < instances.size(); ++i) {
+    const InstanceOutcome& o = instances[i].outcome;
+    outcome.collisionChecks += o.collisionChecks;
+    outcome.postProcessingChecks += o.postProcessingChecks;
+    ++statusCounts[o.solved ? "solved" : statusName(o.status)];
+    if (!o.solved) continue;
+    ++outcome.instancesSolved;
+    // Ties go to the lowest index, so that the choice does not depend on thread timing.
+    if (outcome.bestInstance < 0 ||
+        objectiveValue(o, options.objective) <
+            objectiveValue(instances[outcome.bestInstance].outcome, options.objective))
+      outcome.bestInstance = static_cast<int>(i);
+  }
+  std::string summary;
+  for (const auto& [status, count] : statusCounts)
+    summary += (summary.empty() ? "" : ", ") + std::to_string(count) + " " + status;
+  summary = name + " x" + std::to_string(instances.size()) + ": " + summary;
+
+  if (outcome.bestInstance >= 0) {
+    const InstanceOutcome& best = instances[outcome.bestInstance].outcome;
+    outcome.status = ob::PlannerStatus::EXACT_SOLUTION;
+    outcome.path = best.path;
+    outcome.length = best.length;
+    outcome.qsmt = best.qsmt;
+    outcome.message =
+        summary + "; best: instance " + std::to_string(outcome.bestInstance) + " (" + best.stage + ")";
+    if (cancelled.load()) outcome.message += "; cancelled after a solution was found";
+  } else if (cancelled.load()) {
+    outcome.status = ob::PlannerStatus::ABORT;
+    outcome.message = summary + "; cancelled";
+  } else {
+    outcome.status = failureStatus(instances);
+    outcome.message = summary;
+    for (const auto& instance : instances)
+      if (instance.outcome.status == outcome.status && !instance.outcome.message.empty()) {
+        outcome.message += "; " + instance.outcome.message;
+        break;
+      }
+  }
+  for (auto& instance : instances) outcome.instanceOutcomes.push_back(std::move(instance.outcome));
+  outcome.planningTime = secondsSince(begin);
+  return outcome;
+}
+
+}  // namespace rmpd

@@ -1,0 +1,145 @@
+#include "common/tools/PathPostProcessor.h"
+
+#include <ompl/geometric/PathSimplifier.h>
+
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace rmpd {
+
+// Measured on narrow2d (motion checks every half cell), 200 RRT-Connect paths, seeds 1..200, each
+// re-checked independently every 1/20 cell:
+//   operators and checks at the planning resolution: 55 of 200 post-processed paths collide at the
+//     fine check although they pass at the planning resolution (shortcuts cut pixel corners between
+//     two samples); 24 stages fell back; ~14k collision checks per post-processing;
+//   refinement 10 (the default): 1 of 200 collides (a raw path kept as is), 4 stages fell back,
+//     ~110k collision checks, still a few milliseconds on a bitmap.
+// The raw RRT-Connect paths themselves: 4 of 200 fail the fine check.
+
+namespace {
+
+/** OMPL's PathSimplifier with its RNG seeded by us (the member is protected; nothing else changes). */
+class SeededPathSimplifier : public og::PathSimplifier {
+ public:
+  SeededPathSimplifier(const ob::SpaceInformationPtr& si, std::uint64_t seed) : og::PathSimplifier(si) {
+    rng_.setLocalSeed(static_cast<std::uint_fast32_t>(seed ^ (seed >> 32)));
+  }
+};
+
+/** Multiplies the valid-segment-count factor of a space and of all its subspaces (a compound space
+ * takes the largest of its components' counts, so each component needs the factor) while in scope. */
+class RefinedMotionChecks {
+ public:
+  RefinedMotionChecks(ob::StateSpace& space, unsigned factor) { apply(space, factor); }
+  ~RefinedMotionChecks() {
+    for (auto it = saved_.rbegin(); it != saved_.rend(); ++it)
+      it->first->setValidSegmentCountFactor(it->second);
+  }
+  RefinedMotionChecks(const RefinedMotionChecks&) = delete;
+  RefinedMotionChecks& operator=(const RefinedMotionChecks&) = delete;
+
+ private:
+  void apply(ob::StateSpace& space, unsigned factor) {
+    saved_.emplace_back(&space, space.getValidSegmentCountFactor());
+    space.setValidSegmentCountFactor(space.getValidSegmentCountFactor() * factor);
+    if (space.isCompound()) {
+      auto* compound = space.as<ob::CompoundStateSpace>();
+      for (unsigned i = 0; i < compound->getSubspaceCount(); ++i) apply(*compound->getSubspace(i), factor);
+    }
+  }
+
+  std::vector<std::pair<ob::StateSpace*, unsigned>> saved_;
+};
+
+// OMPL's simplify() repeats each shortcutting operator at most 5 times while it improves the path;
+// we keep that bound per operator and per round.
+constexpr unsigned kRepeats = 5;
+constexpr unsigned kMaxRounds = 5;
+// smoothBSpline() as OMPL's simplify() calls it: 3 subdivide-and-average steps, stopping when no
+// state moves by more than 1% of the path length.
+constexpr unsigned kSmoothingSteps = 3;
+constexpr double kSmoothingMinChangeFraction = 0.01;
+
+}  // namespace
+
+PathPostProcessor::PathPostProcessor(ob::SpaceInformationPtr si, std::uint64_t seed, unsigned refinement)
+    : si_(std::move(si)), seed_(seed), refinement_(refinement) {
+  if (!si_) throw std::invalid_argument("PathPostProcessor: no space information");
+  if (refinement_ == 0) throw std::invalid_argument("PathPostProcessor: refinement must be at least 1");
+}
+
+bool PathPostProcessor::isValid(const og::PathGeometric& path) const {
+  const std::size_t n = path.getStateCount();
+  if (n == 0) return false;
+  // PathGeometric::check() validates the first state and then trusts the motion validator for the
+  // others; check every state explicitly too, so that a motion validator that does not test its end
+  // state cannot let one through.
+  for (std::size_t i = 0; i < n; ++i)
+    if (!si_->satisfiesBounds(path.getState(i)) || !si_->isValid(path.getState(i))) return false;
+  for (std::size_t i = 0; i + 1 < n; ++i)
+    if (!si_->checkMotion(path.getState(i), path.getState(i + 1))) return false;
+  return path.check();
+}
+
+bool PathPostProcessor::isValidRefined(const og::PathGeometric& path) const {
+  {
+    RefinedMotionChecks refined(*si_->getStateSpace(), refinement_);
+    if (!isValid(path)) return false;
+  }
+  return refinement_ == 1 || isValid(path);
+}
+
+PathPostProcessor::Result PathPostProcessor::process(const og::PathGeometric& raw,
+                                                     const ob::PlannerTerminationCondition& ptc) const {
+  if (raw.getSpaceInformation() != si_)
+    throw std::invalid_argument("PathPostProcessor: the path belongs to another SpaceInformation");
+  Result result{raw, "raw", true};
+  if (!isValid(raw)) {
+    // Nothing to improve from: shortcutting keeps invalid segments, smoothing may hide them.
+    result.stage = "invalid";
+    result.valid = false;
+    return result;
+  }
+  if (ptc) return result;
+
+  SeededPathSimplifier simplifier(si_, seed_);
+
+  // Stage 1, iterative shortcutting: vertex reduction, collapsing of close vertices and shortcuts
+  // between random points on the path, repeated while a round still improves the path.
+  og::PathGeometric shortcut(raw);
+  {
+    RefinedMotionChecks refined(*si_->getStateSpace(), refinement_);
+    for (unsigned round = 0; round < kMaxRounds && !ptc; ++round) {
+      bool changed = false;
+      for (unsigned i = 0; i < kRepeats && !ptc && simplifier.reduceVertices(shortcut); ++i) changed = true;
+      if (!ptc && simplifier.collapseCloseVertices(shortcut)) changed = true;
+      for (unsigned i = 0; i < kRepeats && !ptc && simplifier.shortcutPath(shortcut); ++i) changed = true;
+      if (!changed) break;
+    }
+  }
+  // Every operator only accepts connections its motion checks passed, but the result is re-checked
+  // like any other: the check is what guarantees the result, not the operators.
+  if (!isValidRefined(shortcut)) return result;
+  result.path = shortcut;
+  result.stage = "shortcut";
+  if (ptc) return result;
+
+  // Stage 2, B-spline smoothing. It subdivides the path and keeps every new mid-point even when that
+  // mid-point fails its own check (a corner that the motion check, sampling at the resolution, stepped
+  // over), so it can break validity: then the shortcut stage is kept.
+  og::PathGeometric smoothed(shortcut);
+  {
+    RefinedMotionChecks refined(*si_->getStateSpace(), refinement_);
+    simplifier.smoothBSpline(smoothed, kSmoothingSteps, kSmoothingMinChangeFraction * smoothed.length());
+  }
+  if (!isValidRefined(smoothed)) return result;
+  result.path = smoothed;
+  result.stage = "smoothed";
+  return result;
+}
+
+}  // namespace rmpd

@@ -1,0 +1,228 @@
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <stdexcept>
+
+#include "common/planners/PlannerRegistry.h"
+#include "common/tools/ParallelPlanner.h"
+#include "tests/tools/TestProblems.h"
+
+namespace ob = ompl::base;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+const rmpd::Problem& narrow2d() {
+  static const auto problem = rmpd::test::makeNarrow2dProblem();
+  return *problem;
+}
+
+/** 100 x 100, free but for a closed square ring around (80, 80): the goal there is valid but
+ * unreachable, so planners run until they are stopped. */
+std::shared_ptr<rmpd::Problem> enclosedGoalProblem() {
+  rmpd::OccupancyGrid grid;
+  grid.width = grid.height = 100;
+  grid.occupied.assign(100 * 100, 0);
+  for (int y = 70; y < 90; ++y)
+    for (int x = 70; x < 90; ++x)
+      if (x < 72 || x >= 88 || y < 72 || y >= 88) grid.occupied[static_cast<std::size_t>(y) * 100 + x] = 1;
+  return rmpd::test::makeBitmapProblem("enclosed", grid, rmpd::Query{{10, 10}, {80, 80}});
+}
+
+rmpd::PlanOptions options(const std::string& planner, unsigned instances, std::uint64_t seed) {
+  rmpd::PlanOptions o;
+  o.planner = planner;
+  o.instances = instances;
+  o.seed = seed;
+  o.timeLimit = 10.0;
+  return o;
+}
+
+void expectValidSolution(const rmpd::Problem& problem, const rmpd::PlanOutcome& outcome) {
+  ASSERT_EQ(outcome.status, ob::PlannerStatus::EXACT_SOLUTION) << outcome.message;
+  ASSERT_GE(outcome.path.size(), 2u);
+  EXPECT_EQ(outcome.path.front(), problem.defaultQuery()->start);
+  EXPECT_EQ(outcome.path.back(), problem.defaultQuery()->goal);
+  EXPECT_TRUE(rmpd::test::fineCheck(problem, outcome.path, rmpd::test::kCellsPerCheck / 10.0));
+}
+
+TEST(ParallelPlanner, ReturnsTheBestOfItsInstances) {
+  for (auto objective : {rmpd::Objective::LENGTH, rmpd::Objective::SMOOTHNESS}) {
+    auto o = options("rrtconnect", 4, 11);
+    o.objective = objective;
+    const rmpd::PlanOutcome outcome = rmpd::planParallel(narrow2d(), *narrow2d().defaultQuery(), o);
+    expectValidSolution(narrow2d(), outcome);
+    ASSERT_EQ(outcome.instanceOutcomes.size(), 4u);
+    EXPECT_EQ(outcome.instancesRun, 4u);
+    ASSERT_GE(outcome.bestInstance, 0);
+    const auto& best = outcome.instanceOutcomes[static_cast<std::size_t>(outcome.bestInstance)];
+    EXPECT_EQ(outcome.path, best.path);
+    EXPECT_EQ(outcome.length, best.length);
+    EXPECT_EQ(outcome.qsmt, best.qsmt);
+    std::uint64_t checks = 0;
+    unsigned solved = 0;
+    for (const auto& instance : outcome.instanceOutcomes) {
+      checks += instance.collisionChecks;
+      EXPECT_GT(instance.collisionChecks, 0u);
+      if (!instance.solved) continue;
+      ++solved;
+      EXPECT_TRUE(rmpd::test::fineCheck(narrow2d(), instance.path, rmpd::test::kCellsPerCheck / 10.0));
+      if (objective == rmpd::Objective::LENGTH)
+        EXPECT_LE(outcome.length, instance.length);
+      else
+        EXPECT_LE(outcome.qsmt, instance.qsmt);
+    }
+    EXPECT_EQ(outcome.collisionChecks, checks);
+    EXPECT_EQ(outcome.instancesSolved, solved);
+    EXPECT_EQ(solved, 4u);
+    // Independent instances: different seeds, different paths.
+    EXPECT_NE(outcome.instanceOutcomes[0].seed, outcome.instanceOutcomes[1].seed);
+    EXPECT_NE(outcome.instanceOutcomes[0].path, outcome.instanceOutcomes[1].path);
+  }
+}
+
+// Samplers, planner RNG and post-processor are all seeded from the request's seed, so the whole
+// outcome repeats, thread timing notwithstanding.
+TEST(ParallelPlanner, SameSeedSameResult) {
+  for (const std::string planner : {"rrtconnect", "rmpd", "crmpd"}) {
+    if (!rmpd::isKnownPlanner(planner)) continue;
+    const auto o = options(planner, 3, 42);
+    const rmpd::PlanOutcome a = rmpd::planParallel(narrow2d(), *narrow2d().defaultQuery(), o);
+    const rmpd::PlanOutcome b = rmpd::planParallel(narrow2d(), *narrow2d().defaultQuery(), o);
+    EXPECT_EQ(a.status, b.status) << planner;
+    EXPECT_EQ(a.path, b.path) << planner;
+    EXPECT_EQ(a.collisionChecks, b.collisionChecks) << planner;
+    ASSERT_EQ(a.instanceOutcomes.size(), b.instanceOutcomes.size());
+    for (std::size_t i = 0; i < a.instanceOutcomes.size(); ++i) {
+      EXPECT_EQ(a.instanceOutcomes[i].status, b.instanceOutcomes[i].status) << planner << " instance " << i;
+      EXPECT_EQ(a.instanceOutcomes[i].path, b.instanceOutcomes[i].path) << planner << " instance " << i;
+    }
+    std::printf("%s x3 seed 42: %s, length %.1f, %llu checks\n", planner.c_str(), a.message.c_str(), a.length,
+                static_cast<unsigned long long>(a.collisionChecks));
+    if (planner == "rrtconnect") {
+      const rmpd::PlanOutcome c =
+          rmpd::planParallel(narrow2d(), *narrow2d().defaultQuery(), options(planner, 3, 43));
+      EXPECT_NE(a.path, c.path);
+    }
+  }
+}
+
+TEST(ParallelPlanner, WithoutPostProcessingReturnsTheValidRawPath) {
+  auto o = options("rrtconnect", 2, 3);
+  o.postProcess = false;
+  const rmpd::PlanOutcome outcome = rmpd::planParallel(narrow2d(), *narrow2d().defaultQuery(), o);
+  expectValidSolution(narrow2d(), outcome);
+  for (const auto& instance : outcome.instanceOutcomes) EXPECT_EQ(instance.stage, "raw");
+}
+
+TEST(ParallelPlanner, InvalidStartAndGoalStatuses) {
+  const auto o = options("rrtconnect", 2, 1);
+  struct Case {
+    rmpd::Query query;
+    ob::PlannerStatus::StatusType status;
+    const char* text;
+  };
+  // (150, 250) and (250, 150) lie in the cluster's core, 70 cells off the diagonal.
+  const Case cases[] = {
+      {{{150, 250}, {380, 380}}, ob::PlannerStatus::INVALID_START, "start is in collision"},
+      {{{-5, 20}, {380, 380}}, ob::PlannerStatus::INVALID_START, "start is out of bounds"},
+      {{{20, 20}, {250, 150}}, ob::PlannerStatus::INVALID_GOAL, "goal is in collision"},
+      {{{20, 20}, {380, 420}}, ob::PlannerStatus::INVALID_GOAL, "goal is out of bounds"},
+  };
+  for (const auto& c : cases) {
+    const rmpd::PlanOutcome outcome = rmpd::planParallel(narrow2d(), c.query, o);
+    EXPECT_EQ(outcome.status, c.status) << outcome.message;
+    EXPECT_NE(outcome.message.find(c.text), std::string::npos) << outcome.message;
+    EXPECT_TRUE(outcome.path.empty());
+  }
+}
+
+TEST(ParallelPlanner, BadOptionsThrowNamingTheProblem) {
+  const auto& query = *narrow2d().defaultQuery();
+  auto expectThrow = [&](const rmpd::PlanOptions& o, const rmpd::Query& q, const std::string& text) {
+    try {
+      rmpd::planParallel(narrow2d(), q, o);
+      ADD_FAILURE() << "no error, expected one mentioning '" << text << "'";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+    }
+  };
+  expectThrow(options("no-such-planner", 1, 0), query, "no-such-planner");
+  expectThrow(options("rrtconnect", 0, 0), query, "instances");
+  expectThrow(options("rrtconnect", 1000, 0), query, "instances");
+  auto o = options("rrtconnect", 1, 0);
+  o.timeLimit = 0.0;
+  expectThrow(o, query, "time limit");
+  o = options("rrtconnect", 1, 0);
+  o.params = {{"no_such_param", "1"}};
+  expectThrow(o, query, "no_such_param");
+  o.params = {{"range", "not-a-number"}};
+  expectThrow(o, query, "range");
+  expectThrow(options("rrtconnect", 1, 0), rmpd::Query{{1, 2, 3}, {4, 5}}, "start");
+}
+
+TEST(ParallelPlanner, PlannerParametersAreApplied) {
+  auto o = options("rrtconnect", 1, 9);
+  o.params = {{"range", "5"}};
+  o.postProcess = false;
+  const rmpd::PlanOutcome outcome = rmpd::planParallel(narrow2d(), *narrow2d().defaultQuery(), o);
+  ASSERT_EQ(outcome.status, ob::PlannerStatus::EXACT_SOLUTION) << outcome.message;
+  for (std::size_t i = 0; i + 1 < outcome.path.size(); ++i)
+    EXPECT_LE(
+        std::hypot(outcome.path[i + 1][0] - outcome.path[i][0], outcome.path[i + 1][1] - outcome.path[i][1]),
+        5.0 + 1e-9);
+}
+
+TEST(ParallelPlanner, UnreachableGoalTimesOut) {
+  const auto problem = enclosedGoalProblem();
+  auto o = options("rrtconnect", 2, 1);
+  o.timeLimit = 0.3;
+  const rmpd::PlanOutcome outcome = rmpd::planParallel(*problem, *problem->defaultQuery(), o);
+  EXPECT_EQ(outcome.status, ob::PlannerStatus::TIMEOUT) << outcome.message;
+  EXPECT_EQ(outcome.instancesSolved, 0u);
+  EXPECT_GT(outcome.collisionChecks, 0u);
+}
+
+TEST(ParallelPlanner, CancelStopsEveryInstanceWithAbort) {
+  const auto problem = enclosedGoalProblem();
+  auto o = options("rrtconnect", 2, 1);
+  o.timeLimit = 120.0;
+  const auto start = Clock::now();
+  const ob::PlannerTerminationCondition cancel(
+      [start] { return Clock::now() - start > std::chrono::milliseconds(300); });
+  const rmpd::PlanOutcome outcome = rmpd::planParallel(*problem, *problem->defaultQuery(), o, cancel);
+  EXPECT_EQ(outcome.status, ob::PlannerStatus::ABORT) << outcome.message;
+  EXPECT_EQ(outcome.instancesSolved, 0u);
+  // Not a timing assertion as such: without the cancel this would run for 96 s.
+  EXPECT_LT(outcome.planningTime, 30.0);
+}
+
+/** The narrow2d bitmap whose collision check throws after a number of calls: a planner that crashes. */
+class ThrowingScene : public rmpd::Scene {
+ public:
+  explicit ThrowingScene(rmpd::OccupancyGrid grid) : inner_(std::move(grid)) {}
+  bool isCollisionFree(const ob::State* state) const override {
+    if (calls_.fetch_add(1) > 2000) throw std::runtime_error("boom: the scene failed");
+    return inner_.isCollisionFree(state);
+  }
+  double signedClearance(const ob::State* state) const override { return inner_.signedClearance(state); }
+
+ private:
+  rmpd::BitmapScene inner_;
+  mutable std::atomic<int> calls_{0};
+};
+
+TEST(ParallelPlanner, AThrowingPlannerIsReportedAsCrash) {
+  const rmpd::SceneDescription desc = rmpd::makeNarrow2dScene();
+  const rmpd::Problem problem("throwing", rmpd::SpaceKind::R2, {0, 0}, {400, 400},
+                              std::make_shared<ThrowingScene>(desc.bitmap), desc.defaultQuery,
+                              narrow2d().resolution());
+  const rmpd::PlanOutcome outcome =
+      rmpd::planParallel(problem, *desc.defaultQuery, options("rrtconnect", 2, 1));
+  EXPECT_EQ(outcome.status, ob::PlannerStatus::CRASH) << outcome.message;
+  EXPECT_NE(outcome.message.find("boom"), std::string::npos) << outcome.message;
+}
+
+}  // namespace

@@ -1,0 +1,62 @@
+#pragma once
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <cmath>
+#include <memory>
+
+#include "common/bitmap/BitmapScene.h"
+#include "common/bitmap/Narrow2dMap.h"
+#include "common/core/Problem.h"
+
+namespace rmpd::test {
+
+// Half a cell between motion-check samples: the order of resolution a bitmap problem uses.
+inline constexpr double kCellsPerCheck = 0.5;
+
+/** A point-robot problem over `grid` (bounds its extent), motion checks every half cell. */
+inline std::shared_ptr<Problem> makeBitmapProblem(const std::string& name, const OccupancyGrid& grid,
+                                                  std::optional<Query> query) {
+  const double w = grid.width * grid.cellSize, h = grid.height * grid.cellSize;
+  const double extent = std::hypot(w, h);  // OMPL's maximum extent of a box
+  return std::make_shared<Problem>(name, SpaceKind::R2, std::vector<double>{grid.originX, grid.originY},
+                                   std::vector<double>{grid.originX + w, grid.originY + h},
+                                   std::make_shared<BitmapScene>(grid), std::move(query),
+                                   kCellsPerCheck * grid.cellSize / extent);
+}
+
+inline std::shared_ptr<Problem> makeNarrow2dProblem() {
+  const SceneDescription desc = makeNarrow2dScene();
+  return makeBitmapProblem(desc.name, desc.bitmap, desc.defaultQuery);
+}
+
+/** An independent check of an R2 path on a bitmap problem: every segment sampled at `step` world
+ * units straight against the bitmap (no OMPL validity checker or motion validator involved). */
+inline bool fineCheck(const Problem& problem, const std::vector<std::vector<double>>& path, double step) {
+  const auto& scene = dynamic_cast<const BitmapScene&>(*problem.scene());
+  auto inside = [&](double x, double y) {
+    return x >= problem.lowerBounds()[0] && x <= problem.upperBounds()[0] && y >= problem.lowerBounds()[1] &&
+           y <= problem.upperBounds()[1] && scene.isCollisionFreeAt(x, y);
+  };
+  if (path.empty()) return false;
+  if (!inside(path[0][0], path[0][1])) return false;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const double dx = path[i + 1][0] - path[i][0], dy = path[i + 1][1] - path[i][1];
+    const int n = std::max(1, static_cast<int>(std::ceil(std::hypot(dx, dy) / step)));
+    for (int j = 1; j <= n; ++j)
+      if (!inside(path[i][0] + dx * j / n, path[i][1] + dy * j / n)) return false;
+  }
+  return true;
+}
+
+inline std::vector<std::vector<double>> toValues(const ompl::geometric::PathGeometric& path) {
+  std::vector<std::vector<double>> out;
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) {
+    const double* v = path.getState(i)->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+    out.push_back({v[0], v[1]});
+  }
+  return out;
+}
+
+}  // namespace rmpd::test
