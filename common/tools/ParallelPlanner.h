@@ -19,7 +19,9 @@ struct PlanOptions {
   unsigned instances = 1;
   double timeLimit = 5.0;  ///< seconds, end to end: planning and post-processing
   Objective objective = Objective::LENGTH;
-  bool firstSolutionWins = false;  ///< stop the other instances at the first post-processed solution
+  /// Stop the other instances at the first post-processed solution. Lower latency, but which instance
+  /// finishes first depends on thread timing, so the result is not reproducible from the seed.
+  bool firstSolutionWins = false;
   std::uint64_t seed = 0;
   bool postProcess = true;
   std::map<std::string, std::string> params;  ///< planner parameters (OMPL ParamSet keys)

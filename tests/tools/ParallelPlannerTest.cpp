@@ -199,6 +199,67 @@ TEST(ParallelPlanner, CancelStopsEveryInstanceWithAbort) {
   EXPECT_LT(outcome.planningTime, 30.0);
 }
 
+/** 100 x 100 with a wall 30 cells thick across the middle, pierced by a tunnel one cell high: how
+ * long RRT-Connect takes to thread it varies a lot from seed to seed. */
+std::shared_ptr<rmpd::Problem> tunnelProblem() {
+  rmpd::OccupancyGrid grid;
+  grid.width = grid.height = 100;
+  grid.occupied.assign(100 * 100, 0);
+  for (int y = 0; y < 100; ++y)
+    for (int x = 35; x < 65; ++x)
+      if (y != 80) grid.occupied[static_cast<std::size_t>(y) * 100 + x] = 1;
+  return rmpd::test::makeBitmapProblem("tunnel", grid, rmpd::Query{{10, 20}, {90, 20}});
+}
+
+std::uint64_t planningChecks(const rmpd::InstanceOutcome& o) {
+  return o.collisionChecks - o.postProcessingChecks;
+}
+
+// RRT-Connect's search is a function of its seed, so an instance stopped early has done a strict
+// prefix of its unstopped run: fewer checks. With seed 4 the instances' unstopped runs differ ~17x in
+// checks (and ~300x in time), so in "first solution wins" mode the slow one must be stopped.
+TEST(ParallelPlanner, FirstSolutionWinsStopsTheOthers) {
+  const auto problem = tunnelProblem();
+  auto o = options("rrtconnect", 4, 4);
+  o.timeLimit = 60.0;
+  const rmpd::PlanOutcome all = rmpd::planParallel(*problem, *problem->defaultQuery(), o);
+  ASSERT_EQ(all.instancesSolved, 4u) << all.message;
+  std::size_t slowest = 0, fastest = 0;
+  for (std::size_t i = 0; i < all.instanceOutcomes.size(); ++i) {
+    if (planningChecks(all.instanceOutcomes[i]) > planningChecks(all.instanceOutcomes[slowest])) slowest = i;
+    if (planningChecks(all.instanceOutcomes[i]) < planningChecks(all.instanceOutcomes[fastest])) fastest = i;
+  }
+  ASSERT_GT(planningChecks(all.instanceOutcomes[slowest]), 10 * planningChecks(all.instanceOutcomes[fastest]))
+      << "the seed no longer gives instances of very different difficulty";
+
+  o.firstSolutionWins = true;
+  const rmpd::PlanOutcome first = rmpd::planParallel(*problem, *problem->defaultQuery(), o);
+  expectValidSolution(*problem, first);
+  EXPECT_LT(first.instancesSolved, 4u) << first.message;
+  const auto& stopped = first.instanceOutcomes[slowest];
+  EXPECT_FALSE(stopped.solved);
+  // Stopped by the runner: RRT-Connect reports a timeout, or its best approximate path.
+  EXPECT_TRUE(stopped.status == ob::PlannerStatus::TIMEOUT ||
+              stopped.status == ob::PlannerStatus::APPROXIMATE_SOLUTION)
+      << ob::PlannerStatus(stopped.status).asString();
+  EXPECT_LT(planningChecks(stopped), planningChecks(all.instanceOutcomes[slowest]));
+  for (const auto& instance : first.instanceOutcomes) EXPECT_NE(instance.status, ob::PlannerStatus::CRASH);
+}
+
+// Plain RRT reports APPROXIMATE_SOLUTION when it runs out of time: not a solution.
+TEST(ParallelPlanner, ApproximateSolutionsDoNotCount) {
+  const auto problem = enclosedGoalProblem();
+  auto o = options("rrt", 2, 1);
+  o.timeLimit = 0.3;
+  const rmpd::PlanOutcome outcome = rmpd::planParallel(*problem, *problem->defaultQuery(), o);
+  EXPECT_EQ(outcome.status, ob::PlannerStatus::TIMEOUT) << outcome.message;
+  EXPECT_TRUE(outcome.path.empty());
+  for (const auto& instance : outcome.instanceOutcomes) {
+    EXPECT_EQ(instance.status, ob::PlannerStatus::APPROXIMATE_SOLUTION);
+    EXPECT_FALSE(instance.solved);
+  }
+}
+
 /** The narrow2d bitmap whose collision check throws after a number of calls: a planner that crashes. */
 class ThrowingScene : public rmpd::Scene {
  public:
