@@ -248,7 +248,8 @@ PlanOutcome planParallel(const Problem& problem, const Query& query, const PlanO
     const InstanceOutcome& o = instances[i].outcome;
     outcome.collisionChecks += o.collisionChecks;
     outcome.postProcessingChecks += o.postProcessingChecks;
-    ++statusCounts[o.solved ? "solved" : statusName(o.status)];
+    const bool rejected = !o.solved && o.status == ob::PlannerStatus::EXACT_SOLUTION;
+    ++statusCounts[o.solved ? "solved" : rejected ? "rejected path" : statusName(o.status)];
     if (!o.solved) continue;
     ++outcome.instancesSolved;
     // Ties go to the lowest index, so that the choice does not depend on thread timing.
@@ -277,11 +278,13 @@ PlanOutcome planParallel(const Problem& problem, const Query& query, const PlanO
   } else {
     outcome.status = failureStatus(instances);
     outcome.message = summary;
+    // Say why: the first instance message of the reported status, else the first message at all.
+    const InstanceOutcome* why = nullptr;
     for (const auto& instance : instances)
-      if (instance.outcome.status == outcome.status && !instance.outcome.message.empty()) {
-        outcome.message += "; " + instance.outcome.message;
-        break;
-      }
+      if (!instance.outcome.message.empty() &&
+          (!why || (instance.outcome.status == outcome.status && why->status != outcome.status)))
+        why = &instance.outcome;
+    if (why) outcome.message += "; " + why->message;
   }
   for (auto& instance : instances) outcome.instanceOutcomes.push_back(std::move(instance.outcome));
   outcome.planningTime = secondsSince(begin);
