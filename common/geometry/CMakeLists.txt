@@ -1,1 +1,16 @@
-# rmpd::geometry — its owner fills this in.
+# Meshes (assimp), FCL collision and the signed distance field of the rigid-body problems.
+add_library(rmpd_geometry
+  BoxMesh.cpp
+  FclModel.cpp
+  MeshLoader.cpp
+  MeshScene.cpp
+  MeshWelding.cpp
+  RigidPose.cpp
+  SignedDistanceField.cpp
+  SurfaceSampler.cpp
+  TriangleDistance.cpp
+)
+add_library(rmpd::geometry ALIAS rmpd_geometry)
+target_link_libraries(rmpd_geometry
+  PUBLIC rmpd::core fcl
+  PRIVATE assimp::assimp rmpd_warnings)

@@ -1,1 +1,11 @@
-# rmpd::problems — its owner fills this in.
+# Scene loaders (OMPL.app .cfg, bitmaps, the built-in scenes) and buildProblem().
+add_library(rmpd_problems
+  BuiltinScenes.cpp
+  OmplAppConfig.cpp
+  ProblemBuilder.cpp
+  SceneLoader.cpp
+)
+add_library(rmpd::problems ALIAS rmpd_problems)
+target_link_libraries(rmpd_problems
+  PUBLIC rmpd::core
+  PRIVATE rmpd::geometry rmpd::bitmap rmpd_warnings)

@@ -1,0 +1,115 @@
+#include "common/geometry/MeshScene.h"
+
+#include <fcl/narrowphase/collision.h>
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+#include "common/geometry/RigidPose.h"
+#include "common/geometry/SurfaceSampler.h"
+
+namespace rmpd {
+
+namespace {
+
+TriangleMesh mergeParts(const std::vector<TriangleMesh>& parts) {
+  TriangleMesh all;
+  for (const auto& p : parts) all.append(p);
+  return all;
+}
+
+}  // namespace
+
+MeshScene::MeshScene(SpaceKind space, const TriangleMesh& environment, const std::vector<TriangleMesh>& robot,
+                     const std::vector<double>& lowerBounds, const std::vector<double>& upperBounds,
+                     const MeshSceneOptions& options)
+    : space_(space) {
+  if (space == SpaceKind::R2) throw std::invalid_argument("MeshScene needs SE2 or SE3, not R2");
+  environment.validate("environment");
+  if (robot.empty()) throw std::invalid_argument("MeshScene: the robot has no parts");
+  for (std::size_t i = 0; i < robot.size(); ++i) robot[i].validate("robot part " + std::to_string(i));
+  const std::size_t dim = translationDimension(space);
+  if (lowerBounds.size() != dim || upperBounds.size() != dim)
+    throw std::invalid_argument("MeshScene: bounds need " + std::to_string(dim) + " values");
+  for (std::size_t i = 0; i < dim; ++i)
+    if (!(lowerBounds[i] < upperBounds[i])) throw std::invalid_argument("MeshScene: empty bounds");
+
+  // All parts move together, so one BVH of their union answers the same collision query.
+  const TriangleMesh body = mergeParts(robot);
+  environment_ = makeBvhModel(environment);
+  robot_ = makeBvhModel(body);
+
+  Eigen::Vector3d robotLo = body.boundsMin();
+  Eigen::Vector3d robotHi = body.boundsMax();
+  for (const auto& v : body.vertices) radius_ = std::max(radius_, v.norm());
+
+  // The field covers every place a robot point can reach, cut down to the environment's box plus a
+  // margin (beyond it all is free space, and the query's clamping adds the distance to the box).
+  Eigen::Vector3d reachLo;
+  Eigen::Vector3d reachHi;
+  if (space == SpaceKind::SE3) {
+    for (int a = 0; a < 3; ++a) {
+      reachLo[a] = lowerBounds[a] - radius_;
+      reachHi[a] = upperBounds[a] + radius_;
+    }
+  } else {
+    // Planar: a yaw keeps z, so only the horizontal radius widens x and y.
+    double planar = 0.0;
+    for (const auto& v : body.vertices) planar = std::max(planar, v.head<2>().norm());
+    for (int a = 0; a < 2; ++a) {
+      reachLo[a] = lowerBounds[a] - planar;
+      reachHi[a] = upperBounds[a] + planar;
+    }
+    reachLo.z() = robotLo.z();
+    reachHi.z() = robotHi.z();
+  }
+  const Eigen::Vector3d envLo = environment.boundsMin();
+  const Eigen::Vector3d envHi = environment.boundsMax();
+  const double margin = 0.02 * std::max((envHi - envLo).maxCoeff(), (reachHi - reachLo).maxCoeff()) + 1e-6;
+  const Eigen::Vector3d pad = Eigen::Vector3d::Constant(margin);
+  Eigen::Vector3d lo = reachLo.cwiseMax(envLo - pad);
+  Eigen::Vector3d hi = reachHi.cwiseMin(envHi + pad);
+  for (int a = 0; a < 3; ++a) {
+    if (lo[a] >= hi[a]) {
+      // The environment is out of the robot's reach along this axis: cover the reach alone.
+      lo[a] = reachLo[a];
+      hi[a] = reachHi[a];
+    }
+    if (hi[a] - lo[a] < 2.0 * margin) {  // flat scenes: keep some nodes on either side
+      lo[a] -= margin;
+      hi[a] += margin;
+    }
+  }
+  SurfaceSamples samples = sampleSurface(body, options.robotPoints);
+  points_ = std::move(samples.points);
+  // A sheet's skin in proportion to the points' spacing: a robot surface that crosses a sheet has
+  // points on both sides, the nearest of them within about a spacing of the sheet.
+  field_ = std::make_unique<const SignedDistanceField>(environment, lo, hi, options.fieldNodes,
+                                                       options.sheetSkin * samples.spacing);
+}
+
+bool MeshScene::isCollisionFree(const ompl::base::State* state) const {
+  return isCollisionFree(poseFromState(space_, state));
+}
+
+double MeshScene::signedClearance(const ompl::base::State* state) const {
+  return signedClearance(poseFromState(space_, state));
+}
+
+bool MeshScene::isCollisionFree(const Eigen::Isometry3d& pose) const {
+  const fcl::CollisionRequestd request;  // one contact is enough to know
+  fcl::CollisionResultd result;
+  const fcl::Transform3d robotPose(pose.matrix());
+  return fcl::collide(robot_.get(), robotPose, environment_.get(), fcl::Transform3d::Identity(), request, result) == 0;
+}
+
+double MeshScene::signedClearance(const Eigen::Isometry3d& pose) const {
+  const Eigen::Matrix3d r = pose.linear();
+  const Eigen::Vector3d t = pose.translation();
+  double worst = -std::numeric_limits<double>::infinity();
+  for (const auto& p : points_) worst = std::max(worst, -field_->distance(r * p + t));
+  return worst;
+}
+
+}  // namespace rmpd

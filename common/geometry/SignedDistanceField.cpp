@@ -1,0 +1,485 @@
+#include "common/geometry/SignedDistanceField.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "common/geometry/MeshWelding.h"
+#include "common/geometry/TriangleDistance.h"
+
+namespace rmpd {
+
+namespace {
+
+/// Radius of the exact narrow band, in cells. A cell the surface passes through has all 8 corners
+/// within sqrt(3) cells of it, so 2 cells give exact corners wherever the sign can change.
+constexpr double kBandCells = 2.0;
+
+/// The skin of a sheet may not reach past 1.5 cells: band nodes at the band's edge (2 cells) then
+/// stay positive, so the far field built on them is positive too.
+constexpr double kMaxSkinCells = 1.5;
+
+// Per-node flags: bits 0-2 "the edge to the next node along x/y/z crosses a triangle", then the
+// inside label and the sheet mark.
+constexpr std::uint8_t kInsideBit = 1u << 5;
+constexpr std::uint8_t kSheetBit = 1u << 6;
+// Per-node votes: bits 0-1 how many axes' parities say inside, bits 2-3 how many axes voted.
+constexpr std::uint8_t kVoteCast = 1u << 2;
+constexpr float kInfinity = std::numeric_limits<float>::infinity();
+
+struct Grid {
+  Eigen::Vector3d origin;
+  double h;
+  Eigen::Vector3i n;
+
+  std::size_t index(const int c[3]) const {
+    return (static_cast<std::size_t>(c[2]) * n.y() + static_cast<std::size_t>(c[1])) * n.x() +
+           static_cast<std::size_t>(c[0]);
+  }
+  std::size_t stride(int axis) const {
+    return axis == 0 ? 1 : axis == 1 ? static_cast<std::size_t>(n.x()) : static_cast<std::size_t>(n.x()) * n.y();
+  }
+  /// The node range [first, last] whose coordinate along `axis` lies in [lo, hi] (empty: first > last).
+  std::pair<int, int> range(int axis, double lo, double hi) const {
+    const int first = std::max(0, static_cast<int>(std::ceil((lo - origin[axis]) / h)));
+    const int last = std::min(n[axis] - 1, static_cast<int>(std::floor((hi - origin[axis]) / h)));
+    return {first, last};
+  }
+};
+
+/// Step 1: exact distances (and the nearest triangle) for every node within the band of a triangle.
+/// Per triangle only the nodes in a slab around its plane are visited, along its dominant normal axis,
+/// so large oblique triangles cost their area, not their bounding box's volume.
+void computeBand(const TriangleMesh& mesh, const Grid& g, std::vector<float>& dist, std::vector<std::int32_t>& nearest) {
+  const double band = kBandCells * g.h;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto& tri = mesh.triangles[t];
+    const Eigen::Vector3d& a = mesh.vertices[tri[0]];
+    const Eigen::Vector3d& b = mesh.vertices[tri[1]];
+    const Eigen::Vector3d& c = mesh.vertices[tri[2]];
+    const Eigen::Vector3d normal = (b - a).cross(c - a);
+    int w = 0;
+    normal.cwiseAbs().maxCoeff(&w);
+    const int u = (w + 1) % 3;
+    const int v = (w + 2) % 3;
+    const Eigen::Vector3d lo = a.cwiseMin(b).cwiseMin(c).array() - band;
+    const Eigen::Vector3d hi = a.cwiseMax(b).cwiseMax(c).array() + band;
+    const auto [u0, u1] = g.range(u, lo[u], hi[u]);
+    const auto [v0, v1] = g.range(v, lo[v], hi[v]);
+    const double halfSlab = band * normal.norm() / std::abs(normal[w]);
+    int c3[3];
+    for (int iv = v0; iv <= v1; ++iv) {
+      const double pv = g.origin[v] + iv * g.h;
+      for (int iu = u0; iu <= u1; ++iu) {
+        const double pu = g.origin[u] + iu * g.h;
+        const double centre = a[w] - (normal[u] * (pu - a[u]) + normal[v] * (pv - a[v])) / normal[w];
+        const auto [w0, w1] = g.range(w, std::max(centre - halfSlab, lo[w]), std::min(centre + halfSlab, hi[w]));
+        c3[u] = iu;
+        c3[v] = iv;
+        for (int iw = w0; iw <= w1; ++iw) {
+          c3[w] = iw;
+          Eigen::Vector3d p;
+          p[u] = pu;
+          p[v] = pv;
+          p[w] = g.origin[w] + iw * g.h;
+          const auto d = static_cast<float>(distanceToTriangle(p, a, b, c));
+          const std::size_t node = g.index(c3);
+          if (d < dist[node]) {
+            dist[node] = d;
+            nearest[node] = static_cast<std::int32_t>(t);
+          }
+        }
+      }
+    }
+  }
+}
+
+/// 2D orientation of (p, q, r) in the (u, v) plane, evaluated with the edge's end points in a fixed
+/// order so that two triangles sharing the edge get exactly opposite values.
+double edgeFunction(const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r, bool& flipped) {
+  flipped = (q.x() < p.x()) || (q.x() == p.x() && q.y() < p.y());
+  const Eigen::Vector2d& s = flipped ? q : p;
+  const Eigen::Vector2d& e = flipped ? p : q;
+  const double o = (e.x() - s.x()) * (r.y() - s.y()) - (e.y() - s.y()) * (r.x() - s.x());
+  return flipped ? -o : o;
+}
+
+struct Crossing {
+  std::uint32_t line;
+  float t;  ///< position along the line, in cells from the grid's origin
+};
+
+/// Step 2: for grid lines along `axis`, where triangles cross them. Then per node the parity of the
+/// crossings below it (a vote for "inside"), and a flag on each grid edge that a triangle cuts.
+void castRays(const TriangleMesh& mesh, const Grid& g, int axis, std::vector<std::uint8_t>& flags,
+              std::vector<std::uint8_t>& votes) {
+  const int u = (axis + 1) % 3;
+  const int v = (axis + 2) % 3;
+  const std::size_t lines = static_cast<std::size_t>(g.n[u]) * g.n[v];
+  std::vector<Crossing> crossings;
+  for (const auto& tri : mesh.triangles) {
+    const Eigen::Vector3d* p3[3] = {&mesh.vertices[tri[0]], &mesh.vertices[tri[1]], &mesh.vertices[tri[2]]};
+    Eigen::Vector2d p[3];
+    for (int k = 0; k < 3; ++k) p[k] = Eigen::Vector2d((*p3[k])[u], (*p3[k])[v]);
+    const double area = (p[1] - p[0]).x() * (p[2] - p[0]).y() - (p[1] - p[0]).y() * (p[2] - p[0]).x();
+    if (area == 0.0) continue;  // parallel to the lines: crosses none of them
+    const double sigma = area > 0.0 ? 1.0 : -1.0;
+    const Eigen::Vector3d normal = (*p3[1] - *p3[0]).cross(*p3[2] - *p3[0]);
+    const auto [u0, u1] = g.range(u, std::min({p[0].x(), p[1].x(), p[2].x()}), std::max({p[0].x(), p[1].x(), p[2].x()}));
+    const auto [v0, v1] = g.range(v, std::min({p[0].y(), p[1].y(), p[2].y()}), std::max({p[0].y(), p[1].y(), p[2].y()}));
+    for (int iv = v0; iv <= v1; ++iv) {
+      for (int iu = u0; iu <= u1; ++iu) {
+        const Eigen::Vector2d r(g.origin[u] + iu * g.h, g.origin[v] + iv * g.h);
+        bool inside = true;
+        for (int k = 0; k < 3 && inside; ++k) {
+          bool flipped = false;
+          const double e = sigma * edgeFunction(p[k], p[(k + 1) % 3], r, flipped);
+          // On a shared edge exactly one of the two triangles owns the point: the one lying to the
+          // left of the edge's canonical direction.
+          inside = e > 0.0 || (e == 0.0 && sigma * (flipped ? -1.0 : 1.0) > 0.0);
+        }
+        if (!inside) continue;
+        const Eigen::Vector3d& a = *p3[0];
+        const double x = a[axis] - (normal[u] * (r.x() - a[u]) + normal[v] * (r.y() - a[v])) / normal[axis];
+        crossings.push_back({static_cast<std::uint32_t>(static_cast<std::size_t>(iv) * g.n[u] + iu),
+                             static_cast<float>((x - g.origin[axis]) / g.h)});
+      }
+    }
+  }
+
+  // Bucket the crossings by line, then sort each line's crossings along it.
+  std::vector<std::uint32_t> start(lines + 1, 0);
+  for (const auto& c : crossings) ++start[c.line + 1];
+  for (std::size_t l = 0; l < lines; ++l) start[l + 1] += start[l];
+  std::vector<float> sorted(crossings.size());
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (const auto& c : crossings) sorted[fill[c.line]++] = c.t;
+  }
+  crossings.clear();
+  crossings.shrink_to_fit();
+
+  const std::size_t step = g.stride(axis);
+  const auto axisBit = static_cast<std::uint8_t>(1u << axis);
+  int c3[3];
+  for (int iv = 0; iv < g.n[v]; ++iv) {
+    for (int iu = 0; iu < g.n[u]; ++iu) {
+      const std::size_t line = static_cast<std::size_t>(iv) * g.n[u] + iu;
+      float* first = sorted.data() + start[line];
+      float* last = sorted.data() + start[line + 1];
+      std::sort(first, last);
+      c3[u] = iu;
+      c3[v] = iv;
+      c3[axis] = 0;
+      std::size_t node = g.index(c3);
+      // A line that crosses the surface an odd number of times in all cannot be right on both sides
+      // of every crossing (an open sheet, a hole it slips through): it abstains.
+      const bool votes_ = (last - first) % 2 == 0;
+      unsigned parity = 0;
+      for (int k = 0; k < g.n[axis]; ++k, node += step) {
+        while (first != last && *first < static_cast<float>(k)) {
+          parity ^= 1u;
+          ++first;
+        }
+        if (votes_) votes[node] = static_cast<std::uint8_t>(votes[node] + parity + kVoteCast);
+        if (first != last && *first < static_cast<float>(k + 1)) flags[node] |= axisBit;
+      }
+    }
+  }
+}
+
+/// Step 3: inside/outside, one label per region: the nodes that no surface separates (connected by
+/// uncut grid edges). A region is inside when the parities of the lines through its nodes mostly say
+/// so (the ray stabbing vote of Nooruddin & Turk, "Simplification and repair of polygonal models
+/// using volumetric techniques", 2003, pooled over the region), counting only lines that cross the
+/// surface an even number of times: a single open sheet such as a floor, or a hole a line slips
+/// through, spoils a line's parity on one side. A region that reaches the grid's border is open
+/// space unless its votes are overwhelming (90%: a solid the grid's box cuts through), so that a
+/// hole in a wall, which joins the wall's inside to the open space, makes the wall hollow (its faces
+/// then become sheets, step 4) rather than the open space solid. Pooling makes a region's label
+/// independent of where the grid lines happen to fall; per-node majorities are not.
+void labelNodes(const Grid& g, std::vector<std::uint8_t>& flags, const std::vector<std::uint8_t>& votes,
+                std::vector<std::int32_t>& label) {
+  const std::size_t count = flags.size();
+  label.assign(count, -1);
+  std::vector<std::size_t> queue;
+  std::vector<std::size_t> members;
+  const std::size_t strides[3] = {g.stride(0), g.stride(1), g.stride(2)};
+  std::int32_t next = 0;
+  for (std::size_t seed = 0; seed < count; ++seed) {
+    if (label[seed] >= 0) continue;
+    members.clear();
+    queue.assign(1, seed);
+    label[seed] = next;
+    std::size_t inside = 0;
+    std::size_t cast = 0;
+    bool border = false;
+    while (!queue.empty()) {
+      const std::size_t node = queue.back();
+      queue.pop_back();
+      members.push_back(node);
+      inside += votes[node] & 3u;
+      cast += votes[node] >> 2;
+      std::size_t rest = node;
+      int c3[3];
+      c3[0] = static_cast<int>(rest % g.n.x());
+      rest /= g.n.x();
+      c3[1] = static_cast<int>(rest % g.n.y());
+      c3[2] = static_cast<int>(rest / g.n.y());
+      for (int axis = 0; axis < 3; ++axis) {
+        if (c3[axis] == 0 || c3[axis] + 1 == g.n[axis]) border = true;
+        if (c3[axis] + 1 < g.n[axis] && !(flags[node] & (1u << axis))) {
+          const std::size_t nb = node + strides[axis];
+          if (label[nb] < 0) {
+            label[nb] = next;
+            queue.push_back(nb);
+          }
+        }
+        if (c3[axis] > 0 && !(flags[node - strides[axis]] & (1u << axis))) {
+          const std::size_t nb = node - strides[axis];
+          if (label[nb] < 0) {
+            label[nb] = next;
+            queue.push_back(nb);
+          }
+        }
+      }
+    }
+    if (border && !(10 * inside >= 9 * cast && cast > 0)) {
+      // Open space, perhaps joined to the inside of a wall through a hole: only nodes that two lines
+      // agree are inside (and no line contradicts) are.
+      for (std::size_t m : members) {
+        const unsigned in = votes[m] & 3u;
+        const unsigned n = votes[m] >> 2;
+        if (in >= 2 && in == n) flags[m] |= kInsideBit;
+      }
+    } else if (border || 2 * inside > cast) {
+      for (std::size_t m : members) flags[m] |= kInsideBit;
+    }
+    ++next;
+  }
+}
+
+/// Felzenszwalb-Huttenlocher 1D squared distance transform of f (infinite entries are no sites),
+/// also returning for each entry the site it is nearest to (-1 when there is none).
+void distanceTransform1d(const float* f, int n, float* d, int* site, std::vector<int>& v, std::vector<double>& z) {
+  v.resize(static_cast<std::size_t>(n));
+  z.resize(static_cast<std::size_t>(n) + 1);
+  int k = -1;
+  for (int q = 0; q < n; ++q) {
+    if (!(f[q] < kInfinity)) continue;
+    if (k < 0) {
+      k = 0;
+      v[0] = q;
+      z[0] = -std::numeric_limits<double>::infinity();
+      z[1] = std::numeric_limits<double>::infinity();
+      continue;
+    }
+    // Pop the parabolas that the new one hides; z[0] = -inf stops the loop at k = 0.
+    double s = 0.0;
+    while (true) {
+      const int r = v[static_cast<std::size_t>(k)];
+      s = ((f[q] + static_cast<double>(q) * q) - (f[r] + static_cast<double>(r) * r)) / (2.0 * (q - r));
+      if (s > z[static_cast<std::size_t>(k)] || k == 0) break;
+      --k;
+    }
+    ++k;
+    v[static_cast<std::size_t>(k)] = q;
+    z[static_cast<std::size_t>(k)] = s;
+    z[static_cast<std::size_t>(k) + 1] = std::numeric_limits<double>::infinity();
+  }
+  if (k < 0) {
+    std::fill(d, d + n, kInfinity);
+    std::fill(site, site + n, -1);
+    return;
+  }
+  k = 0;
+  for (int q = 0; q < n; ++q) {
+    while (z[static_cast<std::size_t>(k) + 1] < q) ++k;
+    const int r = v[static_cast<std::size_t>(k)];
+    d[q] = static_cast<float>(static_cast<double>(q - r) * (q - r) + f[r]);
+    site[q] = r;
+  }
+}
+
+/// Step 4: squared grid distance from every node to the nearest band node, and which node that is.
+void transformFarField(const Grid& g, std::vector<float>& f, std::vector<std::int32_t>& nearest) {
+  const int maxN = g.n.maxCoeff();
+  std::vector<float> inF(static_cast<std::size_t>(maxN)), outF(static_cast<std::size_t>(maxN));
+  std::vector<int> inSite(static_cast<std::size_t>(maxN)), outSite(static_cast<std::size_t>(maxN));
+  std::vector<int> v;
+  std::vector<double> z;
+  for (int axis = 0; axis < 3; ++axis) {
+    const int u = (axis + 1) % 3;
+    const int w = (axis + 2) % 3;
+    const std::size_t step = g.stride(axis);
+    const int n = g.n[axis];
+    int c3[3];
+    for (int iw = 0; iw < g.n[w]; ++iw) {
+      for (int iu = 0; iu < g.n[u]; ++iu) {
+        c3[u] = iu;
+        c3[w] = iw;
+        c3[axis] = 0;
+        const std::size_t first = g.index(c3);
+        for (int k = 0; k < n; ++k) {
+          inF[k] = f[first + k * step];
+          inSite[k] = nearest[first + k * step];
+        }
+        distanceTransform1d(inF.data(), n, outF.data(), outSite.data(), v, z);
+        for (int k = 0; k < n; ++k) {
+          f[first + k * step] = outF[k];
+          nearest[first + k * step] = outSite[k] < 0 ? -1 : inSite[outSite[k]];
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+SignedDistanceField::SignedDistanceField(const TriangleMesh& input, const Eigen::Vector3d& lower,
+                                         const Eigen::Vector3d& upper, std::size_t maxNodes,
+                                         double sheetHalfThickness) {
+  const auto started = std::chrono::steady_clock::now();
+  if (input.empty()) throw std::invalid_argument("signed distance field: the mesh has no triangles");
+  if (!lower.allFinite() || !upper.allFinite() || !(lower.array() < upper.array()).all())
+    throw std::invalid_argument("signed distance field: the box is empty or not finite");
+  if (maxNodes < 27) throw std::invalid_argument("signed distance field: maxNodes must be at least 27");
+
+  const Eigen::Vector3d meshLo = input.boundsMin();
+  const Eigen::Vector3d meshHi = input.boundsMax();
+  const TriangleMesh mesh = weldMesh(input, 1e-9 * std::max(1.0, (meshHi - meshLo).norm()));
+
+  // The coarsest cubic cell that fits maxNodes; at least 3 nodes per axis.
+  const Eigen::Vector3d extent = upper - lower;
+  double h = std::cbrt(extent.prod() / static_cast<double>(maxNodes));
+  auto countFor = [&](double cell) {
+    return ((extent / cell).array().ceil() + 1.0).max(3.0).eval();
+  };
+  while (countFor(h).prod() > static_cast<double>(maxNodes)) h *= 1.01;
+  const Eigen::Array3d n = countFor(h);
+  dims_ = n.cast<int>().matrix();
+  cell_ = h;
+  // Centre the grid on the box so that the slack from rounding is shared by both sides.
+  origin_ = 0.5 * (lower + upper) - 0.5 * h * (n - 1.0).matrix();
+  const Grid g{origin_, h, dims_};
+  const std::size_t count = static_cast<std::size_t>(dims_.x()) * dims_.y() * dims_.z();
+
+  std::vector<float> dist(count, kInfinity);
+  std::vector<std::int32_t> nearest(count, -1);
+  computeBand(mesh, g, dist, nearest);
+
+  std::vector<std::uint8_t> flags(count, 0);
+  {
+    std::vector<std::uint8_t> votes(count, 0);
+    for (int axis = 0; axis < 3; ++axis) castRays(mesh, g, axis, flags, votes);
+    std::vector<std::int32_t> label;
+    labelNodes(g, flags, votes, label);
+  }
+
+  // Step 4: sheets. Where a surface has "outside" on both sides (an open surface such as a floor
+  // plane, or a solid thinner than the grid resolves), the sign cannot tell that a robot crosses it.
+  // There the field is lowered by the skin half-thickness, so that the sheet reads as a slab of
+  // that half-thickness. A band node lies at a sheet when the point mirrored through its closest
+  // surface point, 1.5 cells beyond the surface, is outside too.
+  const double skin = std::clamp(sheetHalfThickness, 0.0, kMaxSkinCells * h);
+  const auto band = static_cast<float>(kBandCells * h);
+  auto insideAt = [&](const Eigen::Vector3d& q) {
+    int c3[3];
+    for (int a = 0; a < 3; ++a)
+      c3[a] = std::clamp(static_cast<int>(std::lround((q[a] - origin_[a]) / h)), 0, dims_[a] - 1);
+    return (flags[g.index(c3)] & kInsideBit) != 0;
+  };
+  auto nodePosition = [&](std::size_t k) {
+    std::size_t rest = k;
+    const auto x = static_cast<double>(rest % dims_.x());
+    rest /= dims_.x();
+    const auto y = static_cast<double>(rest % dims_.y());
+    const auto z = static_cast<double>(rest / dims_.y());
+    return Eigen::Vector3d(origin_ + h * Eigen::Vector3d(x, y, z));
+  };
+  if (skin > 0.0) {
+    for (std::size_t k = 0; k < count; ++k) {
+      if (!(dist[k] <= band) || (flags[k] & kInsideBit)) continue;
+      const auto& tri = mesh.triangles[static_cast<std::size_t>(nearest[k])];
+      const Eigen::Vector3d& a = mesh.vertices[tri[0]];
+      const Eigen::Vector3d& b = mesh.vertices[tri[1]];
+      const Eigen::Vector3d& c = mesh.vertices[tri[2]];
+      const Eigen::Vector3d p = nodePosition(k);
+      const Eigen::Vector3d closest = closestPointOnTriangle(p, a, b, c);
+      Eigen::Vector3d away = p - closest;
+      const double length = away.norm();
+      const bool onSurface = length < 1e-6 * h;
+      away = onSurface ? Eigen::Vector3d((b - a).cross(c - a).normalized()) : Eigen::Vector3d(away / length);
+      const bool sheet = !insideAt(closest - 1.5 * h * away) && (!onSurface || !insideAt(closest + 1.5 * h * away));
+      if (sheet) flags[k] |= kSheetBit;
+    }
+  }
+
+  // Step 5: the far field from the band nodes.
+  std::vector<float> far(count);
+  std::vector<std::int32_t>& site = nearest;  // the nearest triangles are not needed any more
+  for (std::size_t k = 0; k < count; ++k) {
+    const bool seed = dist[k] <= band;
+    far[k] = seed ? 0.0f : kInfinity;
+    site[k] = seed ? static_cast<std::int32_t>(k) : -1;
+  }
+  transformFarField(g, far, site);
+
+  // The outside value of a band node: its distance, less the skin at a sheet.
+  auto outsideValue = [&](std::size_t k) { return (flags[k] & kSheetBit) ? dist[k] - skin : dist[k]; };
+  values_.resize(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    const bool inside = (flags[k] & kInsideBit) != 0;
+    double v = 0.0;
+    if (dist[k] <= band) {
+      v = inside ? -dist[k] : outsideValue(k);
+    } else if (site[k] >= 0) {
+      const auto q = static_cast<std::size_t>(site[k]);
+      const double r = std::sqrt(static_cast<double>(far[k])) * h;
+      v = inside ? -(r + dist[q]) : r + outsideValue(q);
+    } else {
+      // No surface within the grid at all: the distance to the mesh's bounding box is a lower bound.
+      const Eigen::Vector3d p = nodePosition(k);
+      v = (p - p.cwiseMax(meshLo).cwiseMin(meshHi)).norm();
+    }
+    values_[k] = static_cast<float>(v);
+  }
+  buildSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+}
+
+double SignedDistanceField::distance(const Eigen::Vector3d& p) const {
+  const Eigen::Vector3d g = (p - origin_) / cell_;
+  double outside2 = 0.0;
+  int i[3];
+  double f[3];
+  for (int a = 0; a < 3; ++a) {
+    const double hi = dims_[a] - 1;
+    double x = g[a];
+    if (x < 0.0) {
+      outside2 += x * x;
+      x = 0.0;
+    } else if (x > hi) {
+      outside2 += (x - hi) * (x - hi);
+      x = hi;
+    }
+    i[a] = std::min(static_cast<int>(x), dims_[a] - 2);
+    f[a] = x - i[a];
+  }
+  const std::size_t sx = 1;
+  const std::size_t sy = static_cast<std::size_t>(dims_.x());
+  const std::size_t sz = sy * static_cast<std::size_t>(dims_.y());
+  const float* c = values_.data() + index(i[0], i[1], i[2]);
+  const double c00 = c[0] + f[0] * (c[sx] - c[0]);
+  const double c10 = c[sy] + f[0] * (c[sy + sx] - c[sy]);
+  const double c01 = c[sz] + f[0] * (c[sz + sx] - c[sz]);
+  const double c11 = c[sz + sy] + f[0] * (c[sz + sy + sx] - c[sz + sy]);
+  const double c0 = c00 + f[1] * (c10 - c00);
+  const double c1 = c01 + f[1] * (c11 - c01);
+  const double value = c0 + f[2] * (c1 - c0);
+  return outside2 > 0.0 ? value + std::sqrt(outside2) * cell_ : value;
+}
+
+}  // namespace rmpd

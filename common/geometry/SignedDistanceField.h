@@ -1,0 +1,69 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "common/core/TriangleMesh.h"
+
+namespace rmpd {
+
+/** A signed distance field of a triangle mesh on a regular voxel grid: negative inside the
+ * obstacles, positive outside, its magnitude the Euclidean distance to the nearest triangle.
+ * Queries interpolate trilinearly: constant time, whatever the mesh's size. Read-only after
+ * construction, so one field may be queried from any number of threads.
+ *
+ * How it is built (and why not plain voxelization + EDT):
+ *  1. Narrow band, exact: every grid node within 2 cells of a triangle gets its exact distance to the
+ *     nearest triangle. With exact values at the 8 corners of every cell that the surface touches,
+ *     trilinear interpolation reproduces a planar surface exactly, so the zero level set — the sign
+ *     that collision agreement depends on — is not blurred by a voxel's width.
+ *  2. Far field: Felzenszwalb & Huttenlocher's exact Euclidean distance transform ("Distance
+ *     Transforms of Sampled Functions", 2012) of the band nodes, carrying the nearest band node
+ *     along; a far node gets its distance to that node plus that node's exact distance.
+ *  3. Inside/outside: ray casting along the grid lines finds exactly where triangles cross them,
+ *     giving each node the parity of the crossings along x, y and z, and cutting the grid into
+ *     regions that no surface separates. A flood fill from the border alone would call the air of
+ *     a closed room "inside", and plain single-ray parity
+ *     breaks on open or duplicated surfaces. Each node takes the majority of its three axis
+ *     parities, and a region's clear majority overrules its few dissenters (see labelNodes()).
+ *  4. Sheets: an open surface (a floor plane) or a solid thinner than the cells has "outside" on both
+ *     sides, and no sign can say that a robot crosses it, which FCL counts as a collision. Near such
+ *     surfaces the field is lowered by `sheetHalfThickness`, turning the sheet into a thin slab.
+ *     Pick it about half the spacing of the points the field is read at (see MeshScene). */
+class SignedDistanceField {
+ public:
+  /** Builds the field of `mesh` over the box [lower, upper] with a cubic cell chosen so that the grid
+   * has at most `maxNodes` nodes. The box should reach past the mesh (by a few cells) wherever
+   * outside points are to be classified; outside the box, queries clamp and add the distance to the
+   * box. `sheetHalfThickness` (capped at 1.5 cells) is the skin given to sheets, 0 for none.
+   * Throws std::invalid_argument on an empty mesh or box. */
+  SignedDistanceField(const TriangleMesh& mesh, const Eigen::Vector3d& lower, const Eigen::Vector3d& upper,
+                      std::size_t maxNodes, double sheetHalfThickness = 0.0);
+
+  /** The interpolated signed distance at `p` (positive outside). */
+  double distance(const Eigen::Vector3d& p) const;
+
+  double cellSize() const { return cell_; }
+  const Eigen::Vector3d& origin() const { return origin_; }
+  const Eigen::Vector3i& dimensions() const { return dims_; }
+  std::size_t nodeCount() const { return values_.size(); }
+  std::size_t memoryBytes() const { return values_.size() * sizeof(float); }
+  /** Wall-clock seconds the construction took. */
+  double buildSeconds() const { return buildSeconds_; }
+
+ private:
+  std::size_t index(int x, int y, int z) const {
+    return (static_cast<std::size_t>(z) * dims_.y() + static_cast<std::size_t>(y)) * dims_.x() +
+           static_cast<std::size_t>(x);
+  }
+
+  Eigen::Vector3d origin_;
+  double cell_ = 1.0;
+  Eigen::Vector3i dims_ = Eigen::Vector3i::Zero();
+  std::vector<float> values_;
+  double buildSeconds_ = 0.0;
+};
+
+}  // namespace rmpd

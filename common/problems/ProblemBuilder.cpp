@@ -1,0 +1,75 @@
+#include "common/problems/ProblemBuilder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "common/bitmap/BitmapScene.h"
+#include "common/geometry/MeshScene.h"
+
+namespace rmpd {
+
+namespace {
+
+/// OMPL.app's inference (RigidBodyGeometry::inferEnvironmentBounds, then
+/// InferProblemDefinitionBounds): the environment's bounding box, widened to hold the start and goal
+/// positions. For a bitmap: its extent.
+void inferBounds(const SceneDescription& scene, std::vector<double>& lower, std::vector<double>& upper) {
+  const std::size_t dim = translationDimension(scene.space);
+  if (scene.space == SpaceKind::R2) {
+    const OccupancyGrid& g = scene.bitmap;
+    lower = {g.originX, g.originY};
+    upper = {g.originX + g.width * g.cellSize, g.originY + g.height * g.cellSize};
+    return;
+  }
+  const Eigen::Vector3d lo = scene.environment.boundsMin();
+  const Eigen::Vector3d hi = scene.environment.boundsMax();
+  lower.assign(lo.data(), lo.data() + dim);
+  upper.assign(hi.data(), hi.data() + dim);
+  if (scene.defaultQuery) {
+    for (const auto* state : {&scene.defaultQuery->start, &scene.defaultQuery->goal}) {
+      for (std::size_t a = 0; a < dim; ++a) {
+        lower[a] = std::min(lower[a], (*state)[a]);
+        upper[a] = std::max(upper[a], (*state)[a]);
+      }
+    }
+  }
+  // A flat environment (all in one plane) would give an empty box: give it some depth.
+  const double size = std::max(1.0, (hi - lo).maxCoeff());
+  for (std::size_t a = 0; a < dim; ++a) {
+    if (upper[a] - lower[a] < 1e-9 * size) {
+      lower[a] -= 0.5e-3 * size;
+      upper[a] += 0.5e-3 * size;
+    }
+  }
+}
+
+}  // namespace
+
+ProblemPtr buildProblem(const SceneDescription& scene) {
+  scene.validate();
+  std::vector<double> lower = scene.lowerBounds;
+  std::vector<double> upper = scene.upperBounds;
+  if (lower.empty()) inferBounds(scene, lower, upper);
+
+  std::shared_ptr<const Scene> built;
+  double resolution = 0.01;
+  if (scene.space == SpaceKind::R2) {
+    built = std::make_shared<BitmapScene>(scene.bitmap);
+    // Motion checks on a bitmap step by half a cell, so that no pixel a segment crosses is skipped
+    // (OMPL's resolution is a fraction of the space's maximum extent, here the bounds' diagonal).
+    const double diagonal = std::hypot(upper[0] - lower[0], upper[1] - lower[1]);
+    resolution = std::min(1.0, 0.5 * scene.bitmap.cellSize / diagonal);
+  } else {
+    built = std::make_shared<MeshScene>(scene.space, scene.environment, scene.robot, lower, upper);
+    // Rigid bodies: 1% of the space's maximum extent, OMPL's default longest valid segment fraction,
+    // which OMPL.app's rigid-body apps keep; the shared problems' reference results were obtained
+    // with it. (For SE(3) the extent is the bounds' diagonal plus pi/2 for SO(3), so a step is at
+    // most ~1% of the diagonal in translation; the built-in scenes' walls are several steps thick.)
+    resolution = 0.01;
+  }
+  return std::make_shared<Problem>(scene.name, scene.space, std::move(lower), std::move(upper), std::move(built),
+                                   scene.defaultQuery, resolution);
+}
+
+}  // namespace rmpd
