@@ -113,7 +113,8 @@ void validatePath(const rmpd::Problem& problem, const std::vector<std::vector<do
       }
     }
     if (!scene.isCollisionFree(state)) {
-      ADD_FAILURE() << what << ": " << where << " collides";
+      ADD_FAILURE() << what << ": " << where << " collides (signed clearance " << scene.signedClearance(state)
+                    << ", state " << ::testing::PrintToString(reals) << ")";
       return false;
     }
     return true;

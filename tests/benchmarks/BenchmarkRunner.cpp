@@ -68,7 +68,7 @@ std::map<std::string, std::string> BenchmarkRunner::plannerSettings(const std::s
   }
   auto planner = allocatePlanner(name, problem_->makeSpaceInformation(settings_.seed));
   planner->params().getParams(settings);
-  settings["optimize_until_limit"] = optimizesUntilLimit(name) ? "1" : "0";
+  settings["optimize_until_limit"] = std::to_string(static_cast<int>(optimizesUntilLimit(name)));
   return settings;
 }
 

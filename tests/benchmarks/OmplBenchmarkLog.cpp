@@ -1,11 +1,13 @@
 #include "tests/benchmarks/OmplBenchmarkLog.h"
 
+#include <ompl/config.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/tools/benchmark/MachineSpecs.h>
 
 #include <charconv>
 #include <cmath>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -31,7 +33,7 @@ class ExperimentLogWriter : public ompl::tools::Benchmark {
 ompl::tools::Benchmark::RunProperties runProperties(const RunRecord& run) {
   ompl::tools::Benchmark::RunProperties properties;
   properties["time REAL"] = realText(run.time);
-  properties["solved BOOLEAN"] = run.solved ? "1" : "0";
+  properties["solved BOOLEAN"] = std::to_string(static_cast<int>(run.solved));
   properties["status ENUM"] = std::to_string(run.statusCode);
   properties["first solution time REAL"] = realText(run.firstSolutionTime);
   properties["planning time REAL"] = realText(run.planningTime);
@@ -78,7 +80,20 @@ void writeOmplBenchmarkLog(const std::string& file, const Problem& problem, cons
     for (const auto& run : planner.runs) entry.runs.push_back(runProperties(run));
     experiment.planners.push_back(std::move(entry));
   }
-  if (!writer.saveResultsToFile(file.c_str())) throw std::runtime_error("cannot write the OMPL log '" + file + "'");
+  std::ostringstream log;
+  if (!writer.saveResultsToStream(log)) throw std::runtime_error("cannot format the OMPL log '" + file + "'");
+  std::string text = log.str();
+  // Debian's OMPL 1.5.2 defines OMPL_VERSION as "", so the writer's first line lacks the version
+  // that Planner Arena reads; put it back from the numeric macros.
+  const std::string versionLine = "OMPL version \n";
+  if (text.rfind(versionLine, 0) == 0)
+    text.replace(0, versionLine.size(), "OMPL version " + std::to_string(OMPL_MAJOR_VERSION) + "." +
+                                            std::to_string(OMPL_MINOR_VERSION) + "." +
+                                            std::to_string(OMPL_PATCH_VERSION) + "\n");
+  std::ofstream out(file, std::ios::trunc);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error("cannot write the OMPL log '" + file + "'");
 }
 
 }  // namespace rmpd::bench

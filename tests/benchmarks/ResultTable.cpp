@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <functional>
 #include <optional>
+#include <sstream>
 
 namespace rmpd::bench {
 
@@ -58,10 +59,13 @@ void printResultTable(std::ostream& out, const std::string& title, const std::ve
   for (const auto& planner : planners) nameWidth = std::max(nameWidth, planner.name.size() + 1);
 
   out << title << "\n";
-  out << pad("planner", nameWidth, true) << pad("Time ", 10) << pad("Length ", 9) << pad("q_smt ", 9)
+  std::ostringstream header;
+  header << pad("planner", nameWidth, true) << pad("Time ", 10) << pad("Length ", 9) << pad("q_smt ", 9)
       << pad("#CC ", 10) << pad("SR(%)", 8) << "  |" << pad("time(s)", 11) << pad("length", 11)
-      << pad("q_smt", 11) << pad("#CC", 12) << pad("solved", 9) << "\n";
-  out << std::string(nameWidth + 46, '-') << "--+" << std::string(54, '-') << "\n";
+      << pad("q_smt", 11) << pad("#CC", 12) << pad("solved", 9);
+  const std::string headerText = header.str();
+  const std::size_t bar = headerText.find('|');
+  out << headerText << "\n" << std::string(bar, '-') << "+" << std::string(headerText.size() - bar - 1, '-') << "\n";
   for (const auto& planner : planners) {
     out << pad(planner.name, nameWidth, true) << pad(normalised(time(planner), bestTime), 10)
         << pad(normalised(length(planner), bestLength), 9) << pad(normalised(qsmt(planner), bestQsmt), 9)
