@@ -1,12 +1,6 @@
 # rmpd-bench: the paper's benchmark (Section 4) against OMPL's planners, and its CTest tests.
 # The parts live in one library so that the tests can use them; main.cpp is only the command line.
 
-# Transitional, while the planning core lands: never break the configure of the whole tree.
-if(NOT TARGET rmpd::tools OR NOT TARGET rmpd::problems)
-  message(WARNING "tests/benchmarks: rmpd::tools or rmpd::problems is not defined yet; rmpd-bench is skipped")
-  return()
-endif()
-
 add_library(rmpd_benchmarks
   BenchOptions.cpp
   BenchmarkRunner.cpp
