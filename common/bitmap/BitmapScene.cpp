@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "common/bitmap/DistanceTransform.h"
+#include "common/bitmap/GridMotionValidator.h"
 
 namespace rmpd {
 
@@ -98,6 +99,10 @@ bool BitmapScene::isCollisionFree(const ompl::base::State* state) const {
 double BitmapScene::signedClearance(const ompl::base::State* state) const {
   const double* v = state->as<RealState>()->values;
   return signedClearanceAt(v[0], v[1]);
+}
+
+ompl::base::MotionValidatorPtr BitmapScene::makeMotionValidator(ompl::base::SpaceInformation* si) const {
+  return std::make_shared<GridMotionValidator>(si, grid_.originX, grid_.originY, grid_.cellSize);
 }
 
 }  // namespace rmpd

@@ -23,6 +23,8 @@ class BitmapScene : public Scene {
 
   bool isCollisionFree(const ompl::base::State* state) const override;
   double signedClearance(const ompl::base::State* state) const override;
+  /** A GridMotionValidator: motions are checked exactly, cell by cell. */
+  ompl::base::MotionValidatorPtr makeMotionValidator(ompl::base::SpaceInformation* si) const override;
 
   /** The same two queries at a world point. */
   bool isCollisionFreeAt(double x, double y) const;

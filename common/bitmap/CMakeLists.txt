@@ -4,6 +4,7 @@ add_library(rmpd_bitmap
   BitmapImage.cpp
   BitmapScene.cpp
   DistanceTransform.cpp
+  GridMotionValidator.cpp
   Narrow2dMap.cpp
 )
 add_library(rmpd::bitmap ALIAS rmpd_bitmap)

@@ -1,5 +1,6 @@
 add_library(rmpd_core
   CountingValidityChecker.cpp
+  MiddleOutMotionValidator.cpp
   OccupancyGrid.cpp
   Problem.cpp
   SceneDescription.cpp

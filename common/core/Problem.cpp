@@ -1,6 +1,5 @@
 #include "common/core/Problem.h"
 
-#include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
@@ -9,6 +8,7 @@
 #include <stdexcept>
 
 #include "common/core/CountingValidityChecker.h"
+#include "common/core/MiddleOutMotionValidator.h"
 #include "common/core/SeededStateSampler.h"
 
 namespace ob = ompl::base;
@@ -65,7 +65,8 @@ ob::SpaceInformationPtr Problem::makeSpaceInformation(std::uint64_t seed) const 
   installSeededSamplers(*space, seed);
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker(std::make_shared<CountingValidityChecker>(si.get(), scene_));
-  si->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(si));
+  auto validator = scene_->makeMotionValidator(si.get());
+  si->setMotionValidator(validator ? validator : std::make_shared<MiddleOutMotionValidator>(si.get()));
   si->setStateValidityCheckingResolution(resolution_);
   si->setup();
   return si;

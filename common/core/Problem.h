@@ -39,7 +39,7 @@ class Problem {
 
   /** A fresh, set-up SpaceInformation for one planner instance: its own state space (samplers seeded
    * from `seed`, see SeededSamplerAllocator), its own CountingValidityChecker over the shared scene
-   * and OMPL's DiscreteMotionValidator at resolution(). */
+   * and the scene's exact motion validator, or else the MiddleOutMotionValidator at resolution(). */
   ompl::base::SpaceInformationPtr makeSpaceInformation(std::uint64_t seed = 0) const;
 
   /** `values` in OMPL's matrix format as a state of `si`'s space. Quaternions are normalised.

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <ompl/base/MotionValidator.h>
 #include <ompl/base/State.h>
 
 namespace rmpd {
@@ -20,6 +21,13 @@ class Scene {
    * distance (penetration depth estimate or distance to the nearest obstacle). Must run in constant
    * time per state: cRMPD evaluates it K times per mid-point iteration. */
   virtual double signedClearance(const ompl::base::State* state) const = 0;
+
+  /** A motion validator that is exact for this scene (e.g. a cell traversal on a bitmap), or nullptr
+   * for the default: the middle-out discrete check at the problem's resolution. It must check
+   * states through si->isValid() so that they are counted. */
+  virtual ompl::base::MotionValidatorPtr makeMotionValidator(ompl::base::SpaceInformation* /*si*/) const {
+    return nullptr;
+  }
 };
 
 }  // namespace rmpd

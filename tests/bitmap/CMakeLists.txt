@@ -1,6 +1,7 @@
 add_executable(test_bitmap
   BitmapImageTest.cpp
   BitmapSceneTest.cpp
+  GridMotionValidatorTest.cpp
   Narrow2dMapTest.cpp
 )
 target_link_libraries(test_bitmap PRIVATE rmpd::bitmap GTest::gtest_main rmpd_warnings)
