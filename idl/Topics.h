@@ -18,8 +18,9 @@
  *   writer.write(request);                                           // converts msg -> wire
  *
  *   rmpd::dds::Topic<rmpd::msg::PlanResult> results(participant);
- *   rmpd::dds::Reader<rmpd::msg::PlanResult> reader(participant, results,
- *                                                   {.partition = rmpd::dds::resultPartition(clientId)});
+ *   rmpd::dds::ReaderOptions mine;
+ *   mine.partition = rmpd::dds::resultPartition(clientId);
+ *   rmpd::dds::Reader<rmpd::msg::PlanResult> reader(participant, results, mine);
  *   rmpd::dds::WaitSet waitSet(participant);
  *   rmpd::dds::ReadCondition ready(reader);                         // triggers while samples wait
  *   waitSet.attach(ready.handle(), 1);

@@ -1,1 +1,32 @@
-# rmpd::server — its owner fills this in.
+# rmpd::server — the planning service over DDS, thin over rmpd::idl and the planning core.
+#   SceneStore       scenes by name and version: validate, build once, persist, replace
+#   RequestQueue     bounded, round-robin across clients; RequestTracker: in-flight requests, cancels
+#   PendingRequest   one request's exactly-one-answer guarantee; PlanService: the request path
+#   WorkerPool       the threads that plan; ResultPublisher / StatusPublisher: the writers
+#   Server           the DDS participant and receive loop; ServerMain: rmpd-server's main()
+if(NOT TARGET rmpd::problems OR NOT TARGET rmpd::tools)
+  message(STATUS "rmpd-server: not built until rmpd::problems and rmpd::tools exist")
+  return()
+endif()
+
+add_library(rmpd_server
+  PendingRequest.cpp
+  PlanService.cpp
+  RequestQueue.cpp
+  RequestTracker.cpp
+  RequestValidator.cpp
+  ResultPublisher.cpp
+  SceneStore.cpp
+  Server.cpp
+  ServerOptions.cpp
+  StatusPublisher.cpp
+  WorkerPool.cpp
+)
+add_library(rmpd::server ALIAS rmpd_server)
+target_include_directories(rmpd_server PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rmpd_server
+  PUBLIC rmpd::idl rmpd::core spdlog::spdlog Threads::Threads
+  PRIVATE rmpd::tools rmpd::problems rmpd::planners rmpd_warnings)
+
+add_executable(rmpd-server ServerMain.cpp)
+target_link_libraries(rmpd-server PRIVATE rmpd::server rmpd::tools rmpd_warnings)

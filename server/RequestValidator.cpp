@@ -1,0 +1,91 @@
+#include "server/RequestValidator.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "common/planners/PlannerRegistry.h"
+#include "idl/CoreConversions.h"
+#include "idl/RequestFailure.h"
+
+namespace rmpd {
+
+namespace {
+
+void checkFinite(const std::vector<double>& values, const char* what) {
+  for (std::size_t i = 0; i < values.size(); ++i)
+    if (!std::isfinite(values[i]))
+      throw BadRequest(std::string(what) + " value " + std::to_string(i) + " is not finite");
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string text;
+  for (const auto& name : names) text += (text.empty() ? "" : ", ") + name;
+  return text;
+}
+
+/** Throws `Failure` when the translation part of `state` lies outside the problem's bounds. */
+template <class Failure>
+void checkBounds(const std::vector<double>& state, const Problem& problem, const char* what) {
+  static const char* axes[] = {"x", "y", "z"};
+  const auto& lower = problem.lowerBounds();
+  const auto& upper = problem.upperBounds();
+  for (std::size_t i = 0; i < lower.size() && i < state.size(); ++i) {
+    if (state[i] < lower[i] || state[i] > upper[i]) {
+      std::ostringstream message;
+      message << what << " is out of bounds: " << axes[i % 3] << " = " << state[i] << " is outside [" << lower[i]
+              << ", " << upper[i] << "] of scene '" << problem.name() << "'";
+      throw Failure(message.str());
+    }
+  }
+}
+
+}  // namespace
+
+std::string checkRequestFields(const msg::PlanRequest& request, const RequestLimits& limits) {
+  if (request.clientId.empty()) throw BadRequest("the request has an empty client id");
+  if (request.scene.empty()) throw BadRequest("the request names no scene");
+  if (!std::isfinite(request.timeBudget) || request.timeBudget <= 0.0)
+    throw BadRequest("the time budget must be a positive number of seconds, got " + std::to_string(request.timeBudget));
+  if (request.timeBudget > limits.maxBudget)
+    throw BadRequest("the time budget of " + std::to_string(request.timeBudget) + " s exceeds this server's limit of " +
+                     std::to_string(limits.maxBudget) + " s");
+  if (request.instances > limits.maxInstances)
+    throw BadRequest("too many instances: " + std::to_string(request.instances) + " requested, this server allows at most " +
+                     std::to_string(limits.maxInstances));
+  checkFinite(request.start, "start");
+  checkFinite(request.goal, "goal");
+  const std::string planner = request.planner.empty() ? defaultPlannerName() : request.planner;
+  if (!isKnownPlanner(planner))
+    throw BadRequest("unknown planner '" + planner + "'; known planners: " + joined(plannerNames()));
+  return planner;
+}
+
+unsigned resolvedInstances(const msg::PlanRequest& request, const RequestLimits& limits) {
+  return request.instances == 0 ? limits.defaultInstances : request.instances;
+}
+
+Query checkedQuery(const msg::PlanRequest& request, const Problem& problem) {
+  Query query = queryOf(request, problem.defaultQuery());
+  const std::size_t dimension = problem.stateDimension();
+  const std::string space = toString(problem.space());
+  for (const auto* state : {&query.start, &query.goal}) {
+    const char* what = state == &query.start ? "start" : "goal";
+    if (state->size() != dimension)
+      throw BadRequest(std::string(what) + " has " + std::to_string(state->size()) + " values, scene '" + problem.name() +
+                       "' is " + space + " and needs " + std::to_string(dimension) +
+                       (problem.space() == SpaceKind::SE3 ? " (x y z qx qy qz qw)"
+                        : problem.space() == SpaceKind::SE2 ? " (x y yaw)"
+                                                            : " (x y)"));
+    checkFinite(*state, what);
+    if (problem.space() == SpaceKind::SE3) {
+      const double norm = std::sqrt((*state)[3] * (*state)[3] + (*state)[4] * (*state)[4] + (*state)[5] * (*state)[5] +
+                                    (*state)[6] * (*state)[6]);
+      if (norm < 1e-9) throw BadRequest(std::string(what) + " has a zero quaternion (qx qy qz qw all 0)");
+    }
+  }
+  checkBounds<InvalidStart>(query.start, problem, "start");
+  checkBounds<InvalidGoal>(query.goal, problem, "goal");
+  return query;
+}
+
+}  // namespace rmpd

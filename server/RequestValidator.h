@@ -1,0 +1,31 @@
+#pragma once
+
+#include <string>
+
+#include "common/core/Problem.h"
+#include "common/core/Query.h"
+#include "idl/Messages.h"
+
+namespace rmpd {
+
+/** Server policy for what one request may ask. */
+struct RequestLimits {
+  unsigned defaultInstances = 1;  ///< for instances == 0
+  unsigned maxInstances = 64;
+  double maxBudget = 3600.0;  ///< seconds
+};
+
+/** The request's fields that need no scene: client id, time budget, instances, planner, finite
+ * numbers. Throws BadRequest naming the field. Returns the planner to run (the default for ""). */
+std::string checkRequestFields(const msg::PlanRequest& request, const RequestLimits& limits);
+
+/** Instances to run: the request's, or the default for 0. */
+unsigned resolvedInstances(const msg::PlanRequest& request, const RequestLimits& limits);
+
+/** The start and goal to plan between (the scene's default query for none), checked against the
+ * problem: dimension and finiteness (BadRequest), translation bounds (InvalidStart / InvalidGoal,
+ * naming the coordinate), a usable quaternion for SE3 (BadRequest). Collisions are the planner's to
+ * find (it answers INVALID_START / INVALID_GOAL). */
+Query checkedQuery(const msg::PlanRequest& request, const Problem& problem);
+
+}  // namespace rmpd

@@ -1,0 +1,73 @@
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "idl/DdsReader.h"
+#include "idl/DdsWaitSet.h"
+#include "idl/DdsWriter.h"
+#include "server/PlanService.h"
+#include "server/RequestQueue.h"
+#include "server/RequestTracker.h"
+#include "server/ResultPublisher.h"
+#include "server/SceneStore.h"
+#include "server/ServerOptions.h"
+#include "server/StatusPublisher.h"
+#include "server/WorkerPool.h"
+
+namespace rmpd {
+
+/** rmpd-server: one DDS participant; its receive loop takes scenes (to the SceneStore), requests (to
+ * the RequestQueue, or answered at once when malformed or over capacity) and cancels (to the
+ * RequestTracker and the queue); the WorkerPool plans; ResultPublisher and StatusPublisher write.
+ * Members are declared in construction order; the destructor shuts down in the right order first. */
+class Server {
+ public:
+  explicit Server(const ServerOptions& options);
+  ~Server();
+  Server(const Server&) = delete;
+  Server& operator=(const Server&) = delete;
+
+  /** Serves until `stop` becomes true (e.g. set by a signal handler), then shuts down: queued
+   * requests and those still running are answered SERVER_ERROR "shutting down". */
+  void run(const std::atomic<bool>& stop);
+
+  const std::string& serverId() const { return serverId_; }
+
+ private:
+  void takeScenes();
+  void takeRequests();
+  void takeCancels();
+  void republish(const msg::Scene& scene);
+  msg::ServerStatus status() const;
+  void shutdown();
+
+  ServerOptions options_;
+  std::string serverId_;
+  dds::Participant participant_;
+  dds::Topic<msg::Scene> sceneTopic_;
+  dds::Topic<msg::PlanRequest> requestTopic_;
+  dds::Topic<msg::Cancel> cancelTopic_;
+  dds::Reader<msg::Scene> sceneReader_;
+  dds::Reader<msg::PlanRequest> requestReader_;
+  dds::Reader<msg::Cancel> cancelReader_;
+  std::mutex sceneWriterMutex_;
+  std::unique_ptr<dds::Writer<msg::Scene>> sceneWriter_;  // only with options.republishScenes
+  ResultPublisher results_;
+  RequestTracker tracker_;
+  ReplyContext context_;
+  RequestQueue queue_;
+  StatusPublisher status_;
+  SceneStore store_;
+  PlanService service_;
+  WorkerPool pool_;
+  dds::WaitSet waitSet_;
+  dds::ReadCondition scenesReady_;
+  dds::ReadCondition requestsReady_;
+  dds::ReadCondition cancelsReady_;
+  bool shutDown_ = false;
+};
+
+}  // namespace rmpd

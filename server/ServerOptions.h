@@ -1,0 +1,28 @@
+#pragma once
+
+#include <string>
+
+namespace rmpd {
+
+/** rmpd-server's command line. */
+struct ServerOptions {
+  int domain = 0;
+  unsigned threads = 2;         ///< worker threads: requests planned at once (each runs its own instances)
+  std::string stateDir;         ///< where the scene store persists scenes (required)
+  std::string configFile;       ///< Cyclone XML; empty = CYCLONEDDS_URI
+  std::string serverId;         ///< empty = "rmpd-server@<host>:<pid>"
+  unsigned queueCapacity = 64;  ///< requests waiting beyond this are answered OVERLOADED
+  unsigned defaultInstances = 1;
+  unsigned maxInstances = 64;   ///< more in one request is BAD_REQUEST
+  double maxBudget = 3600.0;    ///< seconds; a longer time budget is BAD_REQUEST
+  bool republishScenes = true;  ///< offer the scenes held to late joiners on the Scene topic
+  std::string logLevel = "info";
+  bool help = false;
+};
+
+/** Parses argv. Throws std::invalid_argument naming the bad or missing option. */
+ServerOptions parseServerOptions(int argc, const char* const* argv);
+
+std::string serverUsage();
+
+}  // namespace rmpd
