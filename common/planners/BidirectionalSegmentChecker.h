@@ -6,15 +6,12 @@
 namespace rmpd {
 
 /** RMPD's bidirectional local planner (Li et al., "RMPD - A Recursive Mid-Point Displacement Algorithm
- * for Path Planning", ICAPS 2018, Section 3.1): validates the straight segment between two states by
- * checking interpolated states from the middle outwards, alternately towards either end.
- *
- * Why from the middle: a blocked segment is usually blocked across its middle, and RMPD needs the
- * mid-point's validity next anyway; so the mid-point is checked first (and reported), then the states
- * j/n, j = 1..n-1, n = validSegmentCount(a, b), nearest the middle first. That is the same set of
- * states OMPL's DiscreteMotionValidator checks, so a segment passing here passes
- * PathGeometric::check() at the planning resolution. The end points are not checked: callers have
- * validated them.
+ * for Path Planning", ICAPS 2018, Section 3.1): checks the mid-point (Algorithm 1 needs its validity
+ * next anyway), then the segment through the space's motion validator, which Problem makes the
+ * paper's middle-out march (MiddleOutMotionValidator) or an exact check where the scene has one
+ * (GridMotionValidator on bitmaps). Going through the one motion validator keeps RMPD's segment
+ * checks identical to those of every other planner, so #CC compares like with like, and a segment
+ * passing here passes PathGeometric::check().
  *
  * Not thread safe (one work state); one per planner instance. */
 class BidirectionalSegmentChecker {
@@ -30,8 +27,7 @@ class BidirectionalSegmentChecker {
   BidirectionalSegmentChecker(const BidirectionalSegmentChecker&) = delete;
   BidirectionalSegmentChecker& operator=(const BidirectionalSegmentChecker&) = delete;
 
-  /** Checks the open segment (a, b). When the segment is shorter than one validity-checking step
-   * (n < 2) nothing lies between the validated end points: valid, and midpointValid is true. */
+  /** Checks the segment (a, b); `a` must be valid (the MotionValidator contract). */
   Result check(const ompl::base::State* a, const ompl::base::State* b,
                const ompl::base::PlannerTerminationCondition& ptc) const;
 
