@@ -3,6 +3,7 @@ add_library(rmpd_planners
   BidirectionalSegmentChecker.cpp
   CostAwareFreeStateSampler.cpp
   Crmpd.cpp
+  CrmpdRrt.cpp
   GaussianFreeStateSampler.cpp
   LocalGaussianSampler.cpp
   MidpointCost.cpp

@@ -19,6 +19,8 @@ std::string toString(MidpointUpdate update) {
       return "egd";
     case MidpointUpdate::GREEDY:
       return "greedy";
+    case MidpointUpdate::ADAPTIVE:
+      return "adaptive";
   }
   return "auto";
 }
@@ -27,7 +29,8 @@ MidpointUpdate midpointUpdateFromString(const std::string& text) {
   if (text == "auto") return MidpointUpdate::AUTO;
   if (text == "egd") return MidpointUpdate::EGD;
   if (text == "greedy") return MidpointUpdate::GREEDY;
-  throw std::invalid_argument("unknown mid-point update '" + text + "' (known: auto, egd, greedy)");
+  if (text == "adaptive") return MidpointUpdate::ADAPTIVE;
+  throw std::invalid_argument("unknown mid-point update '" + text + "' (known: auto, egd, greedy, adaptive)");
 }
 
 std::string toString(CostScaling scaling) {
@@ -70,7 +73,22 @@ ob::State* CostAwareFreeStateSampler::take() {
 }
 
 void CostAwareFreeStateSampler::record(ob::State* state, double cost) {
-  if (settings_.keepBest || settings_.validationBudget > 0) seen_.emplace_back(cost, state);
+  if (settings_.keepBest || settings_.validationBudget > 0 || settings_.update == MidpointUpdate::ADAPTIVE)
+    seen_.emplace_back(cost, state);
+}
+
+double CostAwareFreeStateSampler::evaluate(const ob::State* ps, const ob::State* p, const ob::State* pg, double length,
+                                           double& clearance) {
+  if (settings_.maxHalfRatio > 0.0 && settings_.maxHalfRatio < 1.0) {
+    const double limit = settings_.maxHalfRatio * length;
+    if (si_->distance(ps, p) > limit || si_->distance(p, pg) > limit) {
+      clearance = std::numeric_limits<double>::infinity();
+      return std::numeric_limits<double>::infinity();
+    }
+  }
+  if (settings_.clearanceCap <= 0.0) return cost_.evaluate(ps, p, pg, clearance);
+  clearance = cost_.clearanceCost(p);
+  return std::max(clearance, -settings_.clearanceCap * length) + settings_.lambda * cost_.smoothnessCost(ps, p, pg);
 }
 
 std::size_t CostAwareFreeStateSampler::sampleBatch(const ob::State* ps, const ob::State* mean, const ob::State* pg,
@@ -83,7 +101,8 @@ std::size_t CostAwareFreeStateSampler::sampleBatch(const ob::State* ps, const ob
     if (i > 0 && ptc()) break;
     ob::State* sample = take();
     gaussian_.sample(sample, mean, sigma, rotationSigma);
-    const double c = cost_(ps, sample, pg);
+    double clearance = 0.0;
+    const double c = evaluate(ps, sample, pg, si_->distance(ps, pg), clearance);
     batchCosts_.push_back(c);
     record(sample, c);
   }
@@ -95,6 +114,7 @@ CandidateValidity CostAwareFreeStateSampler::displace(const ob::State* ps, const
   used_ = 0;
   seen_.clear();
   cost_.setLambda(settings_.lambda);
+  if (settings_.update == MidpointUpdate::ADAPTIVE) return displaceAdaptive(ps, pm0, pg, out, ptc);
   const double length = si_->distance(ps, pg);
   const double sigma = settings_.sigmaFraction * length;
   const double rotationSigma = settings_.rotationSigma ? settings_.rotationSigma(length) : -1.0;
@@ -142,6 +162,7 @@ CandidateValidity CostAwareFreeStateSampler::displace(const ob::State* ps, const
     if (egd_) {
       const double minCost = *std::min_element(batchCosts_.begin(), batchCosts_.end());
       const double maxCost = *std::max_element(batchCosts_.begin(), batchCosts_.end());
+      if (!std::isfinite(minCost)) break;  // every sample rejected: keep the current mid-point
       weights.assign(count, 0.0);
       double total = 0.0;
       for (std::size_t i = 0; i < count; ++i) {
@@ -167,20 +188,25 @@ CandidateValidity CostAwareFreeStateSampler::displace(const ob::State* ps, const
 
     // Line 11.
     if (std::isnan(pmCost)) {
-      pmCost = cost_(ps, pm, pg);
+      double clearance = 0.0;
+      pmCost = evaluate(ps, pm, pg, length, clearance);
       record(pm, pmCost);
     }
     c = pmCost;
     if (!(cPrev - c > epsilon)) break;  // line 12
   }
 
-  // Every state in seen_ was recorded once: batch samples when drawn, EGD mid-points at line 11.
-  std::stable_sort(seen_.begin(), seen_.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  return finish(pm, out, ptc);
+}
+
+CandidateValidity CostAwareFreeStateSampler::finish(ob::State* fallback, ob::State* out,
+                                                    const ob::PlannerTerminationCondition& ptc) {
+  // Every state in seen_ was recorded once: batch samples when drawn, mid-points when evaluated.
+  std::stable_sort(seen_.begin(), seen_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   if (settings_.validationBudget > 0) {
     unsigned checked = 0;
     for (const auto& entry : seen_) {
-      if (checked >= settings_.validationBudget || ptc()) break;
+      if (checked >= settings_.validationBudget || ptc() || !std::isfinite(entry.first)) break;
       ++checked;
       ob::State* state = entry.second;
       if (si_->isValid(state)) {
@@ -188,11 +214,74 @@ CandidateValidity CostAwareFreeStateSampler::displace(const ob::State* ps, const
         return CandidateValidity::VALID;
       }
     }
-    si_->copyState(out, seen_.empty() ? pm : seen_.front().second);
+    si_->copyState(out, seen_.empty() ? fallback : seen_.front().second);
     return CandidateValidity::INVALID;
   }
-  si_->copyState(out, settings_.keepBest && !seen_.empty() ? seen_.front().second : pm);
+  si_->copyState(out, settings_.keepBest && !seen_.empty() ? seen_.front().second : fallback);
   return CandidateValidity::UNCHECKED;
+}
+
+CandidateValidity CostAwareFreeStateSampler::displaceAdaptive(const ob::State* ps, const ob::State* pm0,
+                                                              const ob::State* pg, ob::State* out,
+                                                              const ob::PlannerTerminationCondition& ptc) {
+  const double length = si_->distance(ps, pg);
+  const double sigma = settings_.sigmaFraction * length;
+  const double rotationSigma = settings_.rotationSigma ? settings_.rotationSigma(length) : -1.0;
+
+  normal_.clear();
+  if (settings_.tangential && gaussian_.translation(ps) != nullptr) {
+    const double* a = gaussian_.translation(ps);
+    const double* b = gaussian_.translation(pg);
+    double norm = 0.0;
+    for (unsigned i = 0; i < gaussian_.translationDimension(); ++i) {
+      normal_.push_back(b[i] - a[i]);
+      norm += normal_.back() * normal_.back();
+    }
+    norm = std::sqrt(norm);
+    if (norm > 1e-12)
+      for (double& v : normal_) v /= norm;
+    else
+      normal_.clear();  // a pure rotation: nothing to be tangential to
+  }
+
+  double scale = 1.0;
+  ob::State* best = take();
+  si_->copyState(best, pm0);
+  double bestClearance = 0.0;
+  double bestCost = evaluate(ps, best, pg, length, bestClearance);
+  record(best, bestCost);
+  // The greedy initialisation is the first batch; later batches are drawn around the best so far.
+  for (unsigned iteration = 0; iteration <= settings_.maxIterations && !ptc(); ++iteration) {
+    if (settings_.stopWhenFree && bestClearance < 0.0) break;
+    ob::State* batchBest = nullptr;
+    double batchCost = std::numeric_limits<double>::infinity();
+    double batchClearance = 0.0;
+    for (unsigned i = 0; i < settings_.k; ++i) {
+      ob::State* sample = take();
+      const double r = rotationSigma < 0.0 ? -1.0 : rotationSigma * scale;
+      if (normal_.empty())
+        gaussian_.sample(sample, best, sigma * scale, r);
+      else
+        gaussian_.sampleTangential(sample, best, normal_, sigma * scale, r);
+      double clearance = 0.0;
+      const double c = evaluate(ps, sample, pg, length, clearance);
+      record(sample, c);
+      if (c < batchCost) {
+        batchCost = c;
+        batchBest = sample;
+        batchClearance = clearance;
+      }
+    }
+    if (batchCost < bestCost) {
+      best = batchBest;
+      bestCost = batchCost;
+      bestClearance = batchClearance;
+    } else {
+      scale *= settings_.sigmaDecay;
+      if (scale < settings_.minSigmaRatio) break;
+    }
+  }
+  return finish(best, out, ptc);
 }
 
 }  // namespace rmpd

@@ -16,7 +16,11 @@ namespace rmpd {
 enum class MidpointUpdate {
   AUTO,   ///< EGD on real-vector spaces, GREEDY on every other space (SE(2), SE(3), ...)
   EGD,    ///< Algorithm 2: p_m += sum_i w_i (p_i - p_m), softmax weights (real-vector spaces only)
-  GREEDY  ///< the paper's SE(3) variant: p_m becomes the lowest-cost of the K samples
+  GREEDY,  ///< the paper's SE(3) variant: p_m becomes the lowest-cost of the K samples
+  /// Not the paper's: an elitist (1+K) evolution strategy. The mid-point moves only to a better
+  /// sample, and sigma shrinks by sigmaDecay after a batch without improvement, so the search can
+  /// settle into a free region far narrower than the initial sigma (a hole in a wall).
+  ADAPTIVE
 };
 
 /** How the softmax of Algorithm 2 scales costs before exponentiating (EGD only; GREEDY ignores h). */
@@ -66,6 +70,22 @@ class CostAwareFreeStateSampler : public MidpointSampler {
     std::function<double(double)> rotationSigma;
     bool keepBest = false;
     unsigned validationBudget = 0;
+    /// > 0: f_clr is counted down to -clearanceCap * d(p_s, p_g) only. Unbounded, the clearance reward
+    /// of open space (tens of units on OMPL.app's meshes) outweighs lambda * f_smt, and mid-points run
+    /// away from the segment towards open space, often next to an end point, so the halves are no
+    /// shorter than the segment and the recursion spins until N_max.
+    double clearanceCap = 0.0;
+    /// In (0, 1): samples with a half longer than this fraction of d(p_s, p_g) are rejected (they
+    /// never become the mid-point), so every displacement makes the recursion progress.
+    double maxHalfRatio = 0.0;
+    // ADAPTIVE only:
+    /// Sample only orthogonally to the segment (in translation): a detour that crosses the obstacle
+    /// sideways instead of sliding along the segment off it, which is where cost minimisation
+    /// otherwise takes a mid-point blocked by a wall (off the wall, not through its hole).
+    bool tangential = false;
+    double sigmaDecay = 0.5;
+    double minSigmaRatio = 1.0 / 32.0;  ///< stop once sigma has shrunk below this fraction
+    bool stopWhenFree = false;          ///< stop once the best state's f_clr is negative
   };
 
   CostAwareFreeStateSampler(ompl::base::SpaceInformationPtr si, LocalGaussianSampler& gaussian, Settings settings);
@@ -85,6 +105,14 @@ class CostAwareFreeStateSampler : public MidpointSampler {
   std::size_t sampleBatch(const ompl::base::State* ps, const ompl::base::State* mean, const ompl::base::State* pg,
                           double sigma, double rotationSigma, const ompl::base::PlannerTerminationCondition& ptc);
   void record(ompl::base::State* state, double cost);
+  /** f(p) with the complete variant's clearance cap and half-length rejection (+inf) applied. */
+  double evaluate(const ompl::base::State* ps, const ompl::base::State* p, const ompl::base::State* pg,
+                  double length, double& clearance);
+  CandidateValidity displaceAdaptive(const ompl::base::State* ps, const ompl::base::State* pm,
+                                     const ompl::base::State* pg, ompl::base::State* out,
+                                     const ompl::base::PlannerTerminationCondition& ptc);
+  CandidateValidity finish(ompl::base::State* fallback, ompl::base::State* out,
+                           const ompl::base::PlannerTerminationCondition& ptc);
 
   ompl::base::SpaceInformationPtr si_;
   LocalGaussianSampler& gaussian_;
@@ -95,6 +123,7 @@ class CostAwareFreeStateSampler : public MidpointSampler {
   std::size_t used_ = 0;
   std::vector<double> batchCosts_;
   std::vector<std::pair<double, ompl::base::State*>> seen_;
+  std::vector<double> normal_;
 };
 
 }  // namespace rmpd

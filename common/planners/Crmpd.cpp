@@ -13,6 +13,9 @@ Crmpd::Crmpd(const ompl::base::SpaceInformationPtr& si) : Rmpd(si, "crmpd") {
   declareParam<std::string>("update", this, &Crmpd::setUpdate, &Crmpd::getUpdate);
   declareParam<bool>("greedy_init", this, &Crmpd::setGreedyInit, &Crmpd::getGreedyInit, "0,1");
   declareParam<std::string>("cost_scaling", this, &Crmpd::setCostScaling, &Crmpd::getCostScaling);
+  declareParam<bool>("keep_best", this, &Crmpd::setKeepBest, &Crmpd::getKeepBest, "0,1");
+  declareParam<unsigned>("validation_budget", this, &Crmpd::setValidationBudget, &Crmpd::getValidationBudget,
+                         "0:1:10000");
   addPlannerProgressProperty("cost evaluations INTEGER", [this] {
     return std::to_string(sampler_ != nullptr ? sampler_->cost().evaluations() : 0);
   });
@@ -34,6 +37,8 @@ std::unique_ptr<MidpointSampler> Crmpd::allocMidpointSampler() {
   settings.update = update_;
   settings.scaling = scaling_;
   settings.greedyInit = greedyInit_;
+  settings.keepBest = keepBest_;
+  settings.validationBudget = validationBudget_;
   auto sampler = std::make_unique<CostAwareFreeStateSampler>(si_, gaussian(), settings);
   sampler_ = sampler.get();
   return sampler;

@@ -23,6 +23,9 @@ namespace rmpd {
  *   greedy_init     true  K samples around the mid-point first; the lowest-cost seeds the search
  *   cost_scaling    none  "none" (the paper's exp(-h f)), "segment" (exp(-h f / d(p_s, p_g))) or
  *                         "range" (STOMP's per-batch normalisation); EGD only
+ * and two fixes, off by default (see CostAwareFreeStateSampler):
+ *   keep_best           false  return the lowest-cost state seen, not Algorithm 2's last mid-point
+ *   validation_budget   0      validity-check up to this many of the lowest-cost states seen
  *
  * Requires a StateValidityChecker whose clearance() is constant time (CountingValidityChecker). */
 class Crmpd : public Rmpd {
@@ -45,6 +48,10 @@ class Crmpd : public Rmpd {
   bool getGreedyInit() const { return greedyInit_; }
   void setCostScaling(const std::string& v) { scaling_ = costScalingFromString(v); }
   std::string getCostScaling() const { return toString(scaling_); }
+  void setKeepBest(bool v) { keepBest_ = v; }
+  bool getKeepBest() const { return keepBest_; }
+  void setValidationBudget(unsigned v) { validationBudget_ = v; }
+  unsigned getValidationBudget() const { return validationBudget_; }
 
  protected:
   std::unique_ptr<MidpointSampler> allocMidpointSampler() override;
@@ -58,6 +65,8 @@ class Crmpd : public Rmpd {
   MidpointUpdate update_ = MidpointUpdate::AUTO;
   bool greedyInit_ = true;
   CostScaling scaling_ = CostScaling::NONE;
+  bool keepBest_ = false;
+  unsigned validationBudget_ = 0;
   const CostAwareFreeStateSampler* sampler_ = nullptr;  ///< owned by Rmpd, for progress properties
 };
 

@@ -16,7 +16,14 @@ double MidpointCost::smoothnessCost(const ompl::base::State* ps, const ompl::bas
 
 double MidpointCost::operator()(const ompl::base::State* ps, const ompl::base::State* p,
                                 const ompl::base::State* pg) const {
-  return clearanceCost(p) + lambda_ * smoothnessCost(ps, p, pg);
+  double clearance = 0.0;
+  return evaluate(ps, p, pg, clearance);
+}
+
+double MidpointCost::evaluate(const ompl::base::State* ps, const ompl::base::State* p, const ompl::base::State* pg,
+                              double& clearance) const {
+  clearance = clearanceCost(p);
+  return clearance + lambda_ * smoothnessCost(ps, p, pg);
 }
 
 }  // namespace rmpd

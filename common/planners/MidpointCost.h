@@ -20,6 +20,9 @@ class MidpointCost {
   MidpointCost(ompl::base::SpaceInformationPtr si, double lambda);
 
   double operator()(const ompl::base::State* ps, const ompl::base::State* p, const ompl::base::State* pg) const;
+  /** f(p), and f_clr(p) in `clearance` (positive in collision). */
+  double evaluate(const ompl::base::State* ps, const ompl::base::State* p, const ompl::base::State* pg,
+                  double& clearance) const;
   double clearanceCost(const ompl::base::State* p) const;
   double smoothnessCost(const ompl::base::State* ps, const ompl::base::State* p, const ompl::base::State* pg) const;
 

@@ -30,6 +30,8 @@ MidpointDisplacement::Outcome MidpointDisplacement::plan(const ob::State* ps, co
                                                          const ob::PlannerTerminationCondition& ptc) {
   used_ = 0;
   displacements_ = 0;
+  collidingCandidates_ = 0;
+  budgetExhausted_ = false;
   stopped_ = false;
   target_ = pg;
   path_.clear();
@@ -54,7 +56,10 @@ bool MidpointDisplacement::connect(const ob::State* ps, const ob::State* pg, con
   }
   for (unsigned alternative = 0; alternative < settings_.alternatives; ++alternative) {
     // The waypoint budget: p_s, p_g and every mid-point made so far.
-    if (2 + displacements_ >= settings_.maxWaypoints) return false;
+    if (2 + displacements_ >= settings_.maxWaypoints) {
+      budgetExhausted_ = true;
+      return false;
+    }
     if (ptc()) {
       stopped_ = true;
       return false;
@@ -73,7 +78,10 @@ bool MidpointDisplacement::connect(const ob::State* ps, const ob::State* pg, con
       // Line 1 of the next level, for the one state it has not seen yet.
       const bool valid = validity == CandidateValidity::UNCHECKED ? si_->isValid(pf)
                                                                   : validity == CandidateValidity::VALID;
-      if (!valid) continue;
+      if (!valid) {
+        ++collidingCandidates_;
+        continue;
+      }
     }
     const std::size_t mark = path_.size();
     if (connect(ps, pf, ptc) && connect(pf, pg, ptc)) return true;

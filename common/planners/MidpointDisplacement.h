@@ -61,6 +61,10 @@ class MidpointDisplacement {
   const Settings& settings() const { return settings_; }
   /** Mid-points created by the last plan(), discarded ones included. */
   unsigned displacements() const { return displacements_; }
+  /** Displaced mid-points of the last plan() that were in collision. */
+  unsigned collidingCandidates() const { return collidingCandidates_; }
+  /** Whether the last plan() ran out of waypoints (rather than only meeting colliding candidates). */
+  bool budgetExhausted() const { return budgetExhausted_; }
 
  private:
   bool connect(const ompl::base::State* ps, const ompl::base::State* pg,
@@ -80,6 +84,8 @@ class MidpointDisplacement {
   const ompl::base::State* target_ = nullptr;
   double bestDistance_ = 0.0;
   unsigned displacements_ = 0;
+  unsigned collidingCandidates_ = 0;
+  bool budgetExhausted_ = false;
   bool stopped_ = false;
 };
 

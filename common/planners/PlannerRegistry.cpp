@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "common/planners/Crmpd.h"
+#include "common/planners/CrmpdRrt.h"
 #include "common/planners/EndpointCheckedPlanner.h"
 #include "common/planners/Rmpd.h"
 
@@ -25,6 +26,7 @@ using Factory = std::function<ompl::base::PlannerPtr(const ompl::base::SpaceInfo
 const std::vector<std::pair<std::string, Factory>>& registry() {
   namespace og = ompl::geometric;
   static const std::vector<std::pair<std::string, Factory>> table = {
+      {"crmpd-rrt", [](const auto& si) { return std::make_shared<CrmpdRrt>(si); }},
       {"crmpd", [](const auto& si) { return std::make_shared<Crmpd>(si); }},
       {"rmpd", [](const auto& si) { return std::make_shared<Rmpd>(si); }},
       {"rrt", [](const auto& si) { return std::make_shared<EndpointCheckedPlanner<og::RRT>>(si); }},
@@ -43,7 +45,7 @@ std::vector<std::string> plannerNames() {
   return names;
 }
 
-std::string defaultPlannerName() { return "rrtconnect"; }
+std::string defaultPlannerName() { return "crmpd-rrt"; }
 
 bool isKnownPlanner(const std::string& name) {
   const auto& table = registry();

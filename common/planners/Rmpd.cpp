@@ -112,6 +112,9 @@ ob::PlannerStatus Rmpd::solve(const ob::PlannerTerminationCondition& ptc) {
       break;
     }
     if (outcome == MidpointDisplacement::Outcome::STOPPED) break;
+    OMPL_DEBUG("%s: attempt %u failed: %u mid-points, %u of them in collision%s", getName().c_str(), attemptsMade_,
+               displacement_->displacements(), displacement_->collidingCandidates(),
+               displacement_->budgetExhausted() ? ", waypoint budget exhausted" : "");
   }
   si_->freeState(startCopy);
   si_->freeState(goalCopy);

@@ -8,3 +8,7 @@ add_executable(test_planners
 )
 target_link_libraries(test_planners PRIVATE rmpd::planners rmpd_planner_test_scenes GTest::gtest_main rmpd_warnings)
 gtest_discover_tests(test_planners DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+# The measuring tool behind the planners' report (not a test): needs the scene loaders.
+add_executable(rmpd-planner-measure PlannerMeasure.cpp)
+target_link_libraries(rmpd-planner-measure PRIVATE rmpd::planners rmpd::problems rmpd_warnings)

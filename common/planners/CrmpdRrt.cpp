@@ -1,0 +1,286 @@
+#include "common/planners/CrmpdRrt.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/tools/config/SelfConfig.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace rmpd {
+
+namespace ob = ompl::base;
+
+CrmpdRrt::CrmpdRrt(const ob::SpaceInformationPtr& si) : ob::Planner(si, "crmpd-rrt") {
+  specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;
+  specs_.approximateSolutions = false;
+  specs_.directed = true;
+  declareParam<double>("range", this, &CrmpdRrt::setRange, &CrmpdRrt::getRange, "0.:1.:10000.");
+  declareParam<unsigned>("attempt_waypoints", this, &CrmpdRrt::setAttemptWaypoints, &CrmpdRrt::getAttemptWaypoints,
+                         "3:1:100000");
+  declareParam<double>("root_attempts", this, &CrmpdRrt::setRootAttempts, &CrmpdRrt::getRootAttempts, "0.:0.05:1.");
+  declareParam<unsigned>("rrt_iterations", this, &CrmpdRrt::setRrtIterations, &CrmpdRrt::getRrtIterations,
+                         "0:10:100000");
+  declareParam<unsigned>("alternatives", this, &CrmpdRrt::setAlternatives, &CrmpdRrt::getAlternatives, "1:1:100");
+  declareParam<unsigned>("k", this, &CrmpdRrt::setK, &CrmpdRrt::getK, "1:1:1000");
+  declareParam<double>("lambda", this, &CrmpdRrt::setLambda, &CrmpdRrt::getLambda, "0.:0.1:100.");
+  declareParam<double>("h", this, &CrmpdRrt::setH, &CrmpdRrt::getH, "0.:0.5:1000.");
+  declareParam<double>("sigma_fraction", this, &CrmpdRrt::setSigmaFraction, &CrmpdRrt::getSigmaFraction,
+                       "0.01:0.01:2.");
+  declareParam<unsigned>("max_iterations", this, &CrmpdRrt::setMaxIterations, &CrmpdRrt::getMaxIterations,
+                         "1:1:100000");
+  declareParam<unsigned>("validation_budget", this, &CrmpdRrt::setValidationBudget, &CrmpdRrt::getValidationBudget,
+                         "0:1:10000");
+  declareParam<double>("rotation_sigma", this, &CrmpdRrt::setRotationSigma, &CrmpdRrt::getRotationSigma,
+                       "-1.:0.1:3.2");
+  addPlannerProgressProperty("rounds INTEGER", [this] { return std::to_string(rounds_); });
+  addPlannerProgressProperty("rrt iterations INTEGER", [this] { return std::to_string(rrtIterationsDone_); });
+  addPlannerProgressProperty("cost evaluations INTEGER", [this] {
+    return std::to_string(midpointSampler_ ? midpointSampler_->cost().evaluations() : 0);
+  });
+  addPlannerProgressProperty("tree states INTEGER", [this] {
+    return std::to_string((startTree_ ? startTree_->size() : 0) + (goalTree_ ? goalTree_->size() : 0));
+  });
+}
+
+CrmpdRrt::~CrmpdRrt() {
+  freeTrees();
+  if (work_ != nullptr) si_->freeState(work_);
+  if (work2_ != nullptr) si_->freeState(work2_);
+}
+
+void CrmpdRrt::setRootAttempts(double v) {
+  if (!(v >= 0.0 && v <= 1.0)) throw std::invalid_argument("crmpd-rrt: root_attempts must be in [0, 1]");
+  rootAttempts_ = v;
+}
+
+void CrmpdRrt::setK(unsigned v) {
+  if (v == 0) throw std::invalid_argument("crmpd-rrt: k must be at least 1");
+  k_ = v;
+}
+
+void CrmpdRrt::setSigmaFraction(double v) {
+  if (!(v > 0.0)) throw std::invalid_argument("crmpd-rrt: sigma_fraction must be positive");
+  sigmaFraction_ = v;
+}
+
+void CrmpdRrt::setLocalSeed(std::uint64_t seed) {
+  rng_.setLocalSeed(static_cast<std::uint_fast32_t>(seed ^ (seed >> 32)));
+}
+
+void CrmpdRrt::setup() {
+  ob::Planner::setup();
+  ompl::tools::SelfConfig sc(si_, getName());
+  sc.configurePlannerRange(range_);
+  auto distance = [this](const Motion* a, const Motion* b) { return si_->distance(a->state, b->state); };
+  if (!startTree_) startTree_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Motion*>(this));
+  if (!goalTree_) goalTree_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Motion*>(this));
+  startTree_->setDistanceFunction(distance);
+  goalTree_->setDistanceFunction(distance);
+  if (!gaussian_) gaussian_ = std::make_unique<LocalGaussianSampler>(si_);
+  if (!sampler_) sampler_ = si_->allocStateSampler();
+  if (work_ == nullptr) work_ = si_->allocState();
+  if (work2_ == nullptr) work2_ = si_->allocState();
+}
+
+void CrmpdRrt::freeTrees() {
+  for (auto* tree : {&startTree_, &goalTree_}) {
+    if (!*tree) continue;
+    std::vector<Motion*> motions;
+    (*tree)->list(motions);
+    for (auto* m : motions) {
+      si_->freeState(m->state);
+      delete m;
+    }
+    (*tree)->clear();
+  }
+  solution_.clear();
+}
+
+void CrmpdRrt::clear() {
+  ob::Planner::clear();
+  freeTrees();
+  rounds_ = 0;
+  rrtIterationsDone_ = 0;
+}
+
+CostAwareFreeStateSampler::Settings CrmpdRrt::samplerSettings() const {
+  CostAwareFreeStateSampler::Settings s;
+  s.lambda = lambda_;
+  s.h = h_;
+  s.k = k_;
+  s.sigmaFraction = sigmaFraction_;
+  s.maxIterations = maxIterations_;
+  s.update = MidpointUpdate::AUTO;
+  s.scaling = CostScaling::SEGMENT;
+  s.greedyInit = true;
+  s.keepBest = true;
+  s.validationBudget = validationBudget_;
+  if (rotationSigma_ >= 0.0) {
+    const double extent = si_->getMaximumExtent();
+    const double sigmaR = rotationSigma_;
+    s.rotationSigma = [sigmaR, extent](double d) { return sigmaR * std::min(1.0, 4.0 * d / extent); };
+  }
+  return s;
+}
+
+CrmpdRrt::Motion* CrmpdRrt::addMotion(Tree& tree, const ob::State* state, Motion* parent, bool startTree) {
+  auto* m = new Motion;
+  m->state = si_->cloneState(state);
+  m->parent = parent;
+  m->startTree = startTree;
+  tree->add(m);
+  return m;
+}
+
+CrmpdRrt::Motion* CrmpdRrt::addChain(Tree& tree, Motion* from, const std::vector<const ob::State*>& chain,
+                                     bool startTree) {
+  Motion* last = from;
+  for (std::size_t i = 1; i < chain.size(); ++i) last = addMotion(tree, chain[i], last, startTree);
+  return last;
+}
+
+void CrmpdRrt::reportSolution(Motion* s, Motion* g, const std::vector<const ob::State*>& bridge) {
+  auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
+  std::vector<const ob::State*> head;
+  for (Motion* m = s; m != nullptr; m = m->parent) head.push_back(m->state);
+  for (auto it = head.rbegin(); it != head.rend(); ++it) path->append(*it);
+  for (std::size_t i = 1; i + 1 < bridge.size(); ++i) path->append(bridge[i]);
+  // RRT-Connect's connection ends in two copies of one state, one in each tree.
+  Motion* tail = g;
+  if (bridge.size() <= 2 && si_->equalStates(s->state, g->state)) tail = g->parent;
+  for (Motion* m = tail; m != nullptr; m = m->parent) path->append(m->state);
+  solution_ = {s, g};
+  pdef_->addSolutionPath(path, false, 0.0, getName());
+}
+
+CrmpdRrt::Grow CrmpdRrt::extend(Tree& tree, bool startTree, const ob::State* target, Motion*& added) {
+  Motion probe;
+  probe.state = const_cast<ob::State*>(target);
+  Motion* near = tree->nearest(&probe);
+  const double d = si_->distance(near->state, target);
+  if (d < 1e-12) {
+    added = near;
+    return Grow::REACHED;
+  }
+  const ob::State* destination = target;
+  if (d > range_) {
+    si_->getStateSpace()->interpolate(near->state, target, range_ / d, work2_);
+    destination = work2_;
+  }
+  // DiscreteMotionValidator checks the destination state first.
+  if (!si_->checkMotion(near->state, destination)) return Grow::TRAPPED;
+  added = addMotion(tree, destination, near, startTree);
+  return destination == target ? Grow::REACHED : Grow::ADVANCED;
+}
+
+bool CrmpdRrt::rrtConnectIteration(bool growStart) {
+  ++rrtIterationsDone_;
+  Tree& grow = growStart ? startTree_ : goalTree_;
+  Tree& other = growStart ? goalTree_ : startTree_;
+  sampler_->sampleUniform(work_);
+  Motion* added = nullptr;
+  if (extend(grow, growStart, work_, added) == Grow::TRAPPED) return false;
+  Motion* last = nullptr;
+  Grow g = Grow::ADVANCED;
+  while (g == Grow::ADVANCED) g = extend(other, !growStart, added->state, last);
+  if (g != Grow::REACHED) return false;
+  const std::vector<const ob::State*> bridge{added->state, last->state};
+  if (growStart)
+    reportSolution(added, last, bridge);
+  else
+    reportSolution(last, added, {last->state, added->state});
+  return true;
+}
+
+bool CrmpdRrt::attempt(Motion* from, Motion* to, const ob::PlannerTerminationCondition& ptc) {
+  const auto outcome = local_->plan(from->state, to->state, ptc);
+  if (outcome == MidpointDisplacement::Outcome::CONNECTED) {
+    if (from->startTree) {
+      reportSolution(from, to, local_->path());
+    } else {
+      const std::vector<const ob::State*> reversed(local_->path().rbegin(), local_->path().rend());
+      reportSolution(to, from, reversed);
+    }
+    return true;
+  }
+  if (outcome == MidpointDisplacement::Outcome::FAILED)
+    addChain(from->startTree ? startTree_ : goalTree_, from, local_->bestPrefix(), from->startTree);
+  return false;
+}
+
+ob::PlannerStatus CrmpdRrt::solve(const ob::PlannerTerminationCondition& ptc) {
+  checkValidity();
+  // Each solve() starts afresh: trees of an earlier query are of no use to this single-query planner.
+  freeTrees();
+  local_.reset();
+  midpointSampler_ = std::make_unique<CostAwareFreeStateSampler>(si_, *gaussian_, samplerSettings());
+  local_ = std::make_unique<MidpointDisplacement>(si_, *midpointSampler_,
+                                                  MidpointDisplacement::Settings{attemptWaypoints_, alternatives_});
+
+  pis_.restart();
+  const ob::State* start = pis_.nextStart();
+  if (start == nullptr) {
+    OMPL_ERROR("%s: no valid start state (in collision or out of bounds)", getName().c_str());
+    return ob::PlannerStatus::INVALID_START;
+  }
+  if (dynamic_cast<const ob::GoalSampleableRegion*>(pdef_->getGoal().get()) == nullptr) {
+    OMPL_ERROR("%s: the goal cannot be sampled", getName().c_str());
+    return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+  }
+  Motion* startRoot = addMotion(startTree_, start, nullptr, true);
+  const ob::State* goal = pis_.nextGoal();
+  if (goal == nullptr) {
+    OMPL_ERROR("%s: no valid goal state (in collision or out of bounds)", getName().c_str());
+    return ob::PlannerStatus::INVALID_GOAL;
+  }
+  Motion* goalRoot = addMotion(goalTree_, goal, nullptr, false);
+
+  bool growStart = true;
+  for (std::uint64_t round = 0; !ptc(); ++round) {
+    ++rounds_;
+    // 1. A cRMPD attempt: the first is the paper's direct one, start to goal.
+    const bool fromStart = round % 2 == 0;
+    Motion* from = fromStart ? startRoot : goalRoot;
+    Motion* to = fromStart ? goalRoot : startRoot;
+    if (round > 0 && rng_.uniform01() >= rootAttempts_) {
+      sampler_->sampleUniform(work_);
+      Motion probe;
+      probe.state = work_;
+      from = (fromStart ? startTree_ : goalTree_)->nearest(&probe);
+      to = (fromStart ? goalTree_ : startTree_)->nearest(from);
+    }
+    if (attempt(from, to, ptc)) return ob::PlannerStatus::EXACT_SOLUTION;
+    // 2. RRT-Connect on the same trees: the probabilistically complete layer.
+    for (unsigned i = 0; i < rrtIterations_ && !ptc(); ++i) {
+      if (rrtConnectIteration(growStart)) return ob::PlannerStatus::EXACT_SOLUTION;
+      growStart = !growStart;
+    }
+  }
+  return ob::PlannerStatus::TIMEOUT;
+}
+
+void CrmpdRrt::getPlannerData(ob::PlannerData& data) const {
+  ob::Planner::getPlannerData(data);
+  for (const auto* tree : {&startTree_, &goalTree_}) {
+    if (!*tree) continue;
+    std::vector<Motion*> motions;
+    (*tree)->list(motions);
+    for (const auto* m : motions) {
+      if (m->parent == nullptr) {
+        if (m->startTree)
+          data.addStartVertex(ob::PlannerDataVertex(m->state, 1));
+        else
+          data.addGoalVertex(ob::PlannerDataVertex(m->state, 2));
+      } else {
+        const int tag = m->startTree ? 1 : 2;
+        data.addEdge(ob::PlannerDataVertex(m->parent->state, tag), ob::PlannerDataVertex(m->state, tag));
+      }
+    }
+  }
+  if (solution_.size() == 2)
+    data.addEdge(ob::PlannerDataVertex(solution_[0]->state, 1), ob::PlannerDataVertex(solution_[1]->state, 2));
+}
+
+}  // namespace rmpd

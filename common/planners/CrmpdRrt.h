@@ -1,0 +1,141 @@
+#pragma once
+
+#include <ompl/base/Planner.h>
+#include <ompl/datastructures/NearestNeighbors.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "common/planners/CostAwareFreeStateSampler.h"
+#include "common/planners/LocalGaussianSampler.h"
+#include "common/planners/MidpointDisplacement.h"
+#include "common/planners/SeedablePlanner.h"
+
+namespace rmpd {
+
+/** crmpd-rrt: the complete cRMPD variant, the project's default planner.
+ *
+ * The paper's Limitations (Li et al., ICAPS 2018, Section 4.5) name two ways past a single cRMPD's
+ * failures: several attempts, and cRMPD as the local planner of a probabilistically complete
+ * top-level planner such as RRT. This planner does both, in rounds, until the termination condition
+ * fires:
+ *
+ *  1. one cRMPD attempt (Algorithm 1 with Algorithm 2's greedy mid-point search and the fixes below)
+ *     between two tree nodes: the start and the goal themselves with probability root_attempts
+ *     (and always in the first round: a restart of the direct attempt), otherwise a node of one tree
+ *     nearest a uniform sample and the other tree's node nearest to that (so attempts cross the gap
+ *     between the trees at ever other places). Directions alternate. A failed attempt is not wasted:
+ *     its connected prefix that got closest to the target joins the tree it started from;
+ *  2. rrt_iterations iterations of RRT-Connect (Kuffner & LaValle, ICRA 2000) on the same two
+ *     trees: extend one tree by a straight step of at most `range` towards a uniform sample, then
+ *     greedily extend the other tree towards the new node. This layer alone is probabilistically
+ *     complete, so the planner is too.
+ *
+ * The fixes of each attempt, measured on OMPL.app's Twistycool and Apartment (see the report in
+ * tests/planners/PlannerMeasure.cpp's header):
+ *  - rotation-aware sigma (rotation_sigma): translations get sigma = sigma_fraction * d(p_s, p_g),
+ *    rotations their own sigma_r = rotation_sigma * min(1, 4 d / maximum extent), instead of OMPL's
+ *    SE(3) sampleGaussian spending the translation's sigma on the rotation (a uniformly random
+ *    orientation for any segment longer than a few units);
+ *  - backtracking (alternatives): a colliding displaced mid-point, or a failed half below it, makes
+ *    the segment try another displacement instead of ending the attempt (the paper's "a middle point,
+ *    once chosen, can no longer be changed");
+ *  - the mid-point search keeps its lowest-cost state and validity-checks up to validation_budget of
+ *    the cheapest states it saw, cheapest first (a colliding optimum no longer ends the attempt);
+ *  - h: SE(2)/SE(3) use the greedy update, where h plays no role; on real-vector spaces the softmax
+ *    scales costs by the segment length (exp(-h f / d)), so h means the same at every map scale.
+ *
+ * Status as Rmpd: EXACT_SOLUTION, INVALID_START, INVALID_GOAL, UNRECOGNIZED_GOAL_TYPE, TIMEOUT. */
+class CrmpdRrt : public ompl::base::Planner, public SeedablePlanner {
+ public:
+  explicit CrmpdRrt(const ompl::base::SpaceInformationPtr& si);
+  ~CrmpdRrt() override;
+
+  ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
+  void setup() override;
+  void clear() override;
+  void getPlannerData(ompl::base::PlannerData& data) const override;
+  void setLocalSeed(std::uint64_t seed) override;
+
+  void setRange(double v) { range_ = v; }
+  double getRange() const { return range_; }
+  void setAttemptWaypoints(unsigned v) { attemptWaypoints_ = v; }
+  unsigned getAttemptWaypoints() const { return attemptWaypoints_; }
+  void setRootAttempts(double v);
+  double getRootAttempts() const { return rootAttempts_; }
+  void setRrtIterations(unsigned v) { rrtIterations_ = v; }
+  unsigned getRrtIterations() const { return rrtIterations_; }
+  void setAlternatives(unsigned v) { alternatives_ = v; }
+  unsigned getAlternatives() const { return alternatives_; }
+  void setK(unsigned v);
+  unsigned getK() const { return k_; }
+  void setLambda(double v) { lambda_ = v; }
+  double getLambda() const { return lambda_; }
+  void setH(double v) { h_ = v; }
+  double getH() const { return h_; }
+  void setSigmaFraction(double v);
+  double getSigmaFraction() const { return sigmaFraction_; }
+  void setMaxIterations(unsigned v) { maxIterations_ = v; }
+  unsigned getMaxIterations() const { return maxIterations_; }
+  void setValidationBudget(unsigned v) { validationBudget_ = v; }
+  unsigned getValidationBudget() const { return validationBudget_; }
+  void setRotationSigma(double v) { rotationSigma_ = v; }
+  double getRotationSigma() const { return rotationSigma_; }
+
+ private:
+  struct Motion {
+    ompl::base::State* state = nullptr;
+    Motion* parent = nullptr;
+    bool startTree = true;
+  };
+  using Tree = std::shared_ptr<ompl::NearestNeighbors<Motion*>>;
+
+  enum class Grow { TRAPPED, ADVANCED, REACHED };
+
+  Motion* addMotion(Tree& tree, const ompl::base::State* state, Motion* parent, bool startTree);
+  /** RRT-Connect's extend: one straight step of at most range_ from the node of `tree` nearest
+   * `target`; the new node in `added`. */
+  Grow extend(Tree& tree, bool startTree, const ompl::base::State* target, Motion*& added);
+  /** One cRMPD attempt from `from` (in its tree) to `to` (in the other); true when it connected. */
+  bool attempt(Motion* from, Motion* to, const ompl::base::PlannerTerminationCondition& ptc);
+  /** One RRT-Connect iteration; true when the trees connected. */
+  bool rrtConnectIteration(bool growStart);
+  /** Adds the states after the first of `chain` to `tree` as a chain hanging from `from`; returns the last. */
+  Motion* addChain(Tree& tree, Motion* from, const std::vector<const ompl::base::State*>& chain, bool startTree);
+  /** Start ... goal through `a` (in one tree), the local path `bridge` (from b's state to a's state),
+   * and `b` (in the other tree). */
+  void reportSolution(Motion* a, Motion* b, const std::vector<const ompl::base::State*>& bridge);
+  void freeTrees();
+  CostAwareFreeStateSampler::Settings samplerSettings() const;
+
+  double range_ = 0.0;
+  unsigned attemptWaypoints_ = 200;
+  double rootAttempts_ = 0.5;
+  unsigned rrtIterations_ = 100;
+  unsigned alternatives_ = 4;
+  unsigned k_ = 10;
+  double lambda_ = 0.5;
+  double h_ = 5.0;
+  double sigmaFraction_ = 1.0 / 6.0;
+  unsigned maxIterations_ = 20;
+  unsigned validationBudget_ = 5;
+  double rotationSigma_ = 0.6;
+
+  ompl::RNG rng_;
+  std::unique_ptr<LocalGaussianSampler> gaussian_;
+  std::unique_ptr<CostAwareFreeStateSampler> midpointSampler_;
+  std::unique_ptr<MidpointDisplacement> local_;
+  Tree startTree_;
+  Tree goalTree_;
+  std::vector<Motion*> solution_;  ///< the motions at the two ends of the connection, for planner data
+  std::uint64_t rounds_ = 0;
+  std::uint64_t rrtIterationsDone_ = 0;
+  ompl::base::StateSamplerPtr sampler_;
+  ompl::base::State* work_ = nullptr;
+  ompl::base::State* work2_ = nullptr;
+  bool connected_ = false;
+};
+
+}  // namespace rmpd
