@@ -9,6 +9,14 @@ add_executable(test_planners
 target_link_libraries(test_planners PRIVATE rmpd::planners rmpd_planner_test_scenes GTest::gtest_main rmpd_warnings)
 gtest_discover_tests(test_planners DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
+# The narrow-passage problems need the scene loaders (rmpd::problems) and, for Twistycool, the shared
+# OMPL.app data; those tests skip when it is absent.
+add_executable(test_planners_narrow NarrowPassageTest.cpp)
+target_link_libraries(test_planners_narrow
+  PRIVATE rmpd::planners rmpd::problems rmpd_planner_test_scenes GTest::gtest_main rmpd_warnings)
+target_compile_definitions(test_planners_narrow PRIVATE RMPD_SHARED_DIR="${RMPD_SHARED_DIR}")
+gtest_discover_tests(test_planners_narrow DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
 # The measuring tool behind the planners' report (not a test): needs the scene loaders.
 add_executable(rmpd-planner-measure PlannerMeasure.cpp)
 target_link_libraries(rmpd-planner-measure PRIVATE rmpd::planners rmpd::problems rmpd_warnings)
