@@ -8,6 +8,7 @@
 
 #include <ompl/base/ScopedState.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -48,10 +49,16 @@ std::string allPlanners() {
 
 bool onPath(const std::string& program) { return std::system(("command -v " + program + " >/dev/null 2>&1").c_str()) == 0; }
 
-class BenchSmoke : public ::testing::TestWithParam<std::pair<std::string, double>> {
+struct SmokeCase {
+  std::string problem;
+  double timeLimit;
+  std::string planners;  ///< empty: every registered planner and crmpd-par
+};
+
+class BenchSmoke : public ::testing::TestWithParam<SmokeCase> {
  protected:
   void SetUp() override {
-    dir_ = fs::path(testing::TempDir()) / ("rmpd-bench-smoke-" + GetParam().first + "-" + std::to_string(getpid()));
+    dir_ = fs::path(testing::TempDir()) / ("rmpd-bench-smoke-" + GetParam().problem + "-" + std::to_string(getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -62,13 +69,19 @@ class BenchSmoke : public ::testing::TestWithParam<std::pair<std::string, double
   /** Runs the tool; returns its exit status. */
   int runBench() {
     std::ostringstream command;
-    command << RMPD_BENCH_EXE << " --problem " << GetParam().first << " --planners " << allPlanners() << " --runs "
-            << kRuns << " --time " << GetParam().second << " --seed 7 --instances 2 --quiet"
+    command << RMPD_BENCH_EXE << " --problem " << GetParam().problem << " --planners " << planners() << " --runs "
+            << kRuns << " --time " << GetParam().timeLimit << " --seed 7 --instances 2 --quiet"
             << " --json " << dir_ / "report.json" << " --log " << dir_ / "bench.log" << " --plot "
             << dir_ / "plot.svg" << " --save-paths " << dir_ / "paths" << " >" << dir_ / "table.txt" << " 2>"
             << dir_ / "stderr.txt";
     const int status = std::system(command.str().c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+
+  std::string planners() const { return GetParam().planners.empty() ? allPlanners() : GetParam().planners; }
+  std::size_t plannerCount() const {
+    const std::string list = planners();
+    return static_cast<std::size_t>(std::count(list.begin(), list.end(), ',')) + 1;
   }
 
   fs::path dir_;
@@ -138,8 +151,8 @@ void validatePath(const rmpd::Problem& problem, const std::vector<std::vector<do
 }  // namespace
 
 TEST_P(BenchSmoke, WritesTheReportLogPlotAndValidPaths) {
-  const std::string problemName = GetParam().first;
-  const double timeLimit = GetParam().second;
+  const std::string problemName = GetParam().problem;
+  const double timeLimit = GetParam().timeLimit;
   ASSERT_EQ(runBench(), 0) << readFile(dir_ / "stderr.txt");
 
   // The JSON schema of the benchmark issue, key for key and type for type.
@@ -152,7 +165,7 @@ TEST_P(BenchSmoke, WritesTheReportLogPlotAndValidPaths) {
   ASSERT_EQ(report.find("time_limit")->type(), Type::REAL);
   EXPECT_DOUBLE_EQ(report.find("time_limit")->asNumber(), timeLimit);
   const auto& planners = report.find("planners")->asArray();
-  ASSERT_EQ(planners.size(), rmpd::plannerNames().size() + 1);
+  ASSERT_EQ(planners.size(), plannerCount());
 
   const auto problem = rmpd::buildProblem(rmpd::loadScene(problemName));
   unsigned pathsChecked = 0;
@@ -222,9 +235,10 @@ TEST_P(BenchSmoke, WritesTheReportLogPlotAndValidPaths) {
   EXPECT_EQ(std::stoul(readFile(dir_ / "count.txt")), planners.size() * kRuns);
 }
 
-// narrow2d at the paper's 0.5 s; wallhole (SE3) with a short limit: failures are allowed, only the
-// outputs' form and the paths' validity are asserted.
+// Every planner on narrow2d at the paper's 0.5 s and on wallhole (SE3) with a short limit: failures
+// are allowed, only the outputs' form and the paths' validity are asserted. corridor with two
+// planners that solve it within seconds, so that SE(3) paths are re-validated too.
 INSTANTIATE_TEST_SUITE_P(Problems, BenchSmoke,
-                         ::testing::Values(std::make_pair(std::string("narrow2d"), 0.5),
-                                           std::make_pair(std::string("wallhole"), 1.0)),
-                         [](const auto& info) { return info.param.first; });
+                         ::testing::Values(SmokeCase{"narrow2d", 0.5, ""}, SmokeCase{"wallhole", 1.0, ""},
+                                           SmokeCase{"corridor", 5.0, "rrtconnect,crmpd-rrt"}),
+                         [](const auto& info) { return info.param.problem; });
