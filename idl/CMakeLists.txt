@@ -31,6 +31,7 @@ add_library(rmpd_idl
   DdsWriter.cpp
   Messages.cpp
   RequestFailure.cpp
+  SceneManifest.cpp
   SceneStoreFile.cpp
   Topics.cpp
   WireConversions.cpp
@@ -39,4 +40,4 @@ add_library(rmpd::idl ALIAS rmpd_idl)
 target_include_directories(rmpd_idl PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rmpd_idl
   PUBLIC rmpd::core CycloneDDS::ddsc
-  PRIVATE rmpd_idl_wire rmpd_idl_proto rmpd_warnings)
+  PRIVATE rmpd_idl_wire rmpd_idl_proto rmpd::geometry rmpd::problems rmpd_warnings)

@@ -4,11 +4,6 @@
 #   PendingRequest   one request's exactly-one-answer guarantee; PlanService: the request path
 #   WorkerPool       the threads that plan; ResultPublisher / StatusPublisher: the writers
 #   Server           the DDS participant and receive loop; ServerMain: rmpd-server's main()
-if(NOT TARGET rmpd::problems OR NOT TARGET rmpd::tools)
-  message(STATUS "rmpd-server: not built until rmpd::problems and rmpd::tools exist")
-  return()
-endif()
-
 add_library(rmpd_server
   PendingRequest.cpp
   PlanService.cpp

@@ -1,18 +1,16 @@
 # rmpd-server's parts without DDS (scene store, queue, tracker, validation, conversions), and the real
 # server process on loopback driven by a minimal client on rmpd::idl.
-if(NOT TARGET rmpd::server)
-  return()
-endif()
-
 add_executable(test_server
   ConversionsTest.cpp
   RequestQueueTest.cpp
   RequestValidatorTest.cpp
+  SceneManifestTest.cpp
   SceneStoreFileTest.cpp
   SceneStoreTest.cpp
 )
 target_link_libraries(test_server PRIVATE rmpd::server rmpd::idl rmpd_idl_wire rmpd::problems rmpd::planners
                                           rmpd::tools GTest::gtest_main rmpd_warnings)
+target_compile_definitions(test_server PRIVATE RMPD_SHARED_DIR="${RMPD_SHARED_DIR}")
 gtest_discover_tests(test_server DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 180)
 
 add_executable(test_server_process
