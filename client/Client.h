@@ -1,0 +1,118 @@
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <future>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "common/core/SceneDescription.h"
+#include "idl/Messages.h"
+
+namespace rmpd {
+
+/** No server was discovered, or none did what was asked (acknowledge a scene, answer a request)
+ * in time. Its message says what was waited for and for how long. */
+class ServiceUnavailable : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/** A server refused a scene upload (malformed, or its collision structures could not be built);
+ * the message is the server's reason. */
+class SceneRejected : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/** A client of rmpd servers on one DDS domain: what robots and the `rmpd` CLI link.
+ *
+ * - Results: the client subscribes to PlanResult in its own partition "rmpd.client.<clientId>", so it
+ *   receives only its own results. Request ids are unique per client and increase monotonically.
+ * - Discovery: nothing is sent before a server is known (its ServerStatus seen alive and the
+ *   request reader matched); that wait is bounded by Options::discoveryTimeout and ends with
+ *   ServiceUnavailable.
+ * - Every submitted request's future becomes ready exactly once: with the server's PlanResult, or
+ *   with ServiceUnavailable when no result came within the request's budget plus Options::replyGrace
+ *   or when every server died meanwhile. A result that arrives twice is dropped and counted
+ *   (statistics().duplicates) — the load generator checks that it stays 0.
+ *
+ * Thread safe: every method may be called from any thread. */
+class Client {
+ public:
+  struct Options {
+    int domain = 0;
+    std::string clientId;            ///< empty = host name, process id and a random suffix
+    std::string configFile;          ///< a Cyclone XML file; empty = CYCLONEDDS_URI as usual
+    double discoveryTimeout = 10.0;  ///< seconds to wait for a server before sending
+    double replyGrace = 10.0;        ///< seconds beyond a request's budget before giving up on it
+  };
+
+  struct Statistics {
+    std::uint64_t submitted = 0;
+    std::uint64_t answered = 0;    ///< futures completed with a server's result
+    std::uint64_t failed = 0;      ///< futures completed with ServiceUnavailable
+    std::uint64_t duplicates = 0;  ///< results for a request already answered
+    std::uint64_t late = 0;        ///< results for a request that had already failed (timed out)
+    std::uint64_t strays = 0;      ///< results for a request id this client never sent
+  };
+
+  struct PendingPlan {
+    std::uint64_t requestId = 0;
+    std::future<msg::PlanResult> result;
+  };
+
+  explicit Client(Options options);
+  ~Client();
+  Client(const Client&) = delete;
+  Client& operator=(const Client&) = delete;
+
+  const std::string& clientId() const;
+
+  /** The servers alive now (possibly none), ordered by server id. */
+  std::vector<msg::ServerStatus> servers() const;
+
+  /** Blocks until at least one server is alive and the request path to it is matched; returns the
+   * servers alive then. Throws ServiceUnavailable after `timeout`. */
+  std::vector<msg::ServerStatus> waitForServers(std::chrono::duration<double> timeout) const;
+
+  /** Validates `scene` (std::invalid_argument naming the problem) and publishes it as `version` on
+   * the TRANSIENT_LOCAL Scene topic. Does not wait for a server: one that starts later while this
+   * client lives still receives it. The sample stays available only while this client lives, so a
+   * short-lived publisher calls waitForScene() before it exits (a server then holds it durably). */
+  void putScene(const SceneDescription& scene, std::uint64_t version);
+
+  /** Blocks until some server lists `name` at `version` or above, ready; returns that server's
+   * status. Throws SceneRejected as soon as a server reports it refused `name`@`version` (with its
+   * reason), and ServiceUnavailable after `timeout`, saying what the servers do list for `name`. */
+  msg::ServerStatus waitForScene(const std::string& name, std::uint64_t version,
+                                 std::chrono::duration<double> timeout) const;
+
+  /** The version scheme of `scene put`: the current time in milliseconds since the Unix epoch, or
+   * one more than the highest version any alive server lists for `name` when that is larger. So a
+   * re-put always replaces the scene, even right after a server restart from its state dir, and
+   * versions stay readable as dates. */
+  std::uint64_t nextSceneVersion(const std::string& name) const;
+
+  /** Sends `request` with this client's id and the next request id (both overwritten). Waits for a
+   * server first; throws ServiceUnavailable when none appears. */
+  PendingPlan submit(msg::PlanRequest request);
+  std::future<msg::PlanResult> plan(msg::PlanRequest request) { return submit(std::move(request)).result; }
+
+  /** Asks the servers to stop request `requestId` of this client; its future then completes with
+   * CANCELLED (or with the result it had already reached). Unknown ids are ignored by the server. */
+  void cancel(std::uint64_t requestId);
+
+  Statistics statistics() const;
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/** host name, process id and 8 random hex digits: unique per process, readable in server logs. */
+std::string makeClientId();
+
+}  // namespace rmpd

@@ -1,0 +1,69 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace rmpd {
+
+/** A command line the CLI cannot run: wrong command, missing or malformed option. Its message
+ * names the option and what was expected; the CLI prints it with the usage and exits with 2. */
+class UsageError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+/** The parsed command line of `rmpd`. The forms (acceptance checks use them verbatim):
+ *   rmpd --domain N scene put (FILE.cfg | FILE.pbtxt | builtin:NAME) [--name NAME] [--version V]
+ *   rmpd --domain N plan --scene NAME [--start "v1 v2 ..."] [--goal "..."] [--planner NAME]
+ *        [--instances K] [--time T] [--objective length|smoothness] [--seed S] [--json] [--out FILE.path]
+ *        [--scene-version V] [--no-post-process]
+ *   rmpd --domain N status [--json]
+ * and on every command `--wait S`: how long to wait for a server (and, for `scene put`, for a
+ * server to report the scene ready), and `--config FILE`: a Cyclone XML file (deploy/) instead of
+ * CYCLONEDDS_URI. Options may come in any order after the command; --domain, --wait and --config
+ * also before it.
+ *
+ * Only syntax is checked here: a number must be a number. Whether a value makes sense (a zero
+ * budget, a start of the wrong dimension, NaN) is the server's call, so that there is one place that
+ * decides and the CLI shows the server's own message. */
+struct CliArguments {
+  enum class Command { HELP, SCENE_PUT, PLAN, STATUS };
+
+  Command command = Command::HELP;
+  int domain = 0;
+  std::string configFile;  ///< --config: a Cyclone XML file; empty = CYCLONEDDS_URI
+  double waitSeconds = 10.0;
+  bool json = false;
+
+  // scene put
+  std::string sceneSpec;
+  std::string sceneName;                      ///< empty = the file's stem or the built-in's name
+  std::optional<std::uint64_t> sceneVersion;  ///< put: the version to publish; plan: the version required
+
+  // plan
+  std::string scene;
+  std::vector<double> start;  ///< empty = the scene's default query
+  std::vector<double> goal;
+  std::string planner;     ///< empty = the server's default
+  unsigned instances = 0;  ///< 0 = the server's default
+  double timeBudget = 10.0;
+  std::string objective = "length";
+  std::uint64_t seed = 0;
+  bool postProcess = true;
+  std::string outFile;
+};
+
+/** `args` excludes the program name. Throws UsageError. */
+CliArguments parseCliArguments(const std::vector<std::string>& args);
+
+/** The usage text printed for `rmpd --help` and after a UsageError. */
+std::string cliUsage();
+
+/** "v1 v2 ..." (spaces or commas) as numbers; throws UsageError naming `option` on a non-number.
+ * "nan" and "inf" are accepted: the server reports them as a bad request. */
+std::vector<double> parseStateValues(const std::string& text, const std::string& option);
+
+}  // namespace rmpd

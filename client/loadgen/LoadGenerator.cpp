@@ -1,0 +1,208 @@
+#include "client/loadgen/LoadGenerator.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+namespace rmpd {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr const char* kSceneName = "loadgen-open";
+constexpr double kRequestBudget = 2.0;  // seconds; a straight line takes microseconds
+constexpr std::chrono::seconds kUploadTimeout{120};
+
+double millisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+/** An open 10 m x 10 m map with one obstacle cell in a corner (an empty map would be a degenerate
+ * distance transform): every straight segment between the query points below is free. */
+SceneDescription openScene() {
+  SceneDescription scene;
+  scene.name = kSceneName;
+  scene.space = SpaceKind::R2;
+  scene.bitmap.width = 100;
+  scene.bitmap.height = 100;
+  scene.bitmap.cellSize = 0.1;
+  scene.bitmap.occupied.assign(100 * 100, 0);
+  scene.bitmap.occupied[100 * 100 - 1] = 1;
+  scene.defaultQuery = Query{{2.0, 2.0}, {4.0, 3.0}};
+  return scene;
+}
+
+}  // namespace
+
+Percentiles Percentiles::of(std::vector<double> samples) {
+  Percentiles p;
+  if (samples.empty()) return p;
+  std::sort(samples.begin(), samples.end());
+  const auto rank = [&](double q) {
+    const auto i = static_cast<std::size_t>(std::ceil(q * static_cast<double>(samples.size()))) - 1;
+    return samples[std::min(i, samples.size() - 1)];
+  };
+  p.p50 = rank(0.50);
+  p.p99 = rank(0.99);
+  p.max = samples.back();
+  return p;
+}
+
+LoadGenerator::LoadGenerator(LoadOptions options) : options_(std::move(options)) {}
+
+Client::Options LoadGenerator::clientOptions() const {
+  return options_.client;
+}
+
+msg::PlanRequest LoadGenerator::trivialRequest(std::uint64_t seed) const {
+  msg::PlanRequest request;
+  request.scene = kSceneName;
+  request.planner = options_.planner;
+  // Vary the query a little so that no cache could answer it; every segment stays free.
+  const double offset = static_cast<double>(seed % 100) * 0.02;
+  request.start = {2.0 + offset, 2.0};
+  request.goal = {4.0 + offset, 3.0};
+  request.instances = 1;
+  request.timeBudget = kRequestBudget;
+  request.seed = seed;
+  request.postProcess = false;
+  return request;
+}
+
+void LoadGenerator::uploadTrivialScene() {
+  measureUpload(openScene());
+}
+
+double LoadGenerator::measureUpload(const SceneDescription& scene) {
+  Client client(clientOptions());
+  client.waitForServers(std::chrono::duration<double>(options_.client.discoveryTimeout));
+  const std::uint64_t version = client.nextSceneVersion(scene.name);
+  const auto start = Clock::now();
+  client.putScene(scene, version);
+  client.waitForScene(scene.name, version, kUploadTimeout);
+  return millisecondsSince(start) / 1000.0;
+}
+
+OverheadFigures LoadGenerator::measureOverhead() {
+  Client client(clientOptions());
+  client.waitForServers(std::chrono::duration<double>(options_.client.discoveryTimeout));
+  // Warm-up: the first requests pay for lazily created writers and matching on the server.
+  for (int i = 0; i < 20; ++i) client.plan(trivialRequest(1000000 + i)).get();
+
+  OverheadFigures figures;
+  std::vector<double> overhead;
+  std::vector<double> transport;
+  std::vector<double> roundTrip;
+  for (unsigned i = 0; i < options_.overheadRequests; ++i) {
+    const auto start = Clock::now();
+    const msg::PlanResult result = client.plan(trivialRequest(i)).get();
+    const double rtt = millisecondsSince(start);
+    if (result.status != msg::PlanStatus::SOLVED) ++figures.notSolved;
+    roundTrip.push_back(rtt);
+    overhead.push_back(rtt - result.planningTime * 1000.0);
+    transport.push_back(rtt - result.serverTime * 1000.0);
+  }
+  figures.requests = options_.overheadRequests;
+  figures.overhead = Percentiles::of(overhead);
+  figures.transport = Percentiles::of(transport);
+  figures.roundTrip = Percentiles::of(roundTrip);
+  return figures;
+}
+
+ThroughputFigures LoadGenerator::measureThroughput(unsigned clients) {
+  std::vector<std::unique_ptr<Client>> pool;
+  for (unsigned c = 0; c < clients; ++c) {
+    pool.push_back(std::make_unique<Client>(clientOptions()));
+    pool.back()->waitForServers(std::chrono::duration<double>(options_.client.discoveryTimeout));
+    pool.back()->plan(trivialRequest(c)).get();  // warm-up, as above
+  }
+  std::atomic<std::uint64_t> answered{0};
+  std::atomic<unsigned> notSolved{0};
+  const auto start = Clock::now();
+  const auto end = start + std::chrono::duration_cast<Clock::duration>(
+                               std::chrono::duration<double>(options_.throughputSeconds));
+  std::vector<std::thread> threads;
+  for (unsigned c = 0; c < clients; ++c) {
+    threads.emplace_back([&, c] {
+      // Closed loop: one request in flight per client, as a robot waiting for its plan.
+      for (std::uint64_t i = 0; Clock::now() < end; ++i) {
+        const auto result = pool[c]->plan(trivialRequest(i)).get();
+        if (result.status != msg::PlanStatus::SOLVED) ++notSolved;
+        ++answered;
+      }
+    });
+  }
+  for (auto& t : threads) t.join();
+  ThroughputFigures figures;
+  figures.clients = clients;
+  figures.answered = answered.load();
+  figures.seconds = millisecondsSince(start) / 1000.0;
+  figures.requestsPerSecond = static_cast<double>(figures.answered) / figures.seconds;
+  figures.notSolved = notSolved.load();
+  return figures;
+}
+
+IntegrityFigures LoadGenerator::checkIntegrity() {
+  const unsigned clients = std::max(1u, options_.integrityClients);
+  std::vector<std::unique_ptr<Client>> pool;
+  for (unsigned c = 0; c < clients; ++c) {
+    pool.push_back(std::make_unique<Client>(clientOptions()));
+    pool.back()->waitForServers(std::chrono::duration<double>(options_.client.discoveryTimeout));
+  }
+  IntegrityFigures figures;
+  std::mutex mutex;
+  const auto start = Clock::now();
+  std::vector<std::thread> threads;
+  for (unsigned c = 0; c < clients; ++c) {
+    const unsigned share =
+        options_.integrityRequests / clients + (c < options_.integrityRequests % clients ? 1 : 0);
+    threads.emplace_back([&, c, share] {
+      Client& client = *pool[c];
+      std::deque<Client::PendingPlan> inFlight;
+      IntegrityFigures local;
+      const auto settle = [&] {
+        Client::PendingPlan pending = std::move(inFlight.front());
+        inFlight.pop_front();
+        try {
+          const msg::PlanResult result = pending.result.get();
+          if (result.requestId != pending.requestId || result.clientId != client.clientId())
+            ++local.mismatched;
+          ++local.answeredOnce;
+          ++local.statuses[msg::toString(result.status)];
+        } catch (const ServiceUnavailable&) {
+          ++local.lost;
+        }
+      };
+      for (unsigned i = 0; i < share; ++i) {
+        if (inFlight.size() >= options_.integrityWindow) settle();
+        inFlight.push_back(client.submit(trivialRequest(i)));
+        ++local.sent;
+      }
+      while (!inFlight.empty()) settle();
+      std::lock_guard lock(mutex);
+      figures.sent += local.sent;
+      figures.answeredOnce += local.answeredOnce;
+      figures.lost += local.lost;
+      figures.mismatched += local.mismatched;
+      for (const auto& [status, n] : local.statuses) figures.statuses[status] += n;
+    });
+  }
+  for (auto& t : threads) t.join();
+  figures.seconds = millisecondsSince(start) / 1000.0;
+  // Duplicates arrive after their request's first answer: give stragglers a moment before counting.
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  for (const auto& client : pool) {
+    const auto stats = client->statistics();
+    figures.duplicates += stats.duplicates + stats.late;
+    figures.strays += stats.strays;
+  }
+  return figures;
+}
+
+}  // namespace rmpd

@@ -1,0 +1,80 @@
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "client/Client.h"
+
+namespace rmpd {
+
+/** What rmpd-loadgen measures, on a running server (see main.cpp for the command line). */
+struct LoadOptions {
+  Client::Options client;
+  std::string planner = "rrtconnect";  ///< for the trivial requests: a straight line solves them at once
+  unsigned overheadRequests = 2000;
+  std::vector<unsigned> throughputClients = {1, 4, 16};
+  double throughputSeconds = 5.0;
+  unsigned integrityRequests = 10000;
+  unsigned integrityClients = 4;
+  unsigned integrityWindow = 8;  ///< requests in flight per client
+  std::string apartment;         ///< an OMPL.app .cfg to time upload-until-ready with; empty = skip
+};
+
+/** Latency percentiles in milliseconds (nearest rank). */
+struct Percentiles {
+  double p50 = 0.0;
+  double p99 = 0.0;
+  double max = 0.0;
+  static Percentiles of(std::vector<double> samplesMs);
+};
+
+struct OverheadFigures {
+  unsigned requests = 0;
+  Percentiles overhead;   ///< client round trip minus the planners' own time (PlanResult.planning_time_s)
+  Percentiles transport;  ///< client round trip minus the server's receipt-to-publication time
+  Percentiles roundTrip;
+  unsigned notSolved = 0;
+};
+
+struct ThroughputFigures {
+  unsigned clients = 0;
+  std::uint64_t answered = 0;
+  double seconds = 0.0;
+  double requestsPerSecond = 0.0;
+  unsigned notSolved = 0;
+};
+
+struct IntegrityFigures {
+  std::uint64_t sent = 0;
+  std::uint64_t answeredOnce = 0;
+  std::uint64_t lost = 0;        ///< futures that ended without a result (ServiceUnavailable)
+  std::uint64_t duplicates = 0;  ///< second results for one request, as counted by the clients
+  std::uint64_t strays = 0;      ///< results for requests a client never sent
+  std::uint64_t mismatched = 0;  ///< results whose key differs from their request's
+  std::map<std::string, std::uint64_t> statuses;
+  double seconds = 0.0;
+};
+
+/** Runs each measurement against the servers of options.client.domain. Uploads its own scene
+ * "loadgen-open" (an obstacle-free 2D map) first, so that it needs nothing but a running server. */
+class LoadGenerator {
+ public:
+  explicit LoadGenerator(LoadOptions options);
+
+  void uploadTrivialScene();
+  OverheadFigures measureOverhead();
+  ThroughputFigures measureThroughput(unsigned clients);
+  IntegrityFigures checkIntegrity();
+  /** Seconds from publishing the scene to a server reporting it ready. */
+  double measureUpload(const SceneDescription& scene);
+
+ private:
+  msg::PlanRequest trivialRequest(std::uint64_t seed) const;
+  Client::Options clientOptions() const;
+
+  LoadOptions options_;
+};
+
+}  // namespace rmpd

@@ -1,0 +1,155 @@
+// rmpd-loadgen: measures the service on a running rmpd-server (a benchmark, not a test).
+//
+//   rmpd-server --domain 42 --threads 2 --state-dir /tmp/rmpd-load &
+//   rmpd-loadgen --domain 42 [--apartment ../shared/omplapp/3D/Apartment.cfg]
+//
+// Reports: service overhead (client round trip minus the server's own planning time) for trivial
+// straight-line requests, p50/p99; throughput with 1, 4 and 16 concurrent closed-loop clients;
+// lost and duplicated results over 10,000 pipelined requests; Apartment upload-until-ready time.
+#include <charconv>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "client/loadgen/LoadGenerator.h"
+#include "common/problems/SceneLoader.h"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: rmpd-loadgen [--domain N] [--config FILE.xml] [--planner NAME]
+                    [--overhead-requests N] [--throughput-clients 1,4,16] [--throughput-seconds S]
+                    [--integrity-requests N] [--integrity-clients C] [--window W]
+                    [--apartment FILE.cfg] [--skip overhead,throughput,integrity]
+)";
+
+unsigned toUnsigned(const std::string& text, const std::string& option) {
+  unsigned v = 0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size())
+    throw std::invalid_argument(option + " expects a non-negative integer, got '" + text + "'");
+  return v;
+}
+
+std::vector<std::string> split(const std::string& text) {
+  std::vector<std::string> parts;
+  std::stringstream in(text);
+  for (std::string part; std::getline(in, part, ',');)
+    if (!part.empty()) parts.push_back(part);
+  return parts;
+}
+
+void print(const char* label, const rmpd::Percentiles& p) {
+  std::printf("  %-44s p50 %8.3f ms   p99 %8.3f ms   max %8.3f ms\n", label, p.p50, p.p99, p.max);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  rmpd::LoadOptions options;
+  std::vector<std::string> skip;
+  try {
+    const std::vector<std::string> args(argv + 1, argv + argc);
+    for (std::size_t i = 0; i < args.size(); ++i) {
+      const std::string& a = args[i];
+      const auto value = [&]() -> const std::string& {
+        if (i + 1 >= args.size()) throw std::invalid_argument(a + " needs a value");
+        return args[++i];
+      };
+      if (a == "--domain")
+        options.client.domain = static_cast<int>(toUnsigned(value(), a));
+      else if (a == "--config")
+        options.client.configFile = value();
+      else if (a == "--planner")
+        options.planner = value();
+      else if (a == "--overhead-requests")
+        options.overheadRequests = toUnsigned(value(), a);
+      else if (a == "--throughput-seconds")
+        options.throughputSeconds = std::stod(value());
+      else if (a == "--integrity-requests")
+        options.integrityRequests = toUnsigned(value(), a);
+      else if (a == "--integrity-clients")
+        options.integrityClients = toUnsigned(value(), a);
+      else if (a == "--window")
+        options.integrityWindow = std::max(1u, toUnsigned(value(), a));
+      else if (a == "--apartment")
+        options.apartment = value();
+      else if (a == "--skip")
+        skip = split(value());
+      else if (a == "--throughput-clients") {
+        options.throughputClients.clear();
+        for (const auto& c : split(value())) options.throughputClients.push_back(toUnsigned(c, a));
+      } else if (a == "--help" || a == "-h") {
+        std::cout << kUsage;
+        return 0;
+      } else {
+        throw std::invalid_argument("unknown argument '" + a + "'");
+      }
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "rmpd-loadgen: " << e.what() << "\n" << kUsage;
+    return 2;
+  }
+  const auto skipped = [&](const std::string& phase) {
+    return std::find(skip.begin(), skip.end(), phase) != skip.end();
+  };
+
+  try {
+    rmpd::LoadGenerator generator(options);
+    rmpd::Client probe(options.client);
+    const auto servers = probe.waitForServers(std::chrono::duration<double>(options.client.discoveryTimeout));
+    std::printf("rmpd-loadgen on domain %d: %zu server(s); %s: %u threads, queue capacity %u; planner %s\n",
+                options.client.domain, servers.size(), servers.front().serverId.c_str(),
+                servers.front().threads, servers.front().queueCapacity, options.planner.c_str());
+    generator.uploadTrivialScene();
+
+    if (!skipped("overhead")) {
+      const auto f = generator.measureOverhead();
+      std::printf("service overhead, %u sequential trivial requests (%u not SOLVED):\n", f.requests,
+                  f.notSolved);
+      print("round trip minus planning time (overhead)", f.overhead);
+      print("round trip minus server time (transport)", f.transport);
+      print("round trip", f.roundTrip);
+    }
+    if (!skipped("throughput")) {
+      std::printf("throughput, closed loop, one request in flight per client, %.1f s each:\n",
+                  options.throughputSeconds);
+      for (const unsigned c : options.throughputClients) {
+        const auto f = generator.measureThroughput(c);
+        std::printf("  %2u client(s): %8.1f requests/s  (%llu answered, %u not SOLVED)\n", f.clients,
+                    f.requestsPerSecond, static_cast<unsigned long long>(f.answered), f.notSolved);
+      }
+    }
+    int exitStatus = 0;
+    if (!skipped("integrity")) {
+      const auto f = generator.checkIntegrity();
+      std::printf("integrity, %llu requests from %u clients, %u in flight each, %.1f s:\n",
+                  static_cast<unsigned long long>(f.sent), options.integrityClients, options.integrityWindow,
+                  f.seconds);
+      std::printf("  answered once %llu, lost %llu, duplicated %llu, strays %llu, mismatched keys %llu\n",
+                  static_cast<unsigned long long>(f.answeredOnce), static_cast<unsigned long long>(f.lost),
+                  static_cast<unsigned long long>(f.duplicates), static_cast<unsigned long long>(f.strays),
+                  static_cast<unsigned long long>(f.mismatched));
+      std::printf("  statuses:");
+      for (const auto& [status, n] : f.statuses)
+        std::printf(" %s %llu", status.c_str(), static_cast<unsigned long long>(n));
+      std::printf("\n");
+      if (f.lost + f.duplicates + f.strays + f.mismatched > 0) exitStatus = 1;
+    }
+    if (!options.apartment.empty()) {
+      const rmpd::SceneDescription scene = rmpd::loadScene(options.apartment);
+      std::size_t triangles = scene.environment.triangles.size();
+      for (const auto& part : scene.robot) triangles += part.triangles.size();
+      const double seconds = generator.measureUpload(scene);
+      std::printf("upload of %s (%zu triangles) until a server reports it ready: %.3f s\n",
+                  scene.name.c_str(), triangles, seconds);
+    } else {
+      std::printf("upload: skipped (give --apartment PATH/Apartment.cfg)\n");
+    }
+    return exitStatus;
+  } catch (const std::exception& e) {
+    std::cerr << "rmpd-loadgen: " << e.what() << '\n';
+    return 3;
+  }
+}

@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# The main job, end to end on one machine: installs what is missing, builds, starts an rmpd-server on
+# loopback (its own temporary state dir), uploads the built-in `wallhole` scene, plans through it with
+# 4 parallel cRMPD instances, prints the result, draws the path (out/wallhole.svg: top and side views
+# of the environment, the robot's path and a few of its poses) and stops the server on exit.
+#
+#   ./deploy/demo.sh                      # domain 77; RMPD_DEMO_DOMAIN=N to choose another
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+domain="${RMPD_DEMO_DOMAIN:-77}"
+out="$root/out"
+
+"$root/deploy/install-deps.sh"
+"$root/deploy/build.sh"
+
+bin="$root/build/bin"
+work="$(mktemp -d "${TMPDIR:-/tmp}/rmpd-demo.XXXXXX")"
+export CYCLONEDDS_URI="file://$root/deploy/cyclonedds-loopback.xml"
+server_pid=""
+
+stop_server() {
+  local status=$?
+  if [ -n "$server_pid" ] && kill -0 "$server_pid" 2>/dev/null; then
+    kill -TERM "$server_pid" 2>/dev/null || true
+    wait "$server_pid" 2>/dev/null || true
+  fi
+  if [ "$status" -ne 0 ] && [ -f "$work/server.log" ]; then
+    echo "demo: failed (exit $status); the server's log:" >&2
+    tail -n 40 "$work/server.log" >&2
+  fi
+  rm -rf "$work"
+  exit "$status"
+}
+trap stop_server EXIT
+trap 'exit 130' INT TERM
+
+mkdir -p "$out"
+echo "== starting rmpd-server on loopback, DDS domain $domain"
+"$bin/rmpd-server" --domain "$domain" --threads 2 --state-dir "$work/state" >"$work/server.log" 2>&1 &
+server_pid=$!
+"$bin/rmpd" --domain "$domain" status --wait 30
+
+echo "== uploading builtin:wallhole"
+"$bin/rmpd" --domain "$domain" scene put builtin:wallhole --wait 60
+
+echo "== planning on wallhole with 4 parallel instances"
+"$bin/rmpd" --domain "$domain" plan --scene wallhole --instances 4 --time 10 --seed 1 --out "$out/wallhole.path"
+
+"$bin/rmpd-render" builtin:wallhole "$out/wallhole.path" "$out/wallhole.svg" \
+  --title "wallhole: rmpd plan --instances 4 (seed 1)"
+echo "== wrote $out/wallhole.svg (picture of the path) and $out/wallhole.path (OMPL matrix format)"

@@ -1,0 +1,29 @@
+# Loopback integration tests: the real rmpd-server and `rmpd` binaries as separate processes, each
+# test on a DDS domain id of its own (171..) and, through a Cyclone discovery tag, invisible to any
+# other test run on the machine. Plus the CLI's parsing and output (no DDS, fast).
+add_executable(test_cli
+  CliTest.cpp
+  JsonValue.cpp
+)
+target_link_libraries(test_cli PRIVATE rmpd::cli GTest::gtest_main rmpd_warnings)
+gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
+
+add_executable(test_integration
+  JsonValue.cpp
+  PathCheck.cpp
+  Service.cpp
+  ServiceBadInputTest.cpp
+  ServiceConcurrencyTest.cpp
+  ServiceLifecycleTest.cpp
+  ServiceScenesTest.cpp
+  Subprocess.cpp
+)
+target_link_libraries(test_integration PRIVATE rmpd::client rmpd::cli rmpd::problems GTest::gtest_main rmpd_warnings)
+target_compile_definitions(test_integration PRIVATE
+  RMPD_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  RMPD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  RMPD_SHARED_DIR="${RMPD_SHARED_DIR}")
+# The tests run the binaries: build them with the test.
+add_dependencies(test_integration rmpd_cli_main rmpd-server)
+# Each test starts its own server; TIMEOUT bounds a hung one. Twistycooler plans for up to 60 s.
+gtest_discover_tests(test_integration DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 240)

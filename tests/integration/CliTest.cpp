@@ -1,0 +1,202 @@
+// The CLI's parsing and output, without DDS: argument forms, JSON keys and types, path files.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include "client/cli/CliArguments.h"
+#include "client/cli/JsonWriter.h"
+#include "client/cli/PathFile.h"
+#include "client/cli/ResultJson.h"
+#include "tests/integration/JsonValue.h"
+
+namespace {
+
+using rmpd::CliArguments;
+using rmpd::parseCliArguments;
+using rmpd::UsageError;
+using rmpd::test::JsonValue;
+using rmpd::test::parseJson;
+
+std::string usageMessage(const std::vector<std::string>& args) {
+  try {
+    parseCliArguments(args);
+  } catch (const UsageError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(CliArguments, ParsesScenePut) {
+  const auto a = parseCliArguments({"--domain", "7", "scene", "put", "builtin:wallhole", "--name", "w"});
+  EXPECT_EQ(a.command, CliArguments::Command::SCENE_PUT);
+  EXPECT_EQ(a.domain, 7);
+  EXPECT_EQ(a.sceneSpec, "builtin:wallhole");
+  EXPECT_EQ(a.sceneName, "w");
+  EXPECT_FALSE(a.sceneVersion.has_value());
+}
+
+TEST(CliArguments, ParsesEveryPlanOption) {
+  const auto a = parseCliArguments({"--domain",
+                                    "3",
+                                    "plan",
+                                    "--scene",
+                                    "wallhole",
+                                    "--start",
+                                    "1 2 3 0 0 0 1",
+                                    "--goal",
+                                    "4,5,6,0,0,0,1",
+                                    "--planner",
+                                    "crmpd",
+                                    "--instances",
+                                    "4",
+                                    "--time",
+                                    "2.5",
+                                    "--objective",
+                                    "smoothness",
+                                    "--seed",
+                                    "42",
+                                    "--json",
+                                    "--out",
+                                    "p.path"});
+  EXPECT_EQ(a.command, CliArguments::Command::PLAN);
+  EXPECT_EQ(a.scene, "wallhole");
+  EXPECT_EQ(a.start, (std::vector<double>{1, 2, 3, 0, 0, 0, 1}));
+  EXPECT_EQ(a.goal, (std::vector<double>{4, 5, 6, 0, 0, 0, 1}));
+  EXPECT_EQ(a.planner, "crmpd");
+  EXPECT_EQ(a.instances, 4u);
+  EXPECT_DOUBLE_EQ(a.timeBudget, 2.5);
+  EXPECT_EQ(a.objective, "smoothness");
+  EXPECT_EQ(a.seed, 42u);
+  EXPECT_TRUE(a.json);
+  EXPECT_EQ(a.outFile, "p.path");
+}
+
+TEST(CliArguments, ParsesStatus) {
+  const auto a = parseCliArguments({"--domain", "9", "status", "--json"});
+  EXPECT_EQ(a.command, CliArguments::Command::STATUS);
+  EXPECT_TRUE(a.json);
+}
+
+TEST(CliArguments, PassesNonFiniteValuesOnForTheServerToJudge) {
+  const auto a = parseCliArguments({"plan", "--scene", "s", "--start", "nan 0", "--goal", "inf 0"});
+  EXPECT_TRUE(std::isnan(a.start[0]));
+  EXPECT_TRUE(std::isinf(a.goal[0]));
+}
+
+TEST(CliArguments, NamesTheProblemInEveryUsageError) {
+  EXPECT_NE(usageMessage({}).find("no command"), std::string::npos);
+  EXPECT_NE(usageMessage({"frobnicate"}).find("unknown command 'frobnicate'"), std::string::npos);
+  EXPECT_NE(usageMessage({"--domain", "x", "status"}).find("--domain"), std::string::npos);
+  EXPECT_NE(usageMessage({"--domain", "999", "status"}).find("0 and 232"), std::string::npos);
+  EXPECT_NE(usageMessage({"scene", "put"}).find("needs a scene"), std::string::npos);
+  EXPECT_NE(usageMessage({"scene", "get", "x"}).find("unknown scene sub-command"), std::string::npos);
+  EXPECT_NE(usageMessage({"plan"}).find("--scene"), std::string::npos);
+  EXPECT_NE(usageMessage({"plan", "--scene", "s", "--start", "1 2"}).find("both --start and --goal"),
+            std::string::npos);
+  EXPECT_NE(usageMessage({"plan", "--scene", "s", "--start", "1 a", "--goal", "1 2"}).find("'a'"),
+            std::string::npos);
+  EXPECT_NE(usageMessage({"plan", "--scene", "s", "--objective", "speed"}).find("length or smoothness"),
+            std::string::npos);
+  EXPECT_NE(usageMessage({"plan", "--scene", "s", "--instances", "-1"}).find("--instances"),
+            std::string::npos);
+  EXPECT_NE(usageMessage({"plan", "--scene", "s", "--time"}).find("--time needs a value"), std::string::npos);
+  EXPECT_NE(usageMessage({"plan", "--scene", "s", "--bogus"}).find("'--bogus'"), std::string::npos);
+}
+
+TEST(JsonWriter, EscapesAndKeepsNumbersExact) {
+  rmpd::JsonWriter json;
+  json.beginObject();
+  json.key("s").value("a\"b\\c\n\x01");
+  json.key("x").value(0.1);
+  json.key("i").value(std::uint64_t{18446744073709551615u});
+  json.key("one").value(1.0);
+  json.key("nan").value(std::numeric_limits<double>::quiet_NaN());
+  json.key("a").beginArray().value(true).value(false).endArray();
+  json.endObject();
+  EXPECT_EQ(json.str(),
+            R"({"s": "a\"b\\c\n\u0001", "x": 0.1, "i": 18446744073709551615, "one": 1.0, "nan": null, )"
+            R"("a": [true, false]})");
+  const JsonValue v = parseJson(json.str());
+  EXPECT_EQ(v.at("s").text, "a\"b\\c\n\x01");
+  EXPECT_EQ(v.at("x").number, 0.1);
+}
+
+TEST(JsonWriter, RejectsMisuse) {
+  rmpd::JsonWriter json;
+  json.beginObject();
+  EXPECT_THROW(json.value(1), std::logic_error);
+  EXPECT_THROW(json.str(), std::logic_error);
+}
+
+TEST(ResultJson, HasExactlyTheAcceptanceKeysWithTheirTypes) {
+  rmpd::msg::PlanResult r;
+  r.status = rmpd::msg::PlanStatus::SOLVED;
+  r.message = "";
+  r.path = {{0, 0}, {1, 0.5}};
+  r.length = 1.118;
+  r.qsmt = 0.0;
+  r.collisionChecks = 123;
+  r.planningTime = 0.01;
+  r.instancesRun = 4;
+  r.sceneVersion = 1765000000000;
+  r.serverId = "srv-1";
+  const JsonValue v = parseJson(rmpd::planResultJson(r));
+  EXPECT_EQ(v.keys(),
+            (std::vector<std::string>{"collision_checks", "instances", "length", "message", "path",
+                                      "planning_time_s", "qsmt", "scene_version", "server", "status"}));
+  EXPECT_EQ(v.at("status").text, "SOLVED");
+  ASSERT_EQ(v.at("path").kind, JsonValue::Kind::ARRAY);
+  ASSERT_EQ(v.at("path").array->size(), 2u);
+  EXPECT_EQ((*(*v.at("path").array)[1].array)[1].number, 0.5);
+  EXPECT_EQ(v.at("length").kind, JsonValue::Kind::REAL);
+  EXPECT_EQ(v.at("qsmt").kind, JsonValue::Kind::REAL);
+  EXPECT_EQ(v.at("planning_time_s").kind, JsonValue::Kind::REAL);
+  EXPECT_EQ(v.at("collision_checks").kind, JsonValue::Kind::INTEGER);
+  EXPECT_EQ(v.at("instances").kind, JsonValue::Kind::INTEGER);
+  EXPECT_EQ(v.at("scene_version").kind, JsonValue::Kind::INTEGER);
+  EXPECT_EQ(v.at("scene_version").number, 1765000000000.0);
+  EXPECT_EQ(v.at("server").text, "srv-1");
+  EXPECT_EQ(parseJson(rmpd::planFailureJson("UNAVAILABLE", "no server")).keys(), v.keys());
+}
+
+TEST(ResultJson, ListsServersAndScenes) {
+  rmpd::msg::ServerStatus s;
+  s.serverId = "a";
+  s.scenes = {{"wallhole", 5, true}};
+  s.rejectedScenes = {{"broken", 2, "environment has no triangles"}};
+  const JsonValue v = parseJson(rmpd::serversJson({s}));
+  const JsonValue& server = (*v.at("servers").array)[0];
+  EXPECT_EQ(server.at("server_id").text, "a");
+  EXPECT_EQ((*server.at("scenes").array)[0].at("version").number, 5.0);
+  EXPECT_TRUE((*server.at("scenes").array)[0].at("ready").boolean);
+  EXPECT_EQ((*server.at("rejected_scenes").array)[0].at("reason").text, "environment has no triangles");
+}
+
+TEST(PathFile, RoundTripsAtFullPrecision) {
+  const std::string file = (std::filesystem::temp_directory_path() / "rmpd-cli-test.path").string();
+  const std::vector<std::vector<double>> path = {{0.1, 1.0 / 3.0, -2e-9}, {1e10, 0, 3.14159265358979}};
+  rmpd::writeMatrixPath(file, path);
+  EXPECT_EQ(rmpd::readMatrixPath(file), path);
+  std::filesystem::remove(file);
+}
+
+TEST(PathFile, NamesTheBadLine) {
+  const std::string file = (std::filesystem::temp_directory_path() / "rmpd-cli-bad.path").string();
+  {
+    std::ofstream out(file);
+    out << "1 2 3\n\n4 5\n";
+  }
+  try {
+    rmpd::readMatrixPath(file);
+    FAIL() << "a short line must be rejected";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(":3:"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(file);
+  EXPECT_THROW(rmpd::readMatrixPath(file), std::runtime_error);
+}
+
+}  // namespace

@@ -1,0 +1,126 @@
+// Requests and scenes across the server's life: cancelling a running request, a server that starts
+// after a scene was published, and a server killed with -9 and restarted on its state dir.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "client/Client.h"
+#include "tests/integration/JsonValue.h"
+#include "tests/integration/Service.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using rmpd::msg::PlanStatus;
+using rmpd::test::Service;
+
+/** A 2D map cut in two by a wall: no planner can connect the halves, so a request runs until its
+ * budget — or until it is cancelled. */
+rmpd::SceneDescription walledOffScene() {
+  rmpd::SceneDescription scene;
+  scene.name = "walled-off";
+  scene.space = rmpd::SpaceKind::R2;
+  scene.bitmap.width = 64;
+  scene.bitmap.height = 64;
+  scene.bitmap.cellSize = 0.25;
+  scene.bitmap.occupied.assign(64 * 64, 0);
+  for (int y = 0; y < 64; ++y) scene.bitmap.occupied[static_cast<std::size_t>(y) * 64 + 32] = 1;
+  scene.defaultQuery = rmpd::Query{{2.0, 8.0}, {14.0, 8.0}};
+  return scene;
+}
+
+rmpd::Client::Options clientOptions(const Service& service) {
+  rmpd::Client::Options options;
+  options.domain = service.domain();
+  options.discoveryTimeout = 20.0;
+  return options;
+}
+
+TEST(ServiceLifecycle, ACancelStopsARunningRequestPromptly) {
+  Service service(178, "cancel");
+  service.startServer(2);
+  rmpd::Client client(clientOptions(service));
+  client.waitForServers(std::chrono::seconds(20));
+  const auto scene = walledOffScene();
+  const auto version = client.nextSceneVersion(scene.name);
+  client.putScene(scene, version);
+  client.waitForScene(scene.name, version, std::chrono::seconds(30));
+
+  rmpd::msg::PlanRequest request;
+  request.scene = scene.name;
+  request.planner = "rrtconnect";
+  request.instances = 2;
+  request.timeBudget = 60.0;
+  auto pending = client.submit(request);
+  // Long enough to be running, not queued.
+  ASSERT_EQ(pending.result.wait_for(std::chrono::milliseconds(1500)), std::future_status::timeout)
+      << "the walled-off request must not end on its own";
+  const auto cancelled = Clock::now();
+  client.cancel(pending.requestId);
+  ASSERT_EQ(pending.result.wait_for(std::chrono::seconds(5)), std::future_status::ready)
+      << "cancel did not stop the request within 5 s\n"
+      << service.serverLog();
+  const auto result = pending.result.get();
+  const double seconds = std::chrono::duration<double>(Clock::now() - cancelled).count();
+  EXPECT_EQ(rmpd::msg::toString(result.status), "CANCELLED") << result.message;
+  EXPECT_LT(seconds, 2.0) << "cancel should be prompt";
+
+  // The CLI: Ctrl-C sends a Cancel and still prints the one answer.
+  const std::string out = service.workDir() + "/cli-cancel.out";
+  rmpd::test::ChildProcess cli({Service::binary("rmpd"), "--domain", std::to_string(service.domain()), "plan",
+                                "--scene", scene.name, "--planner", "rrtconnect", "--time", "60", "--json"},
+                               service.env(), out);
+  std::this_thread::sleep_for(std::chrono::milliseconds(2500));
+  kill(cli.pid(), SIGINT);
+  const auto deadline = Clock::now() + std::chrono::seconds(10);
+  while (cli.running() && Clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_FALSE(cli.running()) << "the CLI did not end after Ctrl-C";
+  EXPECT_EQ(cli.stop(), 1);
+  std::ifstream in(out);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_NE(text.str().find("\"status\": \"CANCELLED\""), std::string::npos) << text.str();
+}
+
+TEST(ServiceLifecycle, AServerStartedAfterASceneWasPublishedStillReceivesIt) {
+  Service service(179, "late");
+  rmpd::Client client(clientOptions(service));
+  const auto scene = walledOffScene();
+  client.putScene(scene, 5);  // no server yet
+  service.startServer(2);
+  const auto server = client.waitForScene(scene.name, 5, std::chrono::seconds(30));
+  EXPECT_FALSE(server.serverId.empty());
+
+  rmpd::msg::PlanRequest request;
+  request.scene = scene.name;
+  request.start = {2.0, 2.0};
+  request.goal = {6.0, 12.0};  // same side of the wall
+  request.timeBudget = 10.0;
+  const auto result = client.plan(request).get();
+  EXPECT_EQ(rmpd::msg::toString(result.status), "SOLVED") << result.message;
+  EXPECT_EQ(result.sceneVersion, 5u);
+}
+
+TEST(ServiceLifecycle, AServerKilledWithSigkillServesItsScenesAgainAfterARestart) {
+  Service service(180, "restart");
+  service.startServer(2);
+  ASSERT_EQ(service.cli({"scene", "put", "builtin:corridor"}).exitCode, 0) << service.serverLog();
+  const auto before = rmpd::test::parseJson(service.cli({"plan", "--scene", "corridor", "--json"}).out);
+  ASSERT_EQ(before.at("status").text, "SOLVED") << before.at("message").text;
+
+  service.killServer();
+  // Nobody holds the scene now but the dead server's state dir: the uploading CLI has exited.
+  service.startServer(2);
+  const auto after = service.cli({"plan", "--scene", "corridor", "--json", "--wait", "20"});
+  ASSERT_EQ(after.exitCode, 0) << after.out << after.err << "\nserver log:\n" << service.serverLog();
+  const auto json = rmpd::test::parseJson(after.out);
+  EXPECT_EQ(json.at("status").text, "SOLVED");
+  EXPECT_EQ(json.at("scene_version").number, before.at("scene_version").number);
+  EXPECT_NE(json.at("server").text, "") << "answered by the restarted server";
+}
+
+}  // namespace
