@@ -281,7 +281,15 @@ TEST_F(ServerProcessTest, ServesStoredScenesAfterAKillAndRestart) {
     const auto writer = publishScene(uploader, msg::Scene{builtinScene("narrow2d"), 4});
     ASSERT_TRUE(uploader.waitSceneReady("narrow2d", 4, 60s));
   }  // the uploader and its durable scene sample are gone
+  TestClient watcher(203, "watcher");
+  ASSERT_TRUE(watcher.waitSceneReady("narrow2d", 4, 10s));
   EXPECT_EQ(server->stop(SIGKILL), 128 + SIGKILL);
+  // A dead server loses its status liveliness within the lease: clients see it go.
+  const auto killed = Clock::now();
+  while (watcher.lastInstanceState_ != dds::InstanceState::NO_WRITERS && Clock::now() - killed < 10s)
+    watcher.waitStatus([](const msg::ServerStatus&) { return false; }, 100ms);
+  EXPECT_EQ(watcher.lastInstanceState_, dds::InstanceState::NO_WRITERS);
+  EXPECT_LT(Clock::now() - killed, std::chrono::nanoseconds(dds::kStatusLease) + 2s);
   startServer(203);
   TestClient client(203, "after-restart");
   ASSERT_TRUE(client.waitSceneReady("narrow2d", 4, 60s));
