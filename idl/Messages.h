@@ -55,6 +55,9 @@ struct PlanRequest {
   Objective objective = Objective::LENGTH;
   std::uint64_t seed = 0;
   bool postProcess = true;
+  /** The serverId (from ServerStatus) that is to answer. Empty = every server on the domain answers
+   * (with several servers, the client then gets several results for one request). */
+  std::string server;
 };
 
 /** Topic "rmpd_PlanResult", key: (clientId, requestId), partition resultPartition(clientId). */

@@ -37,6 +37,8 @@
  *                      server's: servers re-publish the scenes they hold).
  *   rmpd_PlanRequest   RELIABLE, VOLATILE, KEEP_ALL. A client must create its result reader first and
  *                      wait for a matched request reader (waitForReaders) before its first write.
+ *                      With several servers on a domain, address one (PlanRequest::server = its
+ *                      ServerStatus::serverId): a request with an empty `server` is answered by all.
  *   rmpd_PlanResult    RELIABLE, VOLATILE, KEEP_ALL, in partition resultPartition(clientId) only:
  *                      a client's subscriber joins its own partition and so never receives others'.
  *   rmpd_Cancel        RELIABLE, VOLATILE, KEEP_ALL.

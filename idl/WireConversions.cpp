@@ -175,6 +175,7 @@ msg::PlanRequest Traits<msg::PlanRequest>::keyOf(const Wire& wire) {
   msg::PlanRequest request;
   request.clientId = text(wire.client_id);
   request.requestId = wire.request_id;
+  request.server = text(wire.server);  // not a key, but who must answer even a malformed request
   return request;
 }
 
@@ -215,6 +216,7 @@ Traits<msg::PlanRequest>::OwnedWire::OwnedWire(const msg::PlanRequest& r) {
   wire_.objective = r.objective == Objective::SMOOTHNESS ? rmpd_wire_OBJECTIVE_SMOOTHNESS : rmpd_wire_OBJECTIVE_LENGTH;
   wire_.seed = r.seed;
   wire_.post_process = r.postProcess;
+  wire_.server = lend(r.server);
 }
 
 // ---- PlanResult ----

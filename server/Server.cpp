@@ -116,6 +116,8 @@ void Server::takeScenes() {
 void Server::takeRequests() {
   for (auto& sample : requestReader_.take(64)) {
     if (!sample.validData) continue;  // instance-state changes carry no request
+    // Addressed to another server: that one answers.
+    if (!sample.message.server.empty() && sample.message.server != serverId_) continue;
     const auto received = PendingRequest::Clock::now();
     const RequestKey key{sample.message.clientId, sample.message.requestId};
     auto control = std::make_shared<RequestControl>();

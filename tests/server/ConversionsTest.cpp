@@ -87,7 +87,9 @@ TEST(WireConversionTest, RequestsResultsCancelsAndStatusSurviveTheWire) {
   request.objective = Objective::SMOOTHNESS;
   request.seed = 1234567890123ull;
   request.postProcess = false;
+  request.server = "rmpd-server@host:1";
   const msg::PlanRequest r = throughWire(request);
+  EXPECT_EQ(r.server, request.server);
   EXPECT_EQ(r.clientId, request.clientId);
   EXPECT_EQ(r.requestId, request.requestId);
   EXPECT_EQ(r.scene, request.scene);

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "common/problems/ProblemBuilder.h"
 #include "common/problems/SceneLoader.h"
@@ -45,6 +46,8 @@ TEST_F(SceneStoreTest, BuildsPersistsAndServesAScene) {
   SceneStore store(dir, buildProblem, {[&](const msg::Scene&) { ++ready; }, {}});
   EXPECT_EQ(store.offer(scene("narrow2d", 3)), SceneStore::Offer::ACCEPTED);
   ASSERT_TRUE(store.waitReady("narrow2d", 3, 60s));
+  // The listener runs after waiters are woken (it re-publishes the scene, which takes a while).
+  for (int i = 0; i < 1000 && ready.load() == 0; ++i) std::this_thread::sleep_for(5ms);
   EXPECT_EQ(ready.load(), 1);
   const SceneSnapshot snapshot = store.acquire("narrow2d", 0, forever(), {});
   ASSERT_TRUE(snapshot.problem);

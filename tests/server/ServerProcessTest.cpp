@@ -200,6 +200,15 @@ TEST_F(ServerProcessTest, UploadsAndPlansOnABuiltinSceneAndKeepsResultsPrivate) 
   EXPECT_EQ(result.serverId, "test-server-200");
   EXPECT_GE(result.serverTime, result.planningTime);
   EXPECT_TRUE(other.receive(1, 300ms).empty()) << "bob received alice's result";
+
+  // A request addressed to another server is that server's to answer; one addressed here is ours.
+  msg::PlanRequest elsewhere = request(2, "narrow2d");
+  elsewhere.server = "some-other-server";
+  client.send(elsewhere);
+  EXPECT_TRUE(client.receive(1, 500ms).empty()) << "answered a request addressed to another server";
+  msg::PlanRequest here = request(3, "narrow2d");
+  here.server = "test-server-200";
+  EXPECT_EQ(client.plan(here).status, msg::PlanStatus::SOLVED);
 }
 
 TEST_F(ServerProcessTest, AnswersEveryBadInputWithItsStatusAndKeepsServing) {
