@@ -29,10 +29,12 @@ PlannerSummary summarize(const PlannerRuns& planner) {
   PlannerSummary summary;
   summary.name = planner.name;
   summary.runs = static_cast<unsigned>(planner.runs.size());
-  std::vector<double> times, lengths, qsmts, checks;
+  std::vector<double> times, lengths, qsmts, checks, firstSolutions, postProcessing;
   for (const auto& run : planner.runs) {
     if (!run.solved) continue;
     ++summary.solved;
+    if (std::isfinite(run.firstSolutionTime)) firstSolutions.push_back(run.firstSolutionTime);
+    if (std::isfinite(run.postProcessingTime)) postProcessing.push_back(run.postProcessingTime);
     times.push_back(run.time);
     lengths.push_back(run.length);
     qsmts.push_back(run.qsmt);
@@ -43,6 +45,8 @@ PlannerSummary summarize(const PlannerRuns& planner) {
   summary.lengthMedian = median(lengths);
   summary.qsmtMedian = median(qsmts);
   summary.ccMedian = median(checks);
+  summary.firstSolutionMedian = median(firstSolutions);
+  summary.postProcessingMedian = median(postProcessing);
   return summary;
 }
 

@@ -19,6 +19,10 @@ struct PlannerSummary {
   std::optional<double> lengthMedian;
   std::optional<double> qsmtMedian;
   std::optional<double> ccMedian;
+  /// Where the time goes (not in the JSON): the planner's first solution and the post-processing.
+  /// Empty for crmpd-par, whose runner reports only its total.
+  std::optional<double> firstSolutionMedian;
+  std::optional<double> postProcessingMedian;
 
   double successRate() const { return runs == 0 ? 0.0 : static_cast<double>(solved) / runs; }
 };
