@@ -1,5 +1,7 @@
 #include "idl/DdsWriter.h"
 
+#include <algorithm>
+
 #include "idl/DdsError.h"
 #include "idl/DdsWaitSet.h"
 #include "idl/WireConversions.h"
@@ -55,8 +57,9 @@ bool Writer<M>::waitForReaders(int count, dds_duration_t timeout) const {
   while (matchedReaders() < count) {
     const dds_time_t now = dds_time();
     if (now >= deadline) return false;
-    // Reading the status above reset its trigger; the wait wakes on the next match or the deadline.
-    waitSet.wait(deadline - now);
+    // Reading the status above reset its trigger; the wait wakes on the next match. Short slices
+    // all the same: another thread reading the status may have reset the trigger first.
+    waitSet.wait(std::min<dds_duration_t>(deadline - now, DDS_MSECS(50)));
   }
   return true;
 }

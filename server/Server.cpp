@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <array>
+#include <filesystem>
+#include <fstream>
 
 #include "common/problems/ProblemBuilder.h"
 #include "idl/CoreConversions.h"
@@ -12,6 +14,19 @@
 namespace rmpd {
 
 namespace {
+
+/** The state directory must be usable before anything is accepted: a scene that cannot be
+ * persisted would be refused later, for a reason that is not the client's. */
+const std::string& usableStateDir(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw std::runtime_error("state directory '" + dir + "' cannot be created: " + ec.message());
+  const auto probe = std::filesystem::path(dir) / ".rmpd-write-probe";
+  if (!std::ofstream(probe).put('x')) throw std::runtime_error("state directory '" + dir + "' is not writable");
+  std::filesystem::remove(probe, ec);
+  return dir;
+}
 
 std::string defaultServerId() {
   std::array<char, 256> host{};
@@ -54,7 +69,7 @@ Server::Server(const ServerOptions& options)
       context_{serverId_, results_, tracker_},
       queue_(options.queueCapacity),
       status_(participant_, [this] { return status(); }),
-      store_(options.stateDir, buildProblem,
+      store_(usableStateDir(options.stateDir), buildProblem,
              SceneStore::Listeners{[this](const msg::Scene& scene) { republish(scene); }, [this] { status_.poke(); }}),
       service_(store_, RequestLimits{options.defaultInstances, options.maxInstances, options.maxBudget}),
       pool_(options.threads, queue_, service_),
