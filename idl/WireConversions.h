@@ -12,11 +12,12 @@
 namespace rmpd::wire {
 
 /** Sizes beyond which a wire sample is rejected as absurd before anything is allocated for it.
- * Generous: OMPL.app's Apartment, the largest shared scene, has ~37k triangles. */
-inline constexpr std::size_t kMaxMeshTriangles = 5'000'000;
-inline constexpr std::size_t kMaxMeshVertices = 5'000'000;
+ * Generous (OMPL.app's Apartment, the largest shared scene, has ~40k triangles), yet small enough
+ * that one scene cannot occupy the server's single scene builder for minutes. */
+inline constexpr std::size_t kMaxMeshTriangles = 2'000'000;
+inline constexpr std::size_t kMaxMeshVertices = 6'000'000;
 inline constexpr std::size_t kMaxRobotParts = 64;
-inline constexpr std::size_t kMaxBitmapSide = 16384;
+inline constexpr std::size_t kMaxBitmapSide = 8192;
 inline constexpr std::size_t kMaxPathStates = 1'000'000;
 
 /** Per message type M: the C type, its descriptor, fromWire (throws std::invalid_argument naming the
