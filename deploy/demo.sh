@@ -4,16 +4,21 @@
 # 4 parallel cRMPD instances, prints the result, draws the path (out/wallhole.svg: top and side views
 # of the environment, the robot's path and a few of its poses) and stops the server on exit.
 #
-#   ./deploy/demo.sh                      # domain 77; RMPD_DEMO_DOMAIN=N to choose another
+#   ./deploy/demo.sh              # domain 77; RMPD_DEMO_DOMAIN=N to choose another
+#   ./deploy/demo.sh --no-build   # reuse the binaries of $RMPD_BUILD_DIR (default build/)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 domain="${RMPD_DEMO_DOMAIN:-77}"
 out="$root/out"
+build_dir="${RMPD_BUILD_DIR:-$root/build}"
 
-"$root/deploy/install-deps.sh"
-"$root/deploy/build.sh"
+if [ "${1:-}" != "--no-build" ]; then
+  "$root/deploy/install-deps.sh"
+  "$root/deploy/build.sh"
+  build_dir="$root/build"
+fi
 
-bin="$root/build/bin"
+bin="$build_dir/bin"
 work="$(mktemp -d "${TMPDIR:-/tmp}/rmpd-demo.XXXXXX")"
 export CYCLONEDDS_URI="file://$root/deploy/cyclonedds-loopback.xml"
 server_pid=""

@@ -104,6 +104,7 @@ OverheadFigures LoadGenerator::measureOverhead() {
     const msg::PlanResult result = client.plan(trivialRequest(i)).get();
     const double rtt = millisecondsSince(start);
     if (result.status != msg::PlanStatus::SOLVED) ++figures.notSolved;
+    ++figures.statuses[msg::toString(result.status)];
     roundTrip.push_back(rtt);
     overhead.push_back(rtt - result.planningTime * 1000.0);
     transport.push_back(rtt - result.serverTime * 1000.0);
@@ -175,6 +176,7 @@ IntegrityFigures LoadGenerator::checkIntegrity() {
             ++local.mismatched;
           ++local.answeredOnce;
           ++local.statuses[msg::toString(result.status)];
+          ++local.servers[result.serverId];
         } catch (const ServiceUnavailable&) {
           ++local.lost;
         }
@@ -191,6 +193,7 @@ IntegrityFigures LoadGenerator::checkIntegrity() {
       figures.lost += local.lost;
       figures.mismatched += local.mismatched;
       for (const auto& [status, n] : local.statuses) figures.statuses[status] += n;
+      for (const auto& [server, n] : local.servers) figures.servers[server] += n;
     });
   }
   for (auto& t : threads) t.join();

@@ -36,6 +36,7 @@ struct OverheadFigures {
   Percentiles transport;  ///< client round trip minus the server's receipt-to-publication time
   Percentiles roundTrip;
   unsigned notSolved = 0;
+  std::map<std::string, std::uint64_t> statuses;
 };
 
 struct ThroughputFigures {
@@ -54,6 +55,7 @@ struct IntegrityFigures {
   std::uint64_t strays = 0;      ///< results for requests a client never sent
   std::uint64_t mismatched = 0;  ///< results whose key differs from their request's
   std::map<std::string, std::uint64_t> statuses;
+  std::map<std::string, std::uint64_t> servers;  ///< answers per server id: more than one means shared load
   double seconds = 0.0;
 };
 

@@ -1,14 +1,18 @@
 // rmpd-loadgen: measures the service on a running rmpd-server (a benchmark, not a test).
 //
-//   rmpd-server --domain 42 --threads 2 --state-dir /tmp/rmpd-load &
-//   rmpd-loadgen --domain 42 [--apartment ../shared/omplapp/3D/Apartment.cfg]
+//   export CYCLONEDDS_URI=file://$PWD/deploy/cyclonedds-loopback.xml
+//   build/bin/rmpd-server --domain 97 --threads 2 --state-dir /tmp/rmpd-load --log-level warn &
+//   build/bin/rmpd-loadgen --domain 97 [--apartment ../shared/omplapp/3D/Apartment.cfg]
+// Use a domain no one else uses: a second server on it would answer the same requests.
 //
 // Reports: service overhead (client round trip minus the server's own planning time) for trivial
 // straight-line requests, p50/p99; throughput with 1, 4 and 16 concurrent closed-loop clients;
 // lost and duplicated results over 10,000 pipelined requests; Apartment upload-until-ready time.
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -38,6 +42,13 @@ std::vector<std::string> split(const std::string& text) {
   for (std::string part; std::getline(in, part, ',');)
     if (!part.empty()) parts.push_back(part);
   return parts;
+}
+
+void printCounts(const char* label, const std::map<std::string, std::uint64_t>& counts) {
+  std::printf("  %s:", label);
+  for (const auto& [name, n] : counts)
+    std::printf(" %s %llu", name.c_str(), static_cast<unsigned long long>(n));
+  std::printf("\n");
 }
 
 void print(const char* label, const rmpd::Percentiles& p) {
@@ -111,6 +122,7 @@ int main(int argc, char** argv) {
       print("round trip minus planning time (overhead)", f.overhead);
       print("round trip minus server time (transport)", f.transport);
       print("round trip", f.roundTrip);
+      if (f.notSolved > 0) printCounts("statuses", f.statuses);
     }
     if (!skipped("throughput")) {
       std::printf("throughput, closed loop, one request in flight per client, %.1f s each:\n",
@@ -131,10 +143,11 @@ int main(int argc, char** argv) {
                   static_cast<unsigned long long>(f.answeredOnce), static_cast<unsigned long long>(f.lost),
                   static_cast<unsigned long long>(f.duplicates), static_cast<unsigned long long>(f.strays),
                   static_cast<unsigned long long>(f.mismatched));
-      std::printf("  statuses:");
-      for (const auto& [status, n] : f.statuses)
-        std::printf(" %s %llu", status.c_str(), static_cast<unsigned long long>(n));
-      std::printf("\n");
+      printCounts("statuses", f.statuses);
+      printCounts("answered by", f.servers);
+      if (f.servers.size() > 1)
+        std::printf(
+            "  warning: more than one server answered: give this run a domain (or Cyclone Tag) of its own\n");
       if (f.lost + f.duplicates + f.strays + f.mismatched > 0) exitStatus = 1;
     }
     if (!options.apartment.empty()) {
