@@ -311,23 +311,32 @@ class Client::Impl {
 
   void expire() {
     const auto now = Clock::now();
-    std::lock_guard lock(mutex_);
-    for (auto it = servers_.begin(); it != servers_.end();)
-      it = now - it->second.lastSeen > kStaleStatus ? servers_.erase(it) : std::next(it);
-    if (servers_.empty()) {
-      if (!noServerSince_) noServerSince_ = now;
-    } else {
-      noServerSince_.reset();
+    std::vector<msg::PlanRequest> expiredKeys;
+    {
+      std::lock_guard lock(mutex_);
+      for (auto it = servers_.begin(); it != servers_.end();)
+        it = now - it->second.lastSeen > kStaleStatus ? servers_.erase(it) : std::next(it);
+      if (servers_.empty()) {
+        if (!noServerSince_) noServerSince_ = now;
+      } else {
+        noServerSince_.reset();
+      }
+      const bool serversLost = noServerSince_ && now - *noServerSince_ > kServerLossGrace;
+      std::vector<std::uint64_t> expired;
+      for (const auto& [id, pending] : pending_)
+        if (serversLost || now >= pending.deadline) expired.push_back(id);
+      for (const auto id : expired) {
+        expiredKeys.push_back(pending_.at(id).key);
+        std::ostringstream why;
+        if (serversLost)
+          why << "every rmpd server disappeared before request " << id << " was answered";
+        else
+          why << "no result for request " << id << " within its time budget plus " << options_.replyGrace
+              << " s";
+        fail(id, why.str());
+      }
     }
-    const bool serversLost = noServerSince_ && now - *noServerSince_ > kServerLossGrace;
-    std::vector<std::uint64_t> expired;
-    for (const auto& [id, pending] : pending_)
-      if (serversLost || now >= pending.deadline) expired.push_back(id);
-    for (const auto id : expired)
-      fail(id, serversLost
-                   ? "every rmpd server disappeared before request " + std::to_string(id) + " was answered"
-                   : "no result for request " + std::to_string(id) + " within its time budget plus " +
-                         std::to_string(options_.replyGrace) + " s");
+    for (const auto& key : expiredKeys) requestWriter_.unregisterInstance(key);
   }
 
   /** Completes request `id` with ServiceUnavailable. Holds mutex_. */

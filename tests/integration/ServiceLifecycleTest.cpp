@@ -123,4 +123,32 @@ TEST(ServiceLifecycle, AServerKilledWithSigkillServesItsScenesAgainAfterARestart
   EXPECT_NE(json.at("server").text, "") << "answered by the restarted server";
 }
 
+TEST(ServiceLifecycle, ARequestPendingOnAServerThatDiesFailsClearlyInsteadOfHanging) {
+  Service service(183, "death");
+  service.startServer(2);
+  rmpd::Client client(clientOptions(service));
+  client.waitForServers(std::chrono::seconds(20));
+  const auto scene = walledOffScene();
+  client.putScene(scene, 1);
+  client.waitForScene(scene.name, 1, std::chrono::seconds(30));
+
+  rmpd::msg::PlanRequest request;
+  request.scene = scene.name;
+  request.planner = "rrtconnect";
+  request.timeBudget = 120.0;
+  auto pending = client.submit(request);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  service.killServer();
+  // The server's liveliness lease (3 s) plus the client's grace (3 s), not the 120 s budget.
+  ASSERT_EQ(pending.result.wait_for(std::chrono::seconds(15)), std::future_status::ready);
+  try {
+    pending.result.get();
+    FAIL() << "a dead server cannot have answered";
+  } catch (const rmpd::ServiceUnavailable& e) {
+    EXPECT_NE(std::string(e.what()).find("disappeared"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(client.servers().empty());
+  EXPECT_EQ(client.statistics().failed, 1u);
+}
+
 }  // namespace
