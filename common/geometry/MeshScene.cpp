@@ -3,7 +3,6 @@
 #include <fcl/narrowphase/collision.h>
 
 #include <algorithm>
-#include <limits>
 #include <stdexcept>
 
 #include "common/geometry/RigidPose.h"
@@ -105,11 +104,7 @@ bool MeshScene::isCollisionFree(const Eigen::Isometry3d& pose) const {
 }
 
 double MeshScene::signedClearance(const Eigen::Isometry3d& pose) const {
-  const Eigen::Matrix3d r = pose.linear();
-  const Eigen::Vector3d t = pose.translation();
-  double worst = -std::numeric_limits<double>::infinity();
-  for (const auto& p : points_) worst = std::max(worst, -field_->distance(r * p + t));
-  return worst;
+  return field_->largestPenetration(pose, points_);
 }
 
 }  // namespace rmpd

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <tuple>
 
 #include "common/geometry/MeshWelding.h"
 #include "common/geometry/TriangleDistance.h"
@@ -15,10 +16,10 @@ namespace rmpd {
 namespace {
 
 /// Radius of the exact narrow band, in cells. A cell the surface passes through has all 8 corners
-/// within sqrt(3) cells of it, so 2 cells give exact corners wherever the sign can change.
-constexpr double kBandCells = 2.0;
+/// within sqrt(3) cells of it, so the corners are exact wherever the sign can change.
+constexpr double kBandCells = 1.75;
 
-/// The skin of a sheet may not reach past 1.5 cells: band nodes at the band's edge (2 cells) then
+/// The skin of a sheet may not reach past 1.5 cells: band nodes at the band's edge (1.75 cells) then
 /// stay positive, so the far field built on them is positive too.
 constexpr double kMaxSkinCells = 1.5;
 
@@ -67,12 +68,33 @@ void computeBand(const TriangleMesh& mesh, const Grid& g, std::vector<float>& di
     const int v = (w + 2) % 3;
     const Eigen::Vector3d lo = a.cwiseMin(b).cwiseMin(c).array() - band;
     const Eigen::Vector3d hi = a.cwiseMax(b).cwiseMax(c).array() + band;
-    const auto [u0, u1] = g.range(u, lo[u], hi[u]);
     const auto [v0, v1] = g.range(v, lo[v], hi[v]);
     const double halfSlab = band * normal.norm() / std::abs(normal[w]);
+    const Eigen::Vector3d unitNormal = normal.normalized();
+    const Eigen::Vector2d q[3] = {{a[u], a[v]}, {b[u], b[v]}, {c[u], c[v]}};
     int c3[3];
     for (int iv = v0; iv <= v1; ++iv) {
       const double pv = g.origin[v] + iv * g.h;
+      // Projecting onto (u, v) shortens distances, so the nodes of this row within the band lie
+      // within the band of the part of the projected triangle between v = pv -+ band.
+      double uMin = std::numeric_limits<double>::infinity();
+      double uMax = -uMin;
+      for (int e = 0; e < 3; ++e) {
+        const Eigen::Vector2d& p0 = q[e];
+        const Eigen::Vector2d& p1 = q[(e + 1) % 3];
+        if (std::abs(p0.y() - pv) <= band) {
+          uMin = std::min(uMin, p0.x());
+          uMax = std::max(uMax, p0.x());
+        }
+        for (const double line : {pv - band, pv + band}) {
+          if ((p0.y() - line) * (p1.y() - line) >= 0.0) continue;
+          const double x = p0.x() + (line - p0.y()) / (p1.y() - p0.y()) * (p1.x() - p0.x());
+          uMin = std::min(uMin, x);
+          uMax = std::max(uMax, x);
+        }
+      }
+      if (uMin > uMax) continue;
+      const auto [u0, u1] = g.range(u, uMin - band, uMax + band);
       for (int iu = u0; iu <= u1; ++iu) {
         const double pu = g.origin[u] + iu * g.h;
         const double centre = a[w] - (normal[u] * (pu - a[u]) + normal[v] * (pv - a[v])) / normal[w];
@@ -85,8 +107,11 @@ void computeBand(const TriangleMesh& mesh, const Grid& g, std::vector<float>& di
           p[u] = pu;
           p[v] = pv;
           p[w] = g.origin[w] + iw * g.h;
-          const auto d = static_cast<float>(distanceToTriangle(p, a, b, c));
           const std::size_t node = g.index(c3);
+          // The distance to the plane bounds the distance to the triangle from below: skip the
+          // exact test where it cannot win.
+          if (std::abs(unitNormal.dot(p - a)) >= dist[node]) continue;
+          const auto d = static_cast<float>(distanceToTriangle(p, a, b, c));
           if (d < dist[node]) {
             dist[node] = d;
             nearest[node] = static_cast<std::int32_t>(t);
@@ -202,63 +227,80 @@ void castRays(const TriangleMesh& mesh, const Grid& g, int axis, std::vector<std
 /// then become sheets, step 4) rather than the open space solid. Pooling makes a region's label
 /// independent of where the grid lines happen to fall; per-node majorities are not.
 void labelNodes(const Grid& g, std::vector<std::uint8_t>& flags, const std::vector<std::uint8_t>& votes,
-                std::vector<std::int32_t>& label) {
+                std::vector<std::int32_t>& parent) {
+  // Regions by union-find in one linear scan, over the uncut edges to the previous node along each
+  // axis; a root is always the smallest index of its tree, so every parent precedes its child.
   const std::size_t count = flags.size();
-  label.assign(count, -1);
-  std::vector<std::size_t> queue;
-  std::vector<std::size_t> members;
-  const std::size_t strides[3] = {g.stride(0), g.stride(1), g.stride(2)};
-  std::int32_t next = 0;
-  for (std::size_t seed = 0; seed < count; ++seed) {
-    if (label[seed] >= 0) continue;
-    members.clear();
-    queue.assign(1, seed);
-    label[seed] = next;
-    std::size_t inside = 0;
-    std::size_t cast = 0;
-    bool border = false;
-    while (!queue.empty()) {
-      const std::size_t node = queue.back();
-      queue.pop_back();
-      members.push_back(node);
-      inside += votes[node] & 3u;
-      cast += votes[node] >> 2;
-      std::size_t rest = node;
-      int c3[3];
-      c3[0] = static_cast<int>(rest % g.n.x());
-      rest /= g.n.x();
-      c3[1] = static_cast<int>(rest % g.n.y());
-      c3[2] = static_cast<int>(rest / g.n.y());
-      for (int axis = 0; axis < 3; ++axis) {
-        if (c3[axis] == 0 || c3[axis] + 1 == g.n[axis]) border = true;
-        if (c3[axis] + 1 < g.n[axis] && !(flags[node] & (1u << axis))) {
-          const std::size_t nb = node + strides[axis];
-          if (label[nb] < 0) {
-            label[nb] = next;
-            queue.push_back(nb);
-          }
+  parent.resize(count);
+  auto find = [&parent](std::int32_t x) {
+    while (parent[static_cast<std::size_t>(x)] != x) {
+      const std::int32_t up = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+      parent[static_cast<std::size_t>(x)] = up;  // path halving
+      x = up;
+    }
+    return x;
+  };
+  const std::size_t sy = g.stride(1);
+  const std::size_t sz = g.stride(2);
+  std::size_t k = 0;
+  for (int z = 0; z < g.n.z(); ++z) {
+    for (int y = 0; y < g.n.y(); ++y) {
+      for (int x = 0; x < g.n.x(); ++x, ++k) {
+        auto root = static_cast<std::int32_t>(k);
+        parent[k] = root;
+        if (x > 0 && !(flags[k - 1] & 1u)) root = find(static_cast<std::int32_t>(k - 1));
+        for (const auto& [ok, step, bit] : {std::tuple{y > 0, sy, 2u}, std::tuple{z > 0, sz, 4u}}) {
+          if (!ok || (flags[k - step] & bit)) continue;
+          const std::int32_t other = find(static_cast<std::int32_t>(k - step));
+          if (other == root) continue;
+          parent[static_cast<std::size_t>(std::max(root, other))] = std::min(root, other);
+          root = std::min(root, other);
         }
-        if (c3[axis] > 0 && !(flags[node - strides[axis]] & (1u << axis))) {
-          const std::size_t nb = node - strides[axis];
-          if (label[nb] < 0) {
-            label[nb] = next;
-            queue.push_back(nb);
-          }
-        }
+        parent[k] = root;
       }
     }
-    if (border && !(10 * inside >= 9 * cast && cast > 0)) {
-      // Open space, perhaps joined to the inside of a wall through a hole: only nodes that two lines
-      // agree are inside (and no line contradicts) are.
-      for (std::size_t m : members) {
-        const unsigned in = votes[m] & 3u;
-        const unsigned n = votes[m] >> 2;
-        if (in >= 2 && in == n) flags[m] |= kInsideBit;
-      }
-    } else if (border || 2 * inside > cast) {
-      for (std::size_t m : members) flags[m] |= kInsideBit;
+  }
+  // Number the regions in index order (a node's parent precedes it, so it is numbered already) and
+  // pool their votes. Region ids are stored as -(id + 1).
+  std::vector<std::uint64_t> inside, cast;
+  std::vector<std::uint8_t> border;
+  for (k = 0; k < count; ++k) {
+    std::size_t id = 0;
+    if (parent[k] == static_cast<std::int32_t>(k)) {
+      id = inside.size();
+      inside.push_back(0);
+      cast.push_back(0);
+      border.push_back(0);
+    } else {
+      id = static_cast<std::size_t>(-parent[static_cast<std::size_t>(parent[k])] - 1);
     }
-    ++next;
+    parent[k] = -static_cast<std::int32_t>(id) - 1;
+    inside[id] += votes[k] & 3u;
+    cast[id] += votes[k] >> 2;
+  }
+  auto regionOf = [&](std::size_t node) { return static_cast<std::size_t>(-parent[node] - 1); };
+  for (int z = 0; z < g.n.z(); ++z)
+    for (int y = 0; y < g.n.y(); ++y) {
+      const bool face = z == 0 || y == 0 || z + 1 == g.n.z() || y + 1 == g.n.y();
+      const std::size_t row = static_cast<std::size_t>(z) * sz + static_cast<std::size_t>(y) * sy;
+      if (face) {
+        for (int x = 0; x < g.n.x(); ++x) border[regionOf(row + static_cast<std::size_t>(x))] = 1;
+      } else {
+        border[regionOf(row)] = 1;
+        border[regionOf(row + static_cast<std::size_t>(g.n.x()) - 1)] = 1;
+      }
+    }
+  std::vector<std::uint8_t> verdict(inside.size());  // 0 outside, 1 inside, 2 node by node
+  for (std::size_t r = 0; r < inside.size(); ++r) {
+    const bool overwhelming = cast[r] > 0 && 10 * inside[r] >= 9 * cast[r];
+    verdict[r] = border[r] ? (overwhelming ? 1 : 2) : (2 * inside[r] > cast[r] ? 1 : 0);
+  }
+  for (k = 0; k < count; ++k) {
+    const std::uint8_t v = verdict[regionOf(k)];
+    // Open space, perhaps joined to the inside of a wall through a hole: only nodes that two lines
+    // agree are inside (and no line contradicts) are.
+    const unsigned own = votes[k] & 3u;
+    if (v == 1 || (v == 2 && own >= 2 && own == static_cast<unsigned>(votes[k] >> 2))) flags[k] |= kInsideBit;
   }
 }
 
@@ -450,8 +492,19 @@ SignedDistanceField::SignedDistanceField(const TriangleMesh& input, const Eigen:
   buildSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 }
 
-double SignedDistanceField::distance(const Eigen::Vector3d& p) const {
-  const Eigen::Vector3d g = (p - origin_) / cell_;
+double SignedDistanceField::distance(const Eigen::Vector3d& p) const { return atGrid((p - origin_) / cell_); }
+
+double SignedDistanceField::largestPenetration(const Eigen::Isometry3d& pose,
+                                               const std::vector<Eigen::Vector3d>& points) const {
+  // grid(pose * p) = (R p + t - origin) / cell
+  const Eigen::Matrix3d r = pose.linear() / cell_;
+  const Eigen::Vector3d t = (pose.translation() - origin_) / cell_;
+  double worst = -std::numeric_limits<double>::infinity();
+  for (const auto& p : points) worst = std::max(worst, -atGrid(r * p + t));
+  return worst;
+}
+
+double SignedDistanceField::atGrid(const Eigen::Vector3d& g) const {
   double outside2 = 0.0;
   int i[3];
   double f[3];
@@ -468,14 +521,13 @@ double SignedDistanceField::distance(const Eigen::Vector3d& p) const {
     i[a] = std::min(static_cast<int>(x), dims_[a] - 2);
     f[a] = x - i[a];
   }
-  const std::size_t sx = 1;
   const std::size_t sy = static_cast<std::size_t>(dims_.x());
   const std::size_t sz = sy * static_cast<std::size_t>(dims_.y());
   const float* c = values_.data() + index(i[0], i[1], i[2]);
-  const double c00 = c[0] + f[0] * (c[sx] - c[0]);
-  const double c10 = c[sy] + f[0] * (c[sy + sx] - c[sy]);
-  const double c01 = c[sz] + f[0] * (c[sz + sx] - c[sz]);
-  const double c11 = c[sz + sy] + f[0] * (c[sz + sy + sx] - c[sz + sy]);
+  const double c00 = c[0] + f[0] * (c[1] - c[0]);
+  const double c10 = c[sy] + f[0] * (c[sy + 1] - c[sy]);
+  const double c01 = c[sz] + f[0] * (c[sz + 1] - c[sz]);
+  const double c11 = c[sz + sy] + f[0] * (c[sz + sy + 1] - c[sz + sy]);
   const double c0 = c00 + f[1] * (c10 - c00);
   const double c1 = c01 + f[1] * (c11 - c01);
   const double value = c0 + f[2] * (c1 - c0);

@@ -1,6 +1,6 @@
 #pragma once
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -15,7 +15,7 @@ namespace rmpd {
  * construction, so one field may be queried from any number of threads.
  *
  * How it is built (and why not plain voxelization + EDT):
- *  1. Narrow band, exact: every grid node within 2 cells of a triangle gets its exact distance to the
+ *  1. Narrow band, exact: every grid node within 1.75 cells of a triangle gets its exact distance to the
  *     nearest triangle. With exact values at the 8 corners of every cell that the surface touches,
  *     trilinear interpolation reproduces a planar surface exactly, so the zero level set — the sign
  *     that collision agreement depends on — is not blurred by a voxel's width.
@@ -45,6 +45,11 @@ class SignedDistanceField {
   /** The interpolated signed distance at `p` (positive outside). */
   double distance(const Eigen::Vector3d& p) const;
 
+  /** max over `points` of -distance(pose * point): how deep the deepest of them is inside an
+   * obstacle, or minus the distance of the nearest to the obstacles. One pass, with the pose folded
+   * into the grid transform; -infinity for no points. */
+  double largestPenetration(const Eigen::Isometry3d& pose, const std::vector<Eigen::Vector3d>& points) const;
+
   double cellSize() const { return cell_; }
   const Eigen::Vector3d& origin() const { return origin_; }
   const Eigen::Vector3i& dimensions() const { return dims_; }
@@ -54,6 +59,9 @@ class SignedDistanceField {
   double buildSeconds() const { return buildSeconds_; }
 
  private:
+  /// The interpolated value at `g`, in grid coordinates (cells from the origin).
+  double atGrid(const Eigen::Vector3d& g) const;
+
   std::size_t index(int x, int y, int z) const {
     return (static_cast<std::size_t>(z) * dims_.y() + static_cast<std::size_t>(y)) * dims_.x() +
            static_cast<std::size_t>(x);

@@ -11,7 +11,7 @@ namespace {
 
 /// Neighbouring boxes overlap by this much, so that no two faces coincide: coincident faces would
 /// make the crossing parity behind the signed distance field ambiguous. It is far below any cell.
-constexpr double kOverlap = 1e-3;
+constexpr double kOverlap = 1e-4;
 
 void addBox(TriangleMesh& mesh, double x0, double y0, double z0, double x1, double y1, double z1) {
   mesh.append(makeBox(Eigen::Vector3d(x0, y0, z0), Eigen::Vector3d(x1, y1, z1)));
@@ -24,68 +24,81 @@ std::vector<double> pose(double x, double y, double z, const Eigen::Quaterniond&
 }  // namespace
 
 SceneDescription makeWallholeScene() {
-  // Bounds 100 x 60 x 60; the wall is the plane x in [48, 52] with an 8 x 8 hole centred at
-  // y = z = 30. It reaches past the bounds by more than the robot's radius, so there is no way round.
-  constexpr double wallX0 = 48.0, wallX1 = 52.0;
-  constexpr double holeLo = 26.0, holeHi = 34.0;
-  constexpr double far = 40.0;  // how far the wall reaches past the bounds
+  // Metres, with a robot about 1.5 m in radius: OMPL's SE(3) distance adds translation and
+  // quaternion angle unweighted, so at this scale a motion check's step (1% of the space's extent,
+  // about 0.15) moves no robot point by more than about 0.6 m, and typically far less; the wall and
+  // a link together are 0.55 m thick.
+  //
+  // Bounds 10 x 6 x 6; the wall is the slab x in [4.85, 5.15] with a 1.5 x 1.5 hole centred at
+  // y = z = 3. It reaches 3 m past the bounds, more than the robot's radius: there is no way round.
+  constexpr double wallX0 = 4.85, wallX1 = 5.15;
+  constexpr double holeLo = 2.25, holeHi = 3.75;
+  constexpr double lo = -3.0, hi = 9.0;
   SceneDescription scene;
   scene.name = "wallhole";
   scene.space = SpaceKind::SE3;
   TriangleMesh& env = scene.environment;
-  addBox(env, wallX0, -far, -far, wallX1, holeLo + kOverlap, 60.0 + far);               // y below the hole
-  addBox(env, wallX0, holeHi - kOverlap, -far, wallX1, 60.0 + far, 60.0 + far);         // y above the hole
-  addBox(env, wallX0, holeLo, -far, wallX1, holeHi, holeLo + kOverlap);                 // under the hole
-  addBox(env, wallX0, holeLo, holeHi - kOverlap, wallX1, holeHi, 60.0 + far);           // over the hole
+  addBox(env, wallX0, lo, lo, wallX1, holeLo + kOverlap, hi);          // the wall beside the hole, y < 2.25
+  addBox(env, wallX0, holeHi - kOverlap, lo, wallX1, hi, hi);          // beside it, y > 3.75
+  addBox(env, wallX0, holeLo, lo, wallX1, holeHi, holeLo + kOverlap);  // under the hole
+  addBox(env, wallX0, holeLo, holeHi - kOverlap, wallX1, holeHi, hi);  // over it
 
-  // The crank, in the x-y plane, cross-section 2.5 x 2.5: a long link along x, a short one along y,
-  // a long one along x again; the frame's origin at the middle of the short link.
-  constexpr double w = 1.25;  // half the cross-section
+  // The robot, a crank in its x-y plane of three links 0.25 x 0.25 in section: 1.2 along -x, 1.6
+  // along y, 1.2 along +x; the frame's origin at the middle of the short link. Unturned, its shadow
+  // on the wall is 1.85 wide: it cannot go through the 1.5 hole without turning. Turned out of its
+  // plane (rolled by about 45 degrees about x, or tilted) it fits, with little room: the smallest
+  // shadow over all orientations is 1.10 across (a search over orientations). The planner has to
+  // find that twist — a narrow passage in orientation — and hold it through the wall.
+  constexpr double w = 0.125;  // half the section
+  constexpr double arm = 1.2, half = 0.8;
   TriangleMesh robot;
-  addBox(robot, -14.0 - w, -4.0 - w, -w, w, -4.0 + w, w);   // first long link, ends at (0, -4)
-  addBox(robot, -w, -4.0 - w + kOverlap, -w, w, 4.0 + w - kOverlap, w);  // short link along y
-  addBox(robot, -w, 4.0 - w, -w, 14.0 + w, 4.0 + w, w);     // second long link, from (0, 4)
+  addBox(robot, -arm - w, -half - w, -w, w, -half + w, w);                 // first long link
+  addBox(robot, -w, -half - w + kOverlap, -w, w, half + w - kOverlap, w);  // short link
+  addBox(robot, -w, half - w, -w, arm + w, half + w, w);                   // last long link
   scene.robot.push_back(std::move(robot));
 
   scene.lowerBounds = {0.0, 0.0, 0.0};
-  scene.upperBounds = {100.0, 60.0, 60.0};
+  scene.upperBounds = {10.0, 6.0, 6.0};
   const Eigen::Quaterniond identity = Eigen::Quaterniond::Identity();
-  scene.defaultQuery = Query{pose(20.0, 30.0, 30.0, identity), pose(80.0, 30.0, 30.0, identity)};
+  scene.defaultQuery = Query{pose(2.0, 3.0, 3.0, identity), pose(8.0, 3.0, 3.0, identity)};
   return scene;
 }
 
 SceneDescription makeCorridorScene() {
-  // A room 60 x 50 (x, y), 16 high, and a corridor 6 wide leaving its far wall at x in [27, 33] and
-  // running 60 along y. Floor and ceiling slabs cover both. The walls are 2 thick, thinner than the
-  // bar: as FCL only sees surfaces that touch, a bar wholly inside a solid block would be "free".
-  constexpr double h = 16.0, t = 2.0, slab = 4.0;
-  constexpr double roomY = 50.0, endY = 110.0;
-  constexpr double c0 = 27.0, c1 = 33.0;
+  // Metres (see makeWallholeScene() for why this scale). A room 6 x 5 (x, y), 1.6 high, and a
+  // corridor 0.6 wide leaving its far wall at x in [2.7, 3.3] and running 6 along y. Floor and
+  // ceiling slabs cover both. The walls are 0.2 thick, thinner than the bar: FCL only sees surfaces
+  // that touch, so a bar wholly inside a solid block would count as free.
+  constexpr double h = 1.6, t = 0.2, slab = 0.4;
+  constexpr double roomX = 6.0, roomY = 5.0, endY = 11.0;
+  constexpr double c0 = 2.7, c1 = 3.3;
   SceneDescription scene;
   scene.name = "corridor";
   scene.space = SpaceKind::SE3;
   TriangleMesh& env = scene.environment;
-  addBox(env, -t, -t, -slab, 60.0 + t, endY + t, 0.0 + kOverlap);  // floor
-  addBox(env, -t, -t, h - kOverlap, 60.0 + t, endY + t, h + slab);  // ceiling
-  addBox(env, -t, -t, 0.0, 0.0 + kOverlap, roomY + t, h);           // room wall at x = 0
-  addBox(env, 60.0 - kOverlap, -t, 0.0, 60.0 + t, roomY + t, h);    // room wall at x = 60
-  addBox(env, 0.0, -t, 0.0, 60.0, 0.0 + kOverlap, h);               // room wall at y = 0
-  addBox(env, 0.0, roomY, 0.0, c0 - t + kOverlap, roomY + t, h);         // far wall, left of the corridor
-  addBox(env, c1 + t - kOverlap, roomY, 0.0, 60.0, roomY + t, h);        // far wall, right of it
-  addBox(env, c0 - t, roomY - kOverlap, 0.0, c0, endY + t, h);           // corridor wall, x < 27
-  addBox(env, c1, roomY - kOverlap, 0.0, c1 + t, endY + t, h);           // corridor wall, x > 33
-  addBox(env, c0 - kOverlap, endY, 0.0, c1 + kOverlap, endY + t, h);     // the corridor's end
+  addBox(env, -t, -t, -slab, roomX + t, endY + t, 0.0 + kOverlap);  // floor
+  addBox(env, -t, -t, h - kOverlap, roomX + t, endY + t, h + slab);  // ceiling
+  addBox(env, -t, -t, 0.0, 0.0 + kOverlap, roomY + t, h);            // room wall at x = 0
+  addBox(env, roomX - kOverlap, -t, 0.0, roomX + t, roomY + t, h);   // room wall at x = 6
+  addBox(env, 0.0, -t, 0.0, roomX, 0.0 + kOverlap, h);               // room wall at y = 0
+  addBox(env, 0.0, roomY, 0.0, c0 - t + kOverlap, roomY + t, h);     // far wall, left of the corridor
+  addBox(env, c1 + t - kOverlap, roomY, 0.0, roomX, roomY + t, h);   // far wall, right of it
+  addBox(env, c0 - t, roomY - kOverlap, 0.0, c0, endY + t, h);       // corridor wall, x < 2.7
+  addBox(env, c1, roomY - kOverlap, 0.0, c1 + t, endY + t, h);       // corridor wall, x > 3.3
+  addBox(env, c0 - kOverlap, endY, 0.0, c1 + kOverlap, endY + t, h);  // the corridor's end
 
-  // The bar: 30 x 3 x 3, along x in its own frame, the origin at its centre.
+  // The bar: 3 x 0.3 x 0.3, along x in its own frame, the origin at its centre. It turns in the
+  // room (5 deep) but not on end (1.6 high), and in the corridor it has 0.15 to spare either side:
+  // a yaw within about 0.1 rad of the corridor's axis.
   TriangleMesh robot;
-  addBox(robot, -15.0, -1.5, -1.5, 15.0, 1.5, 1.5);
+  addBox(robot, -1.5, -0.15, -0.15, 1.5, 0.15, 0.15);
   scene.robot.push_back(std::move(robot));
 
   scene.lowerBounds = {0.0, 0.0, 0.0};
-  scene.upperBounds = {60.0, endY, h};
+  scene.upperBounds = {roomX, endY, h};
   const Eigen::Quaterniond identity = Eigen::Quaterniond::Identity();
   const Eigen::Quaterniond alongY(Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitZ()));
-  scene.defaultQuery = Query{pose(30.0, 20.0, 8.0, identity), pose(30.0, 85.0, 8.0, alongY)};
+  scene.defaultQuery = Query{pose(3.0, 2.0, 0.8, identity), pose(3.0, 8.5, 0.8, alongY)};
   return scene;
 }
 

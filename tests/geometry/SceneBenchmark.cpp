@@ -7,6 +7,7 @@
 #include <ompl/base/StateSampler.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -20,6 +21,13 @@ namespace {
 
 double seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+/// This thread's CPU time: on a shared, loaded machine a steadier figure than the wall clock.
+double cpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 }  // namespace
@@ -39,7 +47,9 @@ int main(int argc, char** argv) {
   if (scenes.empty()) scenes = {"wallhole", "corridor"};
 
   for (const auto& spec : scenes) {
+    const auto loaded = std::chrono::steady_clock::now();
     const rmpd::SceneDescription description = rmpd::loadScene(spec);
+    const double loadTime = seconds(loaded);
     if (description.space == rmpd::SpaceKind::R2) {
       std::printf("%s: a bitmap scene, skipped\n", spec.c_str());
       continue;
@@ -53,9 +63,11 @@ int main(int argc, char** argv) {
       upper.assign(hi.data(), hi.data() + dim);
     }
     const auto built = std::chrono::steady_clock::now();
+    double cpu = cpuSeconds();
     auto scene = std::make_shared<rmpd::MeshScene>(description.space, description.environment, description.robot,
                                                    lower, upper, options);
     const double buildTime = seconds(built);
+    const double buildCpu = cpuSeconds() - cpu;
     const rmpd::Problem problem(description.name, description.space, lower, upper, scene, description.defaultQuery,
                                 0.01);
     const auto si = problem.makeSpaceInformation(1);
@@ -67,12 +79,12 @@ int main(int argc, char** argv) {
     }
     std::vector<char> free(samples);
     std::vector<double> clearance(samples);
-    auto t0 = std::chrono::steady_clock::now();
+    cpu = cpuSeconds();
     for (std::size_t i = 0; i < samples; ++i) free[i] = scene->isCollisionFree(states[i]);
-    const double fclTime = seconds(t0);
-    t0 = std::chrono::steady_clock::now();
+    const double fclTime = cpuSeconds() - cpu;
+    cpu = cpuSeconds();
     for (std::size_t i = 0; i < samples; ++i) clearance[i] = scene->signedClearance(states[i]);
-    const double clrTime = seconds(t0);
+    const double clrTime = cpuSeconds() - cpu;
     std::size_t agree = 0, freeCount = 0, missed = 0, phantom = 0;
     for (std::size_t i = 0; i < samples; ++i) {
       const bool sdfCollides = clearance[i] > 0.0;
@@ -84,11 +96,11 @@ int main(int argc, char** argv) {
     for (auto* s : states) si->freeState(s);
     const auto& f = scene->field();
     std::printf(
-        "%-14s sdf build %.3f s (scene %.3f s), grid %dx%dx%d cell %.3g, %.1f MB; robot points %zu; "
-        "agreement %.2f%% of %zu (free %.1f%%, missed %zu, phantom %zu); signedClearance %.2f us, "
-        "isCollisionFree %.2f us per state\n",
-        description.name.c_str(), f.buildSeconds(), buildTime, f.dimensions().x(), f.dimensions().y(),
-        f.dimensions().z(), f.cellSize(), f.memoryBytes() / 1e6, scene->robotPoints().size(),
+        "%-14s load %.3f s; scene build %.3f s wall, %.3f s cpu, of which sdf %.3f s wall; grid %dx%dx%d cell "
+        "%.3g, %.1f MB; robot points %zu; agreement %.2f%% of %zu (free %.1f%%, missed %zu, phantom %zu); cpu per "
+        "state: signedClearance %.2f us, isCollisionFree %.2f us\n",
+        description.name.c_str(), loadTime, buildTime, buildCpu, f.buildSeconds(), f.dimensions().x(),
+        f.dimensions().y(), f.dimensions().z(), f.cellSize(), f.memoryBytes() / 1e6, scene->robotPoints().size(),
         100.0 * agree / samples, samples, 100.0 * freeCount / samples, missed, phantom, 1e6 * clrTime / samples,
         1e6 * fclTime / samples);
     std::fflush(stdout);
