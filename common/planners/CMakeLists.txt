@@ -10,6 +10,7 @@ add_library(rmpd_planners
   MidpointDisplacement.cpp
   PlannerRegistry.cpp
   Rmpd.cpp
+  ScopedSegmentRefinement.cpp
 )
 add_library(rmpd::planners ALIAS rmpd_planners)
 target_include_directories(rmpd_planners PUBLIC ${PROJECT_SOURCE_DIR})

@@ -196,11 +196,12 @@ CandidateValidity CostAwareFreeStateSampler::displace(const ob::State* ps, const
     if (!(cPrev - c > epsilon)) break;  // line 12
   }
 
-  return finish(pm, out, ptc);
+  return finish(pm, out, ptc, sigma, rotationSigma);
 }
 
 CandidateValidity CostAwareFreeStateSampler::finish(ob::State* fallback, ob::State* out,
-                                                    const ob::PlannerTerminationCondition& ptc) {
+                                                    const ob::PlannerTerminationCondition& ptc, double sigma,
+                                                    double rotationSigma) {
   // Every state in seen_ was recorded once: batch samples when drawn, mid-points when evaluated.
   std::stable_sort(seen_.begin(), seen_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   if (settings_.validationBudget > 0) {
@@ -214,11 +215,44 @@ CandidateValidity CostAwareFreeStateSampler::finish(ob::State* fallback, ob::Sta
         return CandidateValidity::VALID;
       }
     }
-    si_->copyState(out, seen_.empty() ? fallback : seen_.front().second);
+    ob::State* cheapest = seen_.empty() ? fallback : seen_.front().second;
+    if (settings_.refineIterations > 0 && refine(cheapest, out, ptc, sigma, rotationSigma))
+      return CandidateValidity::VALID;
+    si_->copyState(out, cheapest);
     return CandidateValidity::INVALID;
   }
   si_->copyState(out, settings_.keepBest && !seen_.empty() ? seen_.front().second : fallback);
   return CandidateValidity::UNCHECKED;
+}
+
+bool CostAwareFreeStateSampler::refine(ob::State* from, ob::State* out, const ob::PlannerTerminationCondition& ptc,
+                                       double sigma, double rotationSigma) {
+  ob::State* best = from;
+  double bestClearance = cost_.clearanceCost(best);
+  double scale = settings_.refineSigma;
+  for (unsigned iteration = 0; iteration < settings_.refineIterations && bestClearance >= 0.0 && !ptc();
+       ++iteration) {
+    ob::State* batchBest = nullptr;
+    double batchClearance = std::numeric_limits<double>::infinity();
+    for (unsigned i = 0; i < settings_.k; ++i) {
+      ob::State* sample = take();
+      gaussian_.sample(sample, best, sigma * scale, rotationSigma < 0.0 ? -1.0 : rotationSigma * scale);
+      const double clearance = cost_.clearanceCost(sample);
+      if (clearance < batchClearance) {
+        batchClearance = clearance;
+        batchBest = sample;
+      }
+    }
+    if (batchClearance < bestClearance) {
+      best = batchBest;
+      bestClearance = batchClearance;
+    } else {
+      scale *= 0.5;
+    }
+  }
+  if (bestClearance >= 0.0 || !si_->isValid(best)) return false;
+  si_->copyState(out, best);
+  return true;
 }
 
 CandidateValidity CostAwareFreeStateSampler::displaceAdaptive(const ob::State* ps, const ob::State* pm0,
@@ -281,7 +315,7 @@ CandidateValidity CostAwareFreeStateSampler::displaceAdaptive(const ob::State* p
       if (scale < settings_.minSigmaRatio) break;
     }
   }
-  return finish(best, out, ptc);
+  return finish(best, out, ptc, sigma, rotationSigma);
 }
 
 }  // namespace rmpd

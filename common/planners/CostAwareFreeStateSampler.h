@@ -86,6 +86,14 @@ class CostAwareFreeStateSampler : public MidpointSampler {
     double sigmaDecay = 0.5;
     double minSigmaRatio = 1.0 / 32.0;  ///< stop once sigma has shrunk below this fraction
     bool stopWhenFree = false;          ///< stop once the best state's f_clr is negative
+    /// > 0: when validation finds no free state, retract the cheapest one: an elitist (1+K) search
+    /// on f_clr alone (the penetration estimate), sigma starting at refineSigma times the search's
+    /// and halving after every batch without improvement, for at most this many batches, stopping
+    /// once f_clr < 0; then one validity check. The greedy search stops in a local minimum of f that
+    /// is still inside the obstacle, often a hair's breadth from a free state (a robot threading a
+    /// hole slightly askew); this is the retraction that reaches it.
+    unsigned refineIterations = 0;
+    double refineSigma = 0.25;
   };
 
   CostAwareFreeStateSampler(ompl::base::SpaceInformationPtr si, LocalGaussianSampler& gaussian, Settings settings);
@@ -112,7 +120,10 @@ class CostAwareFreeStateSampler : public MidpointSampler {
                                      const ompl::base::State* pg, ompl::base::State* out,
                                      const ompl::base::PlannerTerminationCondition& ptc);
   CandidateValidity finish(ompl::base::State* fallback, ompl::base::State* out,
-                           const ompl::base::PlannerTerminationCondition& ptc);
+                           const ompl::base::PlannerTerminationCondition& ptc, double sigma, double rotationSigma);
+  /** The retraction of refineIterations; true and the free state in `out` when it found one. */
+  bool refine(ompl::base::State* from, ompl::base::State* out, const ompl::base::PlannerTerminationCondition& ptc,
+              double sigma, double rotationSigma);
 
   ompl::base::SpaceInformationPtr si_;
   LocalGaussianSampler& gaussian_;

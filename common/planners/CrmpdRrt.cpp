@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "common/planners/ScopedSegmentRefinement.h"
+
 namespace rmpd {
 
 namespace ob = ompl::base;
@@ -20,6 +22,8 @@ CrmpdRrt::CrmpdRrt(const ob::SpaceInformationPtr& si) : ob::Planner(si, "crmpd-r
   declareParam<unsigned>("attempt_waypoints", this, &CrmpdRrt::setAttemptWaypoints, &CrmpdRrt::getAttemptWaypoints,
                          "3:1:100000");
   declareParam<double>("root_attempts", this, &CrmpdRrt::setRootAttempts, &CrmpdRrt::getRootAttempts, "0.:0.05:1.");
+  declareParam<double>("extend_range", this, &CrmpdRrt::setExtendRange, &CrmpdRrt::getExtendRange, "0.:0.05:1.");
+  declareParam<double>("tree_attempts", this, &CrmpdRrt::setTreeAttempts, &CrmpdRrt::getTreeAttempts, "0.:0.05:1.");
   declareParam<unsigned>("rrt_iterations", this, &CrmpdRrt::setRrtIterations, &CrmpdRrt::getRrtIterations,
                          "0:10:100000");
   declareParam<unsigned>("alternatives", this, &CrmpdRrt::setAlternatives, &CrmpdRrt::getAlternatives, "1:1:100");
@@ -32,6 +36,8 @@ CrmpdRrt::CrmpdRrt(const ob::SpaceInformationPtr& si) : ob::Planner(si, "crmpd-r
                          "1:1:100000");
   declareParam<unsigned>("validation_budget", this, &CrmpdRrt::setValidationBudget, &CrmpdRrt::getValidationBudget,
                          "0:1:10000");
+  declareParam<unsigned>("certify_factor", this, &CrmpdRrt::setCertifyFactor, &CrmpdRrt::getCertifyFactor,
+                         "1:1:100");
   declareParam<double>("rotation_sigma", this, &CrmpdRrt::setRotationSigma, &CrmpdRrt::getRotationSigma,
                        "-1.:0.1:3.2");
   addPlannerProgressProperty("rounds INTEGER", [this] { return std::to_string(rounds_); });
@@ -39,6 +45,7 @@ CrmpdRrt::CrmpdRrt(const ob::SpaceInformationPtr& si) : ob::Planner(si, "crmpd-r
   addPlannerProgressProperty("cost evaluations INTEGER", [this] {
     return std::to_string(midpointSampler_ ? midpointSampler_->cost().evaluations() : 0);
   });
+  addPlannerProgressProperty("repaired segments INTEGER", [this] { return std::to_string(repairs_); });
   addPlannerProgressProperty("tree states INTEGER", [this] {
     return std::to_string((startTree_ ? startTree_->size() : 0) + (goalTree_ ? goalTree_->size() : 0));
   });
@@ -48,6 +55,16 @@ CrmpdRrt::~CrmpdRrt() {
   freeTrees();
   if (work_ != nullptr) si_->freeState(work_);
   if (work2_ != nullptr) si_->freeState(work2_);
+}
+
+void CrmpdRrt::setCertifyFactor(unsigned v) {
+  if (v == 0) throw std::invalid_argument("crmpd-rrt: certify_factor must be at least 1");
+  certifyFactor_ = v;
+}
+
+void CrmpdRrt::setTreeAttempts(double v) {
+  if (!(v >= 0.0 && v <= 1.0)) throw std::invalid_argument("crmpd-rrt: tree_attempts must be in [0, 1]");
+  treeAttempts_ = v;
 }
 
 void CrmpdRrt::setRootAttempts(double v) {
@@ -103,6 +120,7 @@ void CrmpdRrt::clear() {
   freeTrees();
   rounds_ = 0;
   rrtIterationsDone_ = 0;
+  repairs_ = 0;
 }
 
 CostAwareFreeStateSampler::Settings CrmpdRrt::samplerSettings() const {
@@ -141,7 +159,8 @@ CrmpdRrt::Motion* CrmpdRrt::addChain(Tree& tree, Motion* from, const std::vector
   return last;
 }
 
-void CrmpdRrt::reportSolution(Motion* s, Motion* g, const std::vector<const ob::State*>& bridge) {
+bool CrmpdRrt::reportSolution(Motion* s, Motion* g, const std::vector<const ob::State*>& bridge,
+                              const ob::PlannerTerminationCondition& ptc) {
   auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
   std::vector<const ob::State*> head;
   for (Motion* m = s; m != nullptr; m = m->parent) head.push_back(m->state);
@@ -151,8 +170,34 @@ void CrmpdRrt::reportSolution(Motion* s, Motion* g, const std::vector<const ob::
   Motion* tail = g;
   if (bridge.size() <= 2 && si_->equalStates(s->state, g->state)) tail = g->parent;
   for (Motion* m = tail; m != nullptr; m = m->parent) path->append(m->state);
+  if (!certify(*path, ptc)) return false;
   solution_ = {s, g};
   pdef_->addSolutionPath(path, false, 0.0, getName());
+  return true;
+}
+
+bool CrmpdRrt::certify(ompl::geometric::PathGeometric& path, const ob::PlannerTerminationCondition& ptc) {
+  if (certifyFactor_ <= 1) return true;
+  ScopedSegmentRefinement finer(*si_->getStateSpace(), certifyFactor_);
+  ompl::geometric::PathGeometric certified(si_);
+  certified.append(path.getState(0));
+  for (std::size_t i = 1; i < path.getStateCount(); ++i) {
+    const ob::State* a = path.getState(i - 1);
+    const ob::State* b = path.getState(i);
+    if (si_->checkMotion(a, b)) {
+      certified.append(b);
+      continue;
+    }
+    ++repairs_;
+    if (local_->plan(a, b, ptc) != MidpointDisplacement::Outcome::CONNECTED) {
+      OMPL_DEBUG("%s: a segment of the solution failed the finer check and could not be repaired",
+                 getName().c_str());
+      return false;
+    }
+    for (std::size_t j = 1; j < local_->path().size(); ++j) certified.append(local_->path()[j]);
+  }
+  path = certified;
+  return true;
 }
 
 CrmpdRrt::Grow CrmpdRrt::extend(Tree& tree, bool startTree, const ob::State* target, Motion*& added) {
@@ -175,7 +220,7 @@ CrmpdRrt::Grow CrmpdRrt::extend(Tree& tree, bool startTree, const ob::State* tar
   return destination == target ? Grow::REACHED : Grow::ADVANCED;
 }
 
-bool CrmpdRrt::rrtConnectIteration(bool growStart) {
+bool CrmpdRrt::rrtConnectIteration(bool growStart, const ob::PlannerTerminationCondition& ptc) {
   ++rrtIterationsDone_;
   Tree& grow = growStart ? startTree_ : goalTree_;
   Tree& other = growStart ? goalTree_ : startTree_;
@@ -186,28 +231,36 @@ bool CrmpdRrt::rrtConnectIteration(bool growStart) {
   Grow g = Grow::ADVANCED;
   while (g == Grow::ADVANCED) g = extend(other, !growStart, added->state, last);
   if (g != Grow::REACHED) return false;
-  const std::vector<const ob::State*> bridge{added->state, last->state};
-  if (growStart)
-    reportSolution(added, last, bridge);
-  else
-    reportSolution(last, added, {last->state, added->state});
-  return true;
+  if (growStart) return reportSolution(added, last, {added->state, last->state}, ptc);
+  return reportSolution(last, added, {last->state, added->state}, ptc);
 }
 
 bool CrmpdRrt::attempt(Motion* from, Motion* to, const ob::PlannerTerminationCondition& ptc) {
   const auto outcome = local_->plan(from->state, to->state, ptc);
   if (outcome == MidpointDisplacement::Outcome::CONNECTED) {
-    if (from->startTree) {
-      reportSolution(from, to, local_->path());
-    } else {
-      const std::vector<const ob::State*> reversed(local_->path().rbegin(), local_->path().rend());
-      reportSolution(to, from, reversed);
-    }
-    return true;
+    // Copies: certification re-uses the local planner, which owns these states.
+    std::vector<ob::State*> owned;
+    for (const auto* state : local_->path()) owned.push_back(si_->cloneState(state));
+    std::vector<const ob::State*> bridge(owned.begin(), owned.end());
+    if (!from->startTree) std::reverse(bridge.begin(), bridge.end());
+    const bool reported = from->startTree ? reportSolution(from, to, bridge, ptc) : reportSolution(to, from, bridge, ptc);
+    for (auto* state : owned) si_->freeState(state);
+    return reported;
   }
   if (outcome == MidpointDisplacement::Outcome::FAILED)
     addChain(from->startTree ? startTree_ : goalTree_, from, local_->bestPrefix(), from->startTree);
   return false;
+}
+
+CrmpdRrt::Motion* CrmpdRrt::attemptExtend(Tree& tree, bool startTree, const ob::State* target, bool& reached,
+                                           const ob::PlannerTerminationCondition& ptc) {
+  Motion probe;
+  probe.state = const_cast<ob::State*>(target);
+  Motion* from = tree->nearest(&probe);
+  const auto outcome = local_->plan(from->state, target, ptc);
+  reached = outcome == MidpointDisplacement::Outcome::CONNECTED;
+  if (outcome == MidpointDisplacement::Outcome::STOPPED) return nullptr;
+  return addChain(tree, from, reached ? local_->path() : local_->bestPrefix(), startTree);
 }
 
 ob::PlannerStatus CrmpdRrt::solve(const ob::PlannerTerminationCondition& ptc) {
@@ -242,19 +295,41 @@ ob::PlannerStatus CrmpdRrt::solve(const ob::PlannerTerminationCondition& ptc) {
     ++rounds_;
     // 1. A cRMPD attempt: the first is the paper's direct one, start to goal.
     const bool fromStart = round % 2 == 0;
-    Motion* from = fromStart ? startRoot : goalRoot;
-    Motion* to = fromStart ? goalRoot : startRoot;
-    if (round > 0 && rng_.uniform01() >= rootAttempts_) {
+    Tree& fromTree = fromStart ? startTree_ : goalTree_;
+    Tree& toTree = fromStart ? goalTree_ : startTree_;
+    const double kind = round == 0 ? 0.0 : rng_.uniform01();
+    if (kind < rootAttempts_) {
+      if (attempt(fromStart ? startRoot : goalRoot, fromStart ? goalRoot : startRoot, ptc))
+        return ob::PlannerStatus::EXACT_SOLUTION;
+    } else if (kind < rootAttempts_ + treeAttempts_) {
       sampler_->sampleUniform(work_);
       Motion probe;
       probe.state = work_;
-      from = (fromStart ? startTree_ : goalTree_)->nearest(&probe);
-      to = (fromStart ? goalTree_ : startTree_)->nearest(from);
+      Motion* from = fromTree->nearest(&probe);
+      if (attempt(from, toTree->nearest(from), ptc)) return ob::PlannerStatus::EXACT_SOLUTION;
+    } else {
+      sampler_->sampleUniform(work_);
+      if (extendRange_ > 0.0) {
+        // Steer the target to within extend_range (a fraction of the maximum extent) of the tree.
+        Motion probe;
+        probe.state = work_;
+        Motion* near = fromTree->nearest(&probe);
+        const double d = si_->distance(near->state, work_);
+        const double limit = extendRange_ * si_->getMaximumExtent();
+        if (d > limit) {
+          si_->getStateSpace()->interpolate(near->state, work_, limit / d, work2_);
+          si_->copyState(work_, work2_);
+        }
+      }
+      if (si_->isValid(work_)) {
+        bool reached = false;
+        Motion* end = attemptExtend(fromTree, fromStart, work_, reached, ptc);
+        if (reached && attempt(end, toTree->nearest(end), ptc)) return ob::PlannerStatus::EXACT_SOLUTION;
+      }
     }
-    if (attempt(from, to, ptc)) return ob::PlannerStatus::EXACT_SOLUTION;
     // 2. RRT-Connect on the same trees: the probabilistically complete layer.
     for (unsigned i = 0; i < rrtIterations_ && !ptc(); ++i) {
-      if (rrtConnectIteration(growStart)) return ob::PlannerStatus::EXACT_SOLUTION;
+      if (rrtConnectIteration(growStart, ptc)) return ob::PlannerStatus::EXACT_SOLUTION;
       growStart = !growStart;
     }
   }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <ompl/base/Planner.h>
+#include <ompl/geometric/PathGeometric.h>
 #include <ompl/datastructures/NearestNeighbors.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -22,11 +23,15 @@ namespace rmpd {
  * top-level planner such as RRT. This planner does both, in rounds, until the termination condition
  * fires:
  *
- *  1. one cRMPD attempt (Algorithm 1 with Algorithm 2's greedy mid-point search and the fixes below)
- *     between two tree nodes: the start and the goal themselves with probability root_attempts
- *     (and always in the first round: a restart of the direct attempt), otherwise a node of one tree
- *     nearest a uniform sample and the other tree's node nearest to that (so attempts cross the gap
- *     between the trees at ever other places). Directions alternate. A failed attempt is not wasted:
+ *  1. one cRMPD attempt (Algorithm 1 with Algorithm 2's greedy mid-point search and the fixes below),
+ *     of one of three kinds. With probability root_attempts (and always in the first round) from the
+ *     start to the goal: a restart of the paper's direct attempt. With probability tree_attempts
+ *     across the gap between the trees: from the node of one tree nearest a uniform sample to the
+ *     other tree's node nearest to that. Otherwise an extend step: from the node of one tree nearest a
+ *     uniform valid sample to that sample; when it gets there, an attempt from the sample to the other
+ *     tree's nearest node follows (RRT-Connect's pattern, with cRMPD detours for straight lines).
+ *     Extend steps carry the trees through passages far from both the start and the goal (a problem
+ *     with several walls with holes in a row). Directions alternate. A failed attempt is not wasted:
  *     its connected prefix that got closest to the target joins the tree it started from;
  *  2. rrt_iterations iterations of RRT-Connect (Kuffner & LaValle, ICRA 2000) on the same two
  *     trees: extend one tree by a straight step of at most `range` towards a uniform sample, then
@@ -47,6 +52,12 @@ namespace rmpd {
  *  - h: SE(2)/SE(3) use the greedy update, where h plays no role; on real-vector spaces the softmax
  *    scales costs by the segment length (exp(-h f / d)), so h means the same at every map scale.
  *
+ * The solution is certified before it is reported (certify_factor): every segment is re-checked with
+ * motion checks that many times finer than planning, and one that fails (a segment grazing an
+ * obstacle between two checked states, typical of thin walls and of paths threading a hole) is
+ * replaced by a cRMPD detour planned at the finer resolution. So the raw path holds up against
+ * checks much finer than the planning resolution, as the post-processor's output does.
+ *
  * Status as Rmpd: EXACT_SOLUTION, INVALID_START, INVALID_GOAL, UNRECOGNIZED_GOAL_TYPE, TIMEOUT. */
 class CrmpdRrt : public ompl::base::Planner, public SeedablePlanner {
  public:
@@ -65,6 +76,10 @@ class CrmpdRrt : public ompl::base::Planner, public SeedablePlanner {
   unsigned getAttemptWaypoints() const { return attemptWaypoints_; }
   void setRootAttempts(double v);
   double getRootAttempts() const { return rootAttempts_; }
+  void setTreeAttempts(double v);
+  double getTreeAttempts() const { return treeAttempts_; }
+  void setExtendRange(double v) { extendRange_ = v; }
+  double getExtendRange() const { return extendRange_; }
   void setRrtIterations(unsigned v) { rrtIterations_ = v; }
   unsigned getRrtIterations() const { return rrtIterations_; }
   void setAlternatives(unsigned v) { alternatives_ = v; }
@@ -81,6 +96,8 @@ class CrmpdRrt : public ompl::base::Planner, public SeedablePlanner {
   unsigned getMaxIterations() const { return maxIterations_; }
   void setValidationBudget(unsigned v) { validationBudget_ = v; }
   unsigned getValidationBudget() const { return validationBudget_; }
+  void setCertifyFactor(unsigned v);
+  unsigned getCertifyFactor() const { return certifyFactor_; }
   void setRotationSigma(double v) { rotationSigma_ = v; }
   double getRotationSigma() const { return rotationSigma_; }
 
@@ -100,28 +117,39 @@ class CrmpdRrt : public ompl::base::Planner, public SeedablePlanner {
   Grow extend(Tree& tree, bool startTree, const ompl::base::State* target, Motion*& added);
   /** One cRMPD attempt from `from` (in its tree) to `to` (in the other); true when it connected. */
   bool attempt(Motion* from, Motion* to, const ompl::base::PlannerTerminationCondition& ptc);
+  /** A cRMPD attempt from the node of `tree` nearest `target` (a valid state) to it: the extend step.
+   * The connected prefix joins the tree; returns the node it ends at, `target`'s copy when reached. */
+  Motion* attemptExtend(Tree& tree, bool startTree, const ompl::base::State* target, bool& reached,
+                        const ompl::base::PlannerTerminationCondition& ptc);
   /** One RRT-Connect iteration; true when the trees connected. */
-  bool rrtConnectIteration(bool growStart);
+  bool rrtConnectIteration(bool growStart, const ompl::base::PlannerTerminationCondition& ptc);
   /** Adds the states after the first of `chain` to `tree` as a chain hanging from `from`; returns the last. */
   Motion* addChain(Tree& tree, Motion* from, const std::vector<const ompl::base::State*>& chain, bool startTree);
   /** Start ... goal through `a` (in one tree), the local path `bridge` (from b's state to a's state),
    * and `b` (in the other tree). */
-  void reportSolution(Motion* a, Motion* b, const std::vector<const ompl::base::State*>& bridge);
+  bool reportSolution(Motion* a, Motion* b, const std::vector<const ompl::base::State*>& bridge,
+                      const ompl::base::PlannerTerminationCondition& ptc);
+  /** Re-checks `path` with motion checks certify_factor times finer than planning and replaces every
+   * segment that fails by a cRMPD detour planned at that resolution; false when a detour fails. */
+  bool certify(ompl::geometric::PathGeometric& path, const ompl::base::PlannerTerminationCondition& ptc);
   void freeTrees();
   CostAwareFreeStateSampler::Settings samplerSettings() const;
 
   double range_ = 0.0;
   unsigned attemptWaypoints_ = 200;
-  double rootAttempts_ = 0.5;
+  double rootAttempts_ = 0.2;
+  double treeAttempts_ = 0.4;
+  double extendRange_ = 0.0;
   unsigned rrtIterations_ = 100;
   unsigned alternatives_ = 4;
   unsigned k_ = 10;
   double lambda_ = 0.5;
   double h_ = 5.0;
   double sigmaFraction_ = 1.0 / 6.0;
-  unsigned maxIterations_ = 20;
+  unsigned maxIterations_ = 5;
   unsigned validationBudget_ = 5;
   double rotationSigma_ = 0.6;
+  unsigned certifyFactor_ = 20;
 
   ompl::RNG rng_;
   std::unique_ptr<LocalGaussianSampler> gaussian_;
@@ -135,7 +163,7 @@ class CrmpdRrt : public ompl::base::Planner, public SeedablePlanner {
   ompl::base::StateSamplerPtr sampler_;
   ompl::base::State* work_ = nullptr;
   ompl::base::State* work2_ = nullptr;
-  bool connected_ = false;
+  std::uint64_t repairs_ = 0;
 };
 
 }  // namespace rmpd

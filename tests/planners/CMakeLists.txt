@@ -19,4 +19,4 @@ gtest_discover_tests(test_planners_narrow DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOU
 
 # The measuring tool behind the planners' report (not a test): needs the scene loaders.
 add_executable(rmpd-planner-measure PlannerMeasure.cpp)
-target_link_libraries(rmpd-planner-measure PRIVATE rmpd::planners rmpd::problems rmpd_warnings)
+target_link_libraries(rmpd-planner-measure PRIVATE rmpd::planners rmpd::problems rmpd::tools rmpd_warnings)

@@ -3,7 +3,9 @@
 // paper's benchmark with post-processing is rmpd-bench (tests/benchmarks).
 //
 //   rmpd-planner-measure --problem narrow2d|wallhole|corridor|FILE.cfg [--planners a,b,...] [--runs 20]
-//                        [--time 10] [--seed 1] [--param key=value ...] [--verbose]
+//                        [--time 10] [--seed 1] [--param key=value ...] [--verbose] [--profile] [--post]
+// --post also post-processes every solution with rmpd::PathPostProcessor (the benchmark's) and
+// reports the median post-processed length and post-processing time.
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
@@ -23,6 +25,7 @@
 #include "common/planners/SeedablePlanner.h"
 #include "common/problems/ProblemBuilder.h"
 #include "common/problems/SceneLoader.h"
+#include "common/tools/PathPostProcessor.h"
 
 namespace {
 
@@ -38,6 +41,7 @@ struct Options {
   std::map<std::string, std::string> params;
   bool verbose = false;
   bool profile = false;
+  bool post = false;
 };
 
 std::vector<std::string> split(const std::string& text, char sep) {
@@ -63,6 +67,7 @@ Options parse(int argc, char** argv) {
     else if (arg == "--seed") o.seed = std::stoull(value());
     else if (arg == "--verbose") o.verbose = true;
     else if (arg == "--profile") o.profile = true;
+    else if (arg == "--post") o.post = true;
     else if (arg == "--param") {
       const auto kv = value();
       const auto eq = kv.find('=');
@@ -120,7 +125,7 @@ int main(int argc, char** argv) {
     std::printf("%-14s %8s %10s %10s %12s %10s %8s\n", "planner", "solved", "t_med[ms]", "t_max[ms]", "cc_med",
                 "len_med", "states");
     for (const auto& name : o.planners) {
-      std::vector<double> times, ccs, lengths, counts;
+      std::vector<double> times, ccs, lengths, counts, postLengths, postTimes;
       double worst = 0.0;
       unsigned solved = 0, invalid = 0;
       for (unsigned r = 0; r < o.runs; ++r) {
@@ -148,6 +153,12 @@ int main(int argc, char** argv) {
           ccs.push_back(static_cast<double>(rmpd::collisionChecks(*si)));
           lengths.push_back(path->length());
           counts.push_back(static_cast<double>(path->getStateCount()));
+          if (o.post) {
+            const auto p0 = std::chrono::steady_clock::now();
+            const auto processed = rmpd::PathPostProcessor(si, seed).process(*path, ob::plannerNonTerminatingCondition());
+            postTimes.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count());
+            postLengths.push_back(processed.path.length());
+          }
         }
         if (o.verbose) {
           ob::Planner::PlannerProgressProperties props = planner->getPlannerProgressProperties();
@@ -160,6 +171,9 @@ int main(int argc, char** argv) {
       std::printf("%-14s %5u/%-3u %10.1f %10.1f %12.0f %10.2f %8.0f%s\n", name.c_str(), solved, o.runs, 1e3 * median(times),
                   1e3 * worst, median(ccs), median(lengths), median(counts),
                   invalid ? ("  (" + std::to_string(invalid) + " paths failed check()!)").c_str() : "");
+      if (o.post && !postLengths.empty())
+        std::printf("%-14s post-processed: length median %.2f, post-processing median %.1f ms\n", "",
+                    median(postLengths), 1e3 * median(postTimes));
       std::fflush(stdout);
     }
     return 0;
