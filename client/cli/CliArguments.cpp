@@ -203,8 +203,9 @@ std::string cliUsage() {
 common options: --domain N (DDS domain, default 0), --wait S (seconds to wait for a server, default 10),
                 --config FILE (a Cyclone XML, e.g. deploy/cyclonedds-lan.xml; default: CYCLONEDDS_URI)
 states are in OMPL's matrix format: R2 "x y", SE2 "x y yaw", SE3 "x y z qx qy qz qw".
-exit status: 0 solved / done; 1 the server answered with another status; 2 usage error;
-             3 no server, no answer in time, or a local error (unreadable scene, unwritable file).
+exit status: 0 solved / scene ready / a server seen; 1 the server answered with another status;
+             2 the command line or a file it names is wrong (usage, unreadable or rejected scene,
+             unwritable --out); 3 no server, no acknowledgement or answer in time, a DDS failure.
 )";
 }
 

@@ -35,6 +35,10 @@ int runCli(int argc, char** argv, std::ostream& out, std::ostream& err) {
       case CliArguments::Command::STATUS:
         return runStatus(args, out, err);
     }
+  } catch (const std::invalid_argument& e) {
+    // e.g. a --config file that does not exist, a domain id Cyclone refuses
+    err << "rmpd: " << e.what() << '\n';
+    return CLI_BAD_INPUT;
   } catch (const dds::DdsError& e) {
     err << "rmpd: DDS: " << e.what() << '\n';
     return CLI_UNAVAILABLE;
