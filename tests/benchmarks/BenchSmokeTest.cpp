@@ -55,6 +55,9 @@ struct SmokeCase {
   std::string planners;  ///< empty: every registered planner and crmpd-par
 };
 
+// Readable CTest names instead of the parameter's bytes.
+void PrintTo(const SmokeCase& smokeCase, std::ostream* out) { *out << smokeCase.problem; }
+
 class BenchSmoke : public ::testing::TestWithParam<SmokeCase> {
  protected:
   void SetUp() override {
