@@ -1,2 +1,13 @@
+add_executable(test_geometry
+  MeshLoaderTest.cpp
+  MeshSceneTest.cpp
+  SignAgreementTest.cpp
+  SignedDistanceFieldTest.cpp
+)
+target_link_libraries(test_geometry PRIVATE rmpd::geometry rmpd::problems Threads::Threads GTest::gtest_main rmpd_warnings)
+target_compile_definitions(test_geometry PRIVATE RMPD_SHARED_DIR="${RMPD_SHARED_DIR}")
+gtest_discover_tests(test_geometry DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 180)
+
+# Not a test: build times, memory, sign agreement and per-state costs, printed (see the source).
 add_executable(rmpd_scene_benchmark SceneBenchmark.cpp)
 target_link_libraries(rmpd_scene_benchmark PRIVATE rmpd::geometry rmpd::problems rmpd_warnings)

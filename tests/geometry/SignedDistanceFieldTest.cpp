@@ -1,0 +1,154 @@
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <random>
+
+#include "common/geometry/BoxMesh.h"
+#include "common/geometry/SignedDistanceField.h"
+
+namespace {
+
+using rmpd::SignedDistanceField;
+using rmpd::TriangleMesh;
+using V = Eigen::Vector3d;
+
+TriangleMesh unitCube() { return rmpd::makeBox(V(0, 0, 0), V(1, 1, 1)); }
+
+TriangleMesh reversed(const TriangleMesh& mesh) {
+  TriangleMesh r = mesh;
+  for (auto& t : r.triangles) std::swap(t[1], t[2]);
+  return r;
+}
+
+TEST(SignedDistanceFieldTest, CubeInsideNegativeOutsidePositive) {
+  const SignedDistanceField f(unitCube(), V(-1, -1, -1), V(2, 2, 2), 200000);
+  const double h = f.cellSize();
+  EXPECT_NEAR(f.distance(V(0.5, 0.5, 0.5)), -0.5, 2 * h);
+  // Near a face the band is exact and a plane interpolates exactly.
+  EXPECT_NEAR(f.distance(V(0.5, 0.4, 1.02)), 0.02, 1e-4);
+  EXPECT_NEAR(f.distance(V(0.5, 0.4, 0.98)), -0.02, 1e-4);
+  EXPECT_NEAR(f.distance(V(0.3, -0.05, 0.6)), 0.05, 1e-4);
+  // Far outside, in the grid and beyond it (clamped, plus the distance to the grid's box).
+  EXPECT_NEAR(f.distance(V(0.5, 0.5, 1.9)), 0.9, 2 * h);
+  EXPECT_NEAR(f.distance(V(0.5, 0.5, 5.0)), 4.0, 3 * h);
+  EXPECT_GT(f.buildSeconds(), 0.0);
+  EXPECT_EQ(f.memoryBytes(), f.nodeCount() * sizeof(float));
+  EXPECT_LE(f.nodeCount(), 200000u);
+}
+
+TEST(SignedDistanceFieldTest, DoubleSidedFacesCountOnce) {
+  // SketchUp exports every face twice, once per side.
+  TriangleMesh cube = unitCube();
+  cube.append(reversed(unitCube()));
+  const SignedDistanceField f(cube, V(-1, -1, -1), V(2, 2, 2), 200000);
+  EXPECT_LT(f.distance(V(0.5, 0.5, 0.5)), -0.4);
+  EXPECT_NEAR(f.distance(V(0.5, 0.4, 1.02)), 0.02, 1e-4);
+}
+
+TEST(SignedDistanceFieldTest, TouchingSolidsWithASharedFaceAreBothInside) {
+  // Two double-sided cubes sharing the face x = 1: the shared face comes four times.
+  TriangleMesh two = unitCube();
+  two.append(reversed(unitCube()));
+  const TriangleMesh right = rmpd::makeBox(V(1, 0, 0), V(2, 1, 1));
+  two.append(right);
+  two.append(reversed(right));
+  const SignedDistanceField f(two, V(-1, -1, -1), V(3, 2, 2), 300000);
+  EXPECT_LT(f.distance(V(0.5, 0.5, 0.5)), -0.3);
+  EXPECT_LT(f.distance(V(1.5, 0.5, 0.5)), -0.3);
+  EXPECT_GT(f.distance(V(2.5, 0.5, 0.5)), 0.3);
+}
+
+TEST(SignedDistanceFieldTest, AirOfAClosedRoomIsOutside) {
+  // Six slabs 0.2 thick around the air [0, 2]^3: a flood fill from the border would call it inside.
+  TriangleMesh room;
+  const double t = 0.2;
+  room.append(rmpd::makeBox(V(-t, -t, -t), V(2 + t, 2 + t, 0)));
+  room.append(rmpd::makeBox(V(-t, -t, 2), V(2 + t, 2 + t, 2 + t)));
+  room.append(rmpd::makeBox(V(-t, -t, 0), V(0, 2 + t, 2)));
+  room.append(rmpd::makeBox(V(2, -t, 0), V(2 + t, 2 + t, 2)));
+  room.append(rmpd::makeBox(V(0, -t, 0), V(2, 0, 2)));
+  room.append(rmpd::makeBox(V(0, 2, 0), V(2, 2 + t, 2)));
+  const SignedDistanceField f(room, V(-1, -1, -1), V(3, 3, 3), 400000);
+  const double h = f.cellSize();
+  EXPECT_NEAR(f.distance(V(1, 1, 1)), 1.0, 2 * h);
+  EXPECT_NEAR(f.distance(V(1, 1, 0.1)), 0.1, 1e-3);
+  EXPECT_LT(f.distance(V(1, 1, -0.1)), -0.05);
+  EXPECT_LT(f.distance(V(-0.1, 1, 1)), -0.05);
+  EXPECT_GT(f.distance(V(-0.5, 1, 1)), 0.2);
+}
+
+TEST(SignedDistanceFieldTest, OpenSheetGetsASkin) {
+  // A single square, no volume: outside on both sides. With a skin it reads as a thin slab.
+  TriangleMesh sheet;
+  sheet.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  sheet.triangles = {{0, 1, 2}, {0, 2, 3}};
+  const SignedDistanceField bare(sheet, V(-1, -1, -1), V(2, 2, 1), 200000);
+  const double h = bare.cellSize();
+  const double skin = 0.8 * h;
+  const SignedDistanceField skinned(sheet, V(-1, -1, -1), V(2, 2, 1), 200000, skin);
+  const V onSheet(0.43, 0.57, 0.0);
+  EXPECT_GE(bare.distance(onSheet), 0.0);
+  EXPECT_LT(skinned.distance(onSheet), 0.0);
+  EXPECT_GT(skinned.distance(V(0.43, 0.57, 0.5)), 0.5 - skin - 1e-3);
+  EXPECT_GT(skinned.distance(V(0.43, 0.57, -0.5)), 0.5 - skin - 1e-3);
+  // A closed solid gets no skin.
+  const SignedDistanceField cube(unitCube(), V(-1, -1, -1), V(2, 2, 2), 200000, 0.8 * h);
+  EXPECT_NEAR(cube.distance(V(0.5, 0.4, 1.02)), 0.02, 1e-4);
+}
+
+TEST(SignedDistanceFieldTest, LargestPenetrationIsTheWorstPoint) {
+  const SignedDistanceField f(unitCube(), V(-1, -1, -1), V(2, 2, 2), 100000);
+  const std::vector<V> points = {{0, 0, 0}, {0.3, 0, 0}, {0, 0.5, 0}};
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = V(0.2, 0.3, 0.5);
+  pose.linear() = Eigen::AngleAxisd(0.7, V(0, 0, 1)).toRotationMatrix();
+  double expected = -1e9;
+  for (const auto& p : points) expected = std::max(expected, -f.distance(pose * p));
+  EXPECT_NEAR(f.largestPenetration(pose, points), expected, 1e-9);
+  EXPECT_GT(expected, 0.0);  // all three points are inside the cube
+}
+
+TEST(SignedDistanceFieldTest, RejectsBadInput) {
+  EXPECT_THROW(SignedDistanceField(TriangleMesh{}, V(0, 0, 0), V(1, 1, 1), 1000), std::invalid_argument);
+  EXPECT_THROW(SignedDistanceField(unitCube(), V(0, 0, 0), V(0, 1, 1), 1000), std::invalid_argument);
+  EXPECT_THROW(SignedDistanceField(unitCube(), V(0, 0, 0), V(1, 1, 1), 5), std::invalid_argument);
+}
+
+TEST(SignedDistanceFieldTest, SignMatchesARandomBoxSoup) {
+  // Disjoint random boxes; points well away from the surfaces must have the right sign.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> pos(0.0, 9.0), size(0.3, 1.0);
+  std::vector<std::pair<V, V>> boxes;
+  TriangleMesh mesh;
+  while (boxes.size() < 12) {
+    const V lo(pos(rng), pos(rng), pos(rng));
+    const V hi = lo + V(size(rng), size(rng), size(rng));
+    bool clear = true;
+    for (const auto& [a, b] : boxes)
+      if ((lo.array() < b.array() + 0.2).all() && (hi.array() + 0.2 > a.array()).all()) clear = false;
+    if (!clear) continue;
+    boxes.emplace_back(lo, hi);
+    mesh.append(rmpd::makeBox(lo, hi));
+  }
+  const SignedDistanceField f(mesh, V(-1, -1, -1), V(11, 11, 11), 500000);
+  std::uniform_real_distribution<double> any(-0.5, 10.5);
+  int checked = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const V p(any(rng), any(rng), any(rng));
+    double nearest = 1e9;
+    bool inside = false;
+    for (const auto& [a, b] : boxes) {
+      const V outside = (a - p).cwiseMax(p - b).cwiseMax(V::Zero());
+      const double d = outside.norm() > 0 ? outside.norm() : -(p - a).cwiseMin(b - p).minCoeff();
+      if (d < 0) inside = true;
+      nearest = std::min(nearest, std::abs(d));
+    }
+    if (nearest < 2 * f.cellSize()) continue;
+    ++checked;
+    EXPECT_EQ(f.distance(p) < 0, inside) << "at " << p.transpose();
+  }
+  EXPECT_GT(checked, 10000);
+}
+
+}  // namespace
