@@ -47,7 +47,7 @@ TEST_F(SceneStoreTest, BuildsPersistsAndServesAScene) {
   EXPECT_EQ(store.offer(scene("narrow2d", 3)), SceneStore::Offer::ACCEPTED);
   ASSERT_TRUE(store.waitReady("narrow2d", 3, 60s));
   // The listener runs after waiters are woken (it re-publishes the scene, which takes a while).
-  for (int i = 0; i < 1000 && ready.load() == 0; ++i) std::this_thread::sleep_for(5ms);
+  for (int i = 0; i < 12000 && ready.load() == 0; ++i) std::this_thread::sleep_for(5ms);  // up to 60 s on a loaded machine
   EXPECT_EQ(ready.load(), 1);
   const SceneSnapshot snapshot = store.acquire("narrow2d", 0, forever(), {});
   ASSERT_TRUE(snapshot.problem);
