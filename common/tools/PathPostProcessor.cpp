@@ -11,12 +11,14 @@ namespace og = ompl::geometric;
 
 namespace rmpd {
 
-// Measured on narrow2d (motion checks every half cell), 200 RRT-Connect paths, seeds 1..200, each
+// Why a finer re-check at all — measured on narrow2d while its motions were still checked every half
+// cell (bitmaps now have an exact motion validator, so these figures no longer apply there), 200
+// RRT-Connect paths, seeds 1..200, each
 // re-checked independently every 1/20 cell:
 //   operators and checks at the planning resolution: 55 of 200 post-processed paths collide at the
 //     fine check although they pass at the planning resolution (shortcuts cut pixel corners between
 //     two samples); 24 stages fell back; ~14k collision checks per post-processing;
-//   refinement 10 (the default): 1 of 200 collides (a raw path kept as is), 4 stages fell back,
+//   refinement 10 for operators and checks: 1 of 200 collides (a raw path kept as is), 4 stages fell back,
 //     ~110k collision checks, still a few milliseconds on a bitmap.
 // The raw RRT-Connect paths themselves: 4 of 200 fail the fine check.
 
@@ -111,15 +113,12 @@ PathPostProcessor::Result PathPostProcessor::process(const og::PathGeometric& ra
   // Stage 1, iterative shortcutting: vertex reduction, collapsing of close vertices and shortcuts
   // between random points on the path, repeated while a round still improves the path.
   og::PathGeometric shortcut(raw);
-  {
-    RefinedMotionChecks refined(*si_->getStateSpace(), refinement_);
-    for (unsigned round = 0; round < kMaxRounds && !ptc; ++round) {
-      bool changed = false;
-      for (unsigned i = 0; i < kRepeats && !ptc && simplifier.reduceVertices(shortcut); ++i) changed = true;
-      if (!ptc && simplifier.collapseCloseVertices(shortcut)) changed = true;
-      for (unsigned i = 0; i < kRepeats && !ptc && simplifier.shortcutPath(shortcut); ++i) changed = true;
-      if (!changed) break;
-    }
+  for (unsigned round = 0; round < kMaxRounds && !ptc; ++round) {
+    bool changed = false;
+    for (unsigned i = 0; i < kRepeats && !ptc && simplifier.reduceVertices(shortcut); ++i) changed = true;
+    if (!ptc && simplifier.collapseCloseVertices(shortcut)) changed = true;
+    for (unsigned i = 0; i < kRepeats && !ptc && simplifier.shortcutPath(shortcut); ++i) changed = true;
+    if (!changed) break;
   }
   // Every operator only accepts connections its motion checks passed, but the result is re-checked
   // like any other: the check is what guarantees the result, not the operators.
@@ -132,10 +131,7 @@ PathPostProcessor::Result PathPostProcessor::process(const og::PathGeometric& ra
   // mid-point fails its own check (a corner that the motion check, sampling at the resolution, stepped
   // over), so it can break validity: then the shortcut stage is kept.
   og::PathGeometric smoothed(shortcut);
-  {
-    RefinedMotionChecks refined(*si_->getStateSpace(), refinement_);
-    simplifier.smoothBSpline(smoothed, kSmoothingSteps, kSmoothingMinChangeFraction * smoothed.length());
-  }
+  simplifier.smoothBSpline(smoothed, kSmoothingSteps, kSmoothingMinChangeFraction * smoothed.length());
   if (!isValidRefined(smoothed)) return result;
   result.path = smoothed;
   result.stage = "smoothed";

@@ -13,11 +13,14 @@ namespace rmpd {
  * and every motion); when a stage breaks validity, the last valid stage is kept. So the returned path
  * is never in collision when the input was valid.
  *
- * The shortcutting and smoothing operators, and the check of their results, run with motion checks
- * `refinement` times finer than planning (OMPL's valid-segment-count factor: the finer samples include
- * the planning ones, so a stage that passes also passes at the planning resolution, which is checked
- * as well). Why: shortcuts hug obstacle corners, and at the planning resolution alone many of them
- * clip a corner between two samples (see the .cpp for the figures).
+ * The shortcutting and smoothing operators run at the planning resolution, as OMPL's simplify()
+ * does. Each stage's result is then checked again with motion checks `refinement` times finer
+ * (OMPL's valid-segment-count factor: the finer samples include the planning ones, so a stage that
+ * passes also passes at the planning resolution, which is checked as well). Why: shortcuts hug
+ * obstacle corners and can clip one between two samples; the finer check catches most of those at
+ * the price of one pass over the path, while running the operators themselves finer multiplied the
+ * cost of every tentative shortcut and overran request deadlines on large meshes (Apartment: a 5 s
+ * budget took 7-10 s). On bitmaps the motion validator is exact and the factor changes nothing.
  *
  * process() changes that factor on the SpaceInformation's state space while it runs and restores it
  * after: do not plan on the same SpaceInformation concurrently (the parallel runner gives each
@@ -31,7 +34,7 @@ class PathPostProcessor {
     bool valid = false;  ///< false only when the input was invalid
   };
 
-  static constexpr unsigned kDefaultRefinement = 10;
+  static constexpr unsigned kDefaultRefinement = 4;
 
   /** `seed` seeds the simplifier's own RNG (shortcutting picks random points), so that the same raw
    * path always gives the same result; OMPL would seed it from its process-wide generator.
