@@ -15,7 +15,7 @@ namespace rmpd {
 
 /** Tuning of a MeshScene's signed clearance. */
 struct MeshSceneOptions {
-  /// Grid nodes of the environment's signed distance field (4 bytes each once built).
+  /// Grid nodes of the environment's signed distance field (2 bytes each once built).
   std::size_t fieldNodes = 4'000'000;
   /// Points on the robot's surface at which the field is read; the cost of signedClearance().
   std::size_t robotPoints = 1000;

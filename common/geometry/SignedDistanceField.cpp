@@ -472,6 +472,7 @@ SignedDistanceField::SignedDistanceField(const TriangleMesh& input, const Eigen:
 
   // The outside value of a band node: its distance, less the skin at a sheet.
   auto outsideValue = [&](std::size_t k) { return (flags[k] & kSheetBit) ? dist[k] - skin : dist[k]; };
+  quantum_ = h / 64.0;
   values_.resize(count);
   for (std::size_t k = 0; k < count; ++k) {
     const bool inside = (flags[k] & kInsideBit) != 0;
@@ -487,7 +488,7 @@ SignedDistanceField::SignedDistanceField(const TriangleMesh& input, const Eigen:
       const Eigen::Vector3d p = nodePosition(k);
       v = (p - p.cwiseMax(meshLo).cwiseMin(meshHi)).norm();
     }
-    values_[k] = static_cast<float>(v);
+    values_[k] = static_cast<std::int16_t>(std::lround(std::clamp(v / quantum_, -32767.0, 32767.0)));
   }
   buildSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 }
@@ -523,14 +524,14 @@ double SignedDistanceField::atGrid(const Eigen::Vector3d& g) const {
   }
   const std::size_t sy = static_cast<std::size_t>(dims_.x());
   const std::size_t sz = sy * static_cast<std::size_t>(dims_.y());
-  const float* c = values_.data() + index(i[0], i[1], i[2]);
+  const std::int16_t* c = values_.data() + index(i[0], i[1], i[2]);
   const double c00 = c[0] + f[0] * (c[1] - c[0]);
   const double c10 = c[sy] + f[0] * (c[sy + 1] - c[sy]);
   const double c01 = c[sz] + f[0] * (c[sz + 1] - c[sz]);
   const double c11 = c[sz + sy] + f[0] * (c[sz + sy + 1] - c[sz + sy]);
   const double c0 = c00 + f[1] * (c10 - c00);
   const double c1 = c01 + f[1] * (c11 - c01);
-  const double value = c0 + f[2] * (c1 - c0);
+  const double value = (c0 + f[2] * (c1 - c0)) * quantum_;
   return outside2 > 0.0 ? value + std::sqrt(outside2) * cell_ : value;
 }
 

@@ -17,8 +17,9 @@ namespace rmpd {
  * How it is built (and why not plain voxelization + EDT):
  *  1. Narrow band, exact: every grid node within 1.75 cells of a triangle gets its exact distance to the
  *     nearest triangle. With exact values at the 8 corners of every cell that the surface touches,
- *     trilinear interpolation reproduces a planar surface exactly, so the zero level set — the sign
- *     that collision agreement depends on — is not blurred by a voxel's width.
+ *     trilinear interpolation reproduces a planar surface exactly (up to the 16-bit storage, a 64th
+ *     of a cell), so the zero level set — the sign that collision agreement depends on — is not
+ *     blurred by a voxel's width.
  *  2. Far field: Felzenszwalb & Huttenlocher's exact Euclidean distance transform ("Distance
  *     Transforms of Sampled Functions", 2012) of the band nodes, carrying the nearest band node
  *     along; a far node gets its distance to that node plus that node's exact distance.
@@ -54,7 +55,7 @@ class SignedDistanceField {
   const Eigen::Vector3d& origin() const { return origin_; }
   const Eigen::Vector3i& dimensions() const { return dims_; }
   std::size_t nodeCount() const { return values_.size(); }
-  std::size_t memoryBytes() const { return values_.size() * sizeof(float); }
+  std::size_t memoryBytes() const { return values_.size() * sizeof(values_[0]); }
   /** Wall-clock seconds the construction took. */
   double buildSeconds() const { return buildSeconds_; }
 
@@ -70,7 +71,11 @@ class SignedDistanceField {
   Eigen::Vector3d origin_;
   double cell_ = 1.0;
   Eigen::Vector3i dims_ = Eigen::Vector3i::Zero();
-  std::vector<float> values_;
+  /// Node values in units of quantum_ (cell / 64): 16 bits per node halve the memory that queries
+  /// stream through, which bounds their speed, at an error far below the cell size. Values beyond
+  /// +-32767 quanta (512 cells) are clamped; they are far from any surface.
+  std::vector<std::int16_t> values_;
+  double quantum_ = 1.0;
   double buildSeconds_ = 0.0;
 };
 

@@ -25,15 +25,17 @@ TEST(SignedDistanceFieldTest, CubeInsideNegativeOutsidePositive) {
   const SignedDistanceField f(unitCube(), V(-1, -1, -1), V(2, 2, 2), 200000);
   const double h = f.cellSize();
   EXPECT_NEAR(f.distance(V(0.5, 0.5, 0.5)), -0.5, 2 * h);
-  // Near a face the band is exact and a plane interpolates exactly.
-  EXPECT_NEAR(f.distance(V(0.5, 0.4, 1.02)), 0.02, 1e-4);
-  EXPECT_NEAR(f.distance(V(0.5, 0.4, 0.98)), -0.02, 1e-4);
-  EXPECT_NEAR(f.distance(V(0.3, -0.05, 0.6)), 0.05, 1e-4);
+  // Near a face the band is exact and a plane interpolates exactly, up to the 16-bit storage
+  // (a 64th of a cell).
+  const double q = h / 64;
+  EXPECT_NEAR(f.distance(V(0.5, 0.4, 1.02)), 0.02, q);
+  EXPECT_NEAR(f.distance(V(0.5, 0.4, 0.98)), -0.02, q);
+  EXPECT_NEAR(f.distance(V(0.3, -0.05, 0.6)), 0.05, q);
   // Far outside, in the grid and beyond it (clamped, plus the distance to the grid's box).
   EXPECT_NEAR(f.distance(V(0.5, 0.5, 1.9)), 0.9, 2 * h);
   EXPECT_NEAR(f.distance(V(0.5, 0.5, 5.0)), 4.0, 3 * h);
   EXPECT_GT(f.buildSeconds(), 0.0);
-  EXPECT_EQ(f.memoryBytes(), f.nodeCount() * sizeof(float));
+  EXPECT_EQ(f.memoryBytes(), f.nodeCount() * 2);
   EXPECT_LE(f.nodeCount(), 200000u);
 }
 
@@ -43,7 +45,7 @@ TEST(SignedDistanceFieldTest, DoubleSidedFacesCountOnce) {
   cube.append(reversed(unitCube()));
   const SignedDistanceField f(cube, V(-1, -1, -1), V(2, 2, 2), 200000);
   EXPECT_LT(f.distance(V(0.5, 0.5, 0.5)), -0.4);
-  EXPECT_NEAR(f.distance(V(0.5, 0.4, 1.02)), 0.02, 1e-4);
+  EXPECT_NEAR(f.distance(V(0.5, 0.4, 1.02)), 0.02, f.cellSize() / 64);
 }
 
 TEST(SignedDistanceFieldTest, TouchingSolidsWithASharedFaceAreBothInside) {
@@ -72,7 +74,7 @@ TEST(SignedDistanceFieldTest, AirOfAClosedRoomIsOutside) {
   const SignedDistanceField f(room, V(-1, -1, -1), V(3, 3, 3), 400000);
   const double h = f.cellSize();
   EXPECT_NEAR(f.distance(V(1, 1, 1)), 1.0, 2 * h);
-  EXPECT_NEAR(f.distance(V(1, 1, 0.1)), 0.1, 1e-3);
+  EXPECT_NEAR(f.distance(V(1, 1, 0.1)), 0.1, h / 64);
   EXPECT_LT(f.distance(V(1, 1, -0.1)), -0.05);
   EXPECT_LT(f.distance(V(-0.1, 1, 1)), -0.05);
   EXPECT_GT(f.distance(V(-0.5, 1, 1)), 0.2);
@@ -94,7 +96,7 @@ TEST(SignedDistanceFieldTest, OpenSheetGetsASkin) {
   EXPECT_GT(skinned.distance(V(0.43, 0.57, -0.5)), 0.5 - skin - 1e-3);
   // A closed solid gets no skin.
   const SignedDistanceField cube(unitCube(), V(-1, -1, -1), V(2, 2, 2), 200000, 0.8 * h);
-  EXPECT_NEAR(cube.distance(V(0.5, 0.4, 1.02)), 0.02, 1e-4);
+  EXPECT_NEAR(cube.distance(V(0.5, 0.4, 1.02)), 0.02, cube.cellSize() / 64);
 }
 
 TEST(SignedDistanceFieldTest, LargestPenetrationIsTheWorstPoint) {
