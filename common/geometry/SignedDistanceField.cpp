@@ -216,16 +216,17 @@ void castRays(const TriangleMesh& mesh, const Grid& g, int axis, std::vector<std
   }
 }
 
-/// Step 3: inside/outside, one label per region: the nodes that no surface separates (connected by
-/// uncut grid edges). A region is inside when the parities of the lines through its nodes mostly say
-/// so (the ray stabbing vote of Nooruddin & Turk, "Simplification and repair of polygonal models
-/// using volumetric techniques", 2003, pooled over the region), counting only lines that cross the
-/// surface an even number of times: a single open sheet such as a floor, or a hole a line slips
-/// through, spoils a line's parity on one side. A region that reaches the grid's border is open
-/// space unless its votes are overwhelming (90%: a solid the grid's box cuts through), so that a
-/// hole in a wall, which joins the wall's inside to the open space, makes the wall hollow (its faces
-/// then become sheets, step 4) rather than the open space solid. Pooling makes a region's label
-/// independent of where the grid lines happen to fall; per-node majorities are not.
+/// Step 3: inside/outside, by regions: the nodes that no surface separates (connected by uncut grid
+/// edges). A region is inside when the parities of the lines through its nodes mostly say so (the
+/// ray stabbing vote of Nooruddin & Turk, "Simplification and repair of polygonal models using
+/// volumetric techniques", 2003, pooled over the region), counting only lines that cross the surface
+/// an even number of times: a single open sheet such as a floor, or a hole a line slips through,
+/// spoils a line's parity on one side. Pooling makes a region's label independent of where the grid
+/// lines happen to fall. A region that reaches the grid's border is open space unless its votes are
+/// overwhelming (90%: a solid that the grid's box cuts through); there only the nodes that two lines
+/// agree on (and none contradicts) are inside. That keeps the walls solid whose inside a hole joins
+/// to the open space (common in the shared Apartment), and where it does not, the wall stays hollow
+/// and its faces become sheets (step 4) rather than the open space becoming solid.
 void labelNodes(const Grid& g, std::vector<std::uint8_t>& flags, const std::vector<std::uint8_t>& votes,
                 std::vector<std::int32_t>& parent) {
   // Regions by union-find in one linear scan, over the uncut edges to the previous node along each
