@@ -63,6 +63,22 @@ namespace rmpd {
  * whose piano turns a lot, about 7000 checks, several times the planning's ~1800. A caller that
  * re-checks the path itself (PathPostProcessor) may set certify_factor = 1.
  *
+ * Parameters (declareParam) and defaults, chosen by measurement on Twistycool, Apartment and
+ * Twistycooler (direct-attempt success per setting, tests/planners/PlannerMeasure.cpp):
+ *   attempt_waypoints 200   N_max of each attempt (100: Apartment 11/20 per attempt with
+ *                           alternatives 3; 200: 17/20)
+ *   alternatives      4     displacements per blocked segment (1, the paper's: Apartment 0/20)
+ *   rotation_sigma    0.6   rad at segments of a quarter of the maximum extent; < 0 is OMPL's
+ *                           whole-state sampleGaussian (Twistycool 1/20 per attempt, 0.6: 16/20)
+ *   k 10, lambda 0.5, h 5, sigma_fraction 1/6   the paper's
+ *   max_iterations    5     greedy iterations per mid-point (20 costs 2x the clearance queries for
+ *                           the same success)
+ *   validation_budget 5     cheapest candidates validity-checked per mid-point
+ *   root_attempts 0.1, tree_attempts 0.2 (extend attempts the remaining 0.7), extend_range 0 (none)
+ *   rrt_iterations    100   RRT-Connect iterations per round; range 0 = OMPL's default (0.2 of the
+ *                           maximum extent)
+ *   certify_factor    10    see above
+ *
  * Status as Rmpd: EXACT_SOLUTION, INVALID_START, INVALID_GOAL, UNRECOGNIZED_GOAL_TYPE, TIMEOUT. */
 class CrmpdRrt : public ompl::base::Planner, public SeedablePlanner {
  public:
@@ -142,8 +158,8 @@ class CrmpdRrt : public ompl::base::Planner, public SeedablePlanner {
 
   double range_ = 0.0;
   unsigned attemptWaypoints_ = 200;
-  double rootAttempts_ = 0.2;
-  double treeAttempts_ = 0.4;
+  double rootAttempts_ = 0.1;
+  double treeAttempts_ = 0.2;
   double extendRange_ = 0.0;
   unsigned rrtIterations_ = 100;
   unsigned alternatives_ = 4;
