@@ -64,8 +64,12 @@ ProblemPtr buildProblem(const SceneDescription& scene) {
     built = std::make_shared<MeshScene>(scene.space, scene.environment, scene.robot, lower, upper);
     // Rigid bodies: 1% of the space's maximum extent, OMPL's default longest valid segment fraction,
     // which OMPL.app's rigid-body apps keep; the shared problems' reference results were obtained
-    // with it. (For SE(3) the extent is the bounds' diagonal plus pi/2 for SO(3), so a step is at
-    // most ~1% of the diagonal in translation; the built-in scenes' walls are several steps thick.)
+    // with it. For SE(3) the extent is the bounds' diagonal plus pi/2 for SO(3), and OMPL's distance
+    // adds translation and quaternion angle unweighted, so a step is ~1% of the diagonal in
+    // translation but up to twice that in radians of rotation: on OMPL.app's large scenes a turning
+    // robot's far end can move a long way between checks (a known weakness of this convention,
+    // kept for comparability). The built-in scenes are in metres with robots ~1.5 m in radius, where
+    // a step (~0.15) moves no robot point further than a wall and a link are thick together.
     resolution = 0.01;
   }
   return std::make_shared<Problem>(scene.name, scene.space, std::move(lower), std::move(upper), std::move(built),
