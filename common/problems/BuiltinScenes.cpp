@@ -24,10 +24,10 @@ std::vector<double> pose(double x, double y, double z, const Eigen::Quaterniond&
 }  // namespace
 
 SceneDescription makeWallholeScene() {
-  // Metres, with a robot about 1.5 m in radius: OMPL's SE(3) distance adds translation and
-  // quaternion angle unweighted, so at this scale a motion check's step (1% of the space's extent,
-  // about 0.15) moves no robot point by more than about 0.6 m, and typically far less; the wall and
-  // a link together are 0.55 m thick.
+  // Metres, with a robot 1.6 m in radius: OMPL's SE(3) distance adds translation and quaternion
+  // angle (half the rotation angle) unweighted, so at this scale a motion check's step (1% of the
+  // space's extent, 0.147) moves no robot point by more than 2 * 0.147 * 1.6 = 0.48 m, less than the
+  // wall and a link are thick together (0.55 m): a checked motion cannot jump through the wall.
   //
   // Bounds 10 x 6 x 6; the wall is the slab x in [4.85, 5.15] with a 1.5 x 1.5 hole centred at
   // y = z = 3. It reaches 3 m past the bounds, more than the robot's radius: there is no way round.
@@ -65,7 +65,8 @@ SceneDescription makeWallholeScene() {
 }
 
 SceneDescription makeCorridorScene() {
-  // Metres (see makeWallholeScene() for why this scale). A room 6 x 5 (x, y), 1.6 high, and a
+  // Metres (see makeWallholeScene() for why this scale: here a step moves a point at most
+  // 2 * 0.142 * 1.52 = 0.43 m, a wall and the bar are 0.5 m thick). A room 6 x 5 (x, y), 1.6 high, and a
   // corridor 0.6 wide leaving its far wall at x in [2.7, 3.3] and running 6 along y. Floor and
   // ceiling slabs cover both. The walls are 0.2 thick, thinner than the bar: FCL only sees surfaces
   // that touch, so a bar wholly inside a solid block would count as free.
