@@ -49,7 +49,7 @@ echo "== uploading builtin:wallhole"
 "$bin/rmpd" --domain "$domain" scene put builtin:wallhole --wait 60
 
 echo "== planning on wallhole with 4 parallel instances"
-"$bin/rmpd" --domain "$domain" plan --scene wallhole --instances 4 --time 10 --seed 1 --out "$out/wallhole.path"
+"$bin/rmpd" --domain "$domain" plan --scene wallhole --instances 4 --time 20 --seed 1 --out "$out/wallhole.path"
 
 "$bin/rmpd-render" builtin:wallhole "$out/wallhole.path" "$out/wallhole.svg" \
   --title "wallhole: rmpd plan --instances 4 (seed 1)"
