@@ -4,6 +4,7 @@
 //
 //   rmpd-planner-measure --problem narrow2d|wallhole|corridor|FILE.cfg [--planners a,b,...] [--runs 20]
 //                        [--time 10] [--seed 1] [--param key=value ...] [--verbose] [--profile] [--post]
+// Medians are over solved runs; a second line gives time and #CC medians over all runs.
 // --post also post-processes every solution with rmpd::PathPostProcessor (the benchmark's) and
 // reports the median post-processed length and post-processing time.
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -125,7 +126,7 @@ int main(int argc, char** argv) {
     std::printf("%-14s %8s %10s %10s %12s %10s %8s\n", "planner", "solved", "t_med[ms]", "t_max[ms]", "cc_med",
                 "len_med", "states");
     for (const auto& name : o.planners) {
-      std::vector<double> times, ccs, lengths, counts, postLengths, postTimes;
+      std::vector<double> times, ccs, lengths, counts, postLengths, postTimes, allTimes, allCcs;
       double worst = 0.0;
       unsigned solved = 0, invalid = 0;
       for (unsigned r = 0; r < o.runs; ++r) {
@@ -143,6 +144,8 @@ int main(int argc, char** argv) {
         const auto status = planner->solve(ob::timedPlannerTerminationCondition(o.time));
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
         const bool ok = status == ob::PlannerStatus::EXACT_SOLUTION;
+        allTimes.push_back(seconds);
+        allCcs.push_back(static_cast<double>(rmpd::collisionChecks(*si)));
         std::string extra;
         if (ok) {
           auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
@@ -171,6 +174,7 @@ int main(int argc, char** argv) {
       std::printf("%-14s %5u/%-3u %10.1f %10.1f %12.0f %10.2f %8.0f%s\n", name.c_str(), solved, o.runs, 1e3 * median(times),
                   1e3 * worst, median(ccs), median(lengths), median(counts),
                   invalid ? ("  (" + std::to_string(invalid) + " paths failed check()!)").c_str() : "");
+      std::printf("%-14s all runs: time median %.1f ms, #CC median %.0f\n", "", 1e3 * median(allTimes), median(allCcs));
       if (o.post && !postLengths.empty())
         std::printf("%-14s post-processed: length median %.2f, post-processing median %.1f ms\n", "",
                     median(postLengths), 1e3 * median(postTimes));
