@@ -1,9 +1,9 @@
 #include "common/geometry/MeshLoader.h"
 
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <assimp/Importer.hpp>
 #include <filesystem>
 #include <stdexcept>
 
@@ -43,9 +43,9 @@ TriangleMesh loadMesh(const std::string& path) {
   Assimp::Importer importer;
   // The post-processing steps OMPL.app uses (RigidBodyGeometry::addRobotMesh), so that vertex
   // counts, and hence the robot centre, come out as in OMPL.app.
-  const aiScene* scene = importer.ReadFile(path, aiProcess_GenNormals | aiProcess_Triangulate |
-                                                     aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
-                                                     aiProcess_OptimizeGraph);
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_GenNormals | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                  aiProcess_SortByPType | aiProcess_OptimizeGraph);
   if (scene == nullptr)
     throw std::runtime_error("mesh file '" + path + "' could not be read: " + importer.GetErrorString());
   if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0 || scene->mRootNode == nullptr)
@@ -55,7 +55,8 @@ TriangleMesh loadMesh(const std::string& path) {
   appendNode(*scene, *scene->mRootNode, aiMatrix4x4(), mesh);
   if (mesh.triangles.empty()) throw std::runtime_error("mesh file '" + path + "' holds no triangles");
   for (const auto& v : mesh.vertices)
-    if (!v.allFinite()) throw std::runtime_error("mesh file '" + path + "' holds a vertex that is not finite");
+    if (!v.allFinite())
+      throw std::runtime_error("mesh file '" + path + "' holds a vertex that is not finite");
   return mesh;
 }
 

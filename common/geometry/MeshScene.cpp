@@ -100,7 +100,8 @@ bool MeshScene::isCollisionFree(const Eigen::Isometry3d& pose) const {
   const fcl::CollisionRequestd request;  // one contact is enough to know
   fcl::CollisionResultd result;
   const fcl::Transform3d robotPose(pose.matrix());
-  return fcl::collide(robot_.get(), robotPose, environment_.get(), fcl::Transform3d::Identity(), request, result) == 0;
+  return fcl::collide(robot_.get(), robotPose, environment_.get(), fcl::Transform3d::Identity(), request,
+                      result) == 0;
 }
 
 double MeshScene::signedClearance(const Eigen::Isometry3d& pose) const {

@@ -1,11 +1,10 @@
 #include "common/geometry/MeshWelding.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <unordered_map>
-
-#include <Eigen/Geometry>
 
 namespace rmpd {
 

@@ -1,7 +1,8 @@
 #pragma once
 
-#include <Eigen/Geometry>
 #include <ompl/base/State.h>
+
+#include <Eigen/Geometry>
 
 #include "common/core/SpaceKind.h"
 

@@ -41,7 +41,9 @@ struct Grid {
            static_cast<std::size_t>(c[0]);
   }
   std::size_t stride(int axis) const {
-    return axis == 0 ? 1 : axis == 1 ? static_cast<std::size_t>(n.x()) : static_cast<std::size_t>(n.x()) * n.y();
+    return axis == 0   ? 1
+           : axis == 1 ? static_cast<std::size_t>(n.x())
+                       : static_cast<std::size_t>(n.x()) * n.y();
   }
   /// The node range [first, last] whose coordinate along `axis` lies in [lo, hi] (empty: first > last).
   std::pair<int, int> range(int axis, double lo, double hi) const {
@@ -54,7 +56,8 @@ struct Grid {
 /// Step 1: exact distances (and the nearest triangle) for every node within the band of a triangle.
 /// Per triangle only the nodes in a slab around its plane are visited, along its dominant normal axis,
 /// so large oblique triangles cost their area, not their bounding box's volume.
-void computeBand(const TriangleMesh& mesh, const Grid& g, std::vector<float>& dist, std::vector<std::int32_t>& nearest) {
+void computeBand(const TriangleMesh& mesh, const Grid& g, std::vector<float>& dist,
+                 std::vector<std::int32_t>& nearest) {
   const double band = kBandCells * g.h;
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const auto& tri = mesh.triangles[t];
@@ -98,7 +101,8 @@ void computeBand(const TriangleMesh& mesh, const Grid& g, std::vector<float>& di
       for (int iu = u0; iu <= u1; ++iu) {
         const double pu = g.origin[u] + iu * g.h;
         const double centre = a[w] - (normal[u] * (pu - a[u]) + normal[v] * (pv - a[v])) / normal[w];
-        const auto [w0, w1] = g.range(w, std::max(centre - halfSlab, lo[w]), std::min(centre + halfSlab, hi[w]));
+        const auto [w0, w1] =
+            g.range(w, std::max(centre - halfSlab, lo[w]), std::min(centre + halfSlab, hi[w]));
         c3[u] = iu;
         c3[v] = iv;
         for (int iw = w0; iw <= w1; ++iw) {
@@ -124,7 +128,8 @@ void computeBand(const TriangleMesh& mesh, const Grid& g, std::vector<float>& di
 
 /// 2D orientation of (p, q, r) in the (u, v) plane, evaluated with the edge's end points in a fixed
 /// order so that two triangles sharing the edge get exactly opposite values.
-double edgeFunction(const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r, bool& flipped) {
+double edgeFunction(const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r,
+                    bool& flipped) {
   flipped = (q.x() < p.x()) || (q.x() == p.x() && q.y() < p.y());
   const Eigen::Vector2d& s = flipped ? q : p;
   const Eigen::Vector2d& e = flipped ? p : q;
@@ -153,8 +158,10 @@ void castRays(const TriangleMesh& mesh, const Grid& g, int axis, std::vector<std
     if (area == 0.0) continue;  // parallel to the lines: crosses none of them
     const double sigma = area > 0.0 ? 1.0 : -1.0;
     const Eigen::Vector3d normal = (*p3[1] - *p3[0]).cross(*p3[2] - *p3[0]);
-    const auto [u0, u1] = g.range(u, std::min({p[0].x(), p[1].x(), p[2].x()}), std::max({p[0].x(), p[1].x(), p[2].x()}));
-    const auto [v0, v1] = g.range(v, std::min({p[0].y(), p[1].y(), p[2].y()}), std::max({p[0].y(), p[1].y(), p[2].y()}));
+    const auto [u0, u1] =
+        g.range(u, std::min({p[0].x(), p[1].x(), p[2].x()}), std::max({p[0].x(), p[1].x(), p[2].x()}));
+    const auto [v0, v1] =
+        g.range(v, std::min({p[0].y(), p[1].y(), p[2].y()}), std::max({p[0].y(), p[1].y(), p[2].y()}));
     for (int iv = v0; iv <= v1; ++iv) {
       for (int iu = u0; iu <= u1; ++iu) {
         const Eigen::Vector2d r(g.origin[u] + iu * g.h, g.origin[v] + iv * g.h);
@@ -307,7 +314,8 @@ void labelNodes(const Grid& g, std::vector<std::uint8_t>& flags, const std::vect
 
 /// Felzenszwalb-Huttenlocher 1D squared distance transform of f (infinite entries are no sites),
 /// also returning for each entry the site it is nearest to (-1 when there is none).
-void distanceTransform1d(const float* f, int n, float* d, int* site, std::vector<int>& v, std::vector<double>& z) {
+void distanceTransform1d(const float* f, int n, float* d, int* site, std::vector<int>& v,
+                         std::vector<double>& z) {
   v.resize(static_cast<std::size_t>(n));
   z.resize(static_cast<std::size_t>(n) + 1);
   int k = -1;
@@ -398,9 +406,7 @@ SignedDistanceField::SignedDistanceField(const TriangleMesh& input, const Eigen:
   // The coarsest cubic cell that fits maxNodes; at least 3 nodes per axis.
   const Eigen::Vector3d extent = upper - lower;
   double h = std::cbrt(extent.prod() / static_cast<double>(maxNodes));
-  auto countFor = [&](double cell) {
-    return ((extent / cell).array().ceil() + 1.0).max(3.0).eval();
-  };
+  auto countFor = [&](double cell) { return ((extent / cell).array().ceil() + 1.0).max(3.0).eval(); };
   while (countFor(h).prod() > static_cast<double>(maxNodes)) h *= 1.01;
   const Eigen::Array3d n = countFor(h);
   dims_ = n.cast<int>().matrix();
@@ -456,7 +462,8 @@ SignedDistanceField::SignedDistanceField(const TriangleMesh& input, const Eigen:
       const double length = away.norm();
       const bool onSurface = length < 1e-6 * h;
       away = onSurface ? Eigen::Vector3d((b - a).cross(c - a).normalized()) : Eigen::Vector3d(away / length);
-      const bool sheet = !insideAt(closest - 1.5 * h * away) && (!onSurface || !insideAt(closest + 1.5 * h * away));
+      const bool sheet =
+          !insideAt(closest - 1.5 * h * away) && (!onSurface || !insideAt(closest + 1.5 * h * away));
       if (sheet) flags[k] |= kSheetBit;
     }
   }
@@ -494,7 +501,9 @@ SignedDistanceField::SignedDistanceField(const TriangleMesh& input, const Eigen:
   buildSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 }
 
-double SignedDistanceField::distance(const Eigen::Vector3d& p) const { return atGrid((p - origin_) / cell_); }
+double SignedDistanceField::distance(const Eigen::Vector3d& p) const {
+  return atGrid((p - origin_) / cell_);
+}
 
 double SignedDistanceField::largestPenetration(const Eigen::Isometry3d& pose,
                                                const std::vector<Eigen::Vector3d>& points) const {

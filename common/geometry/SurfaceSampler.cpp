@@ -23,7 +23,9 @@ struct CellHash {
 std::vector<Eigen::Vector3d> candidates(const TriangleMesh& mesh, std::size_t count) {
   double area = 0.0;
   for (const auto& t : mesh.triangles)
-    area += 0.5 * (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]).norm();
+    area +=
+        0.5 *
+        (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]).norm();
   // About eight candidates per wanted point on the faces, twice as dense along the edges.
   const double spacing = std::sqrt(area / (8.0 * static_cast<double>(std::max<std::size_t>(count, 1))));
 
@@ -33,8 +35,9 @@ std::vector<Eigen::Vector3d> candidates(const TriangleMesh& mesh, std::size_t co
   // diagonal of a quad is no feature).
   std::map<std::pair<int, int>, std::vector<Eigen::Vector3d>> edges;
   for (const auto& t : mesh.triangles) {
-    const Eigen::Vector3d n =
-        (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]).normalized();
+    const Eigen::Vector3d n = (mesh.vertices[t[1]] - mesh.vertices[t[0]])
+                                  .cross(mesh.vertices[t[2]] - mesh.vertices[t[0]])
+                                  .normalized();
     for (int k = 0; k < 3; ++k) {
       const int a = t[k];
       const int b = t[(k + 1) % 3];
@@ -58,18 +61,21 @@ std::vector<Eigen::Vector3d> candidates(const TriangleMesh& mesh, std::size_t co
     const double longest = std::max({(b - a).norm(), (c - a).norm(), (c - b).norm()});
     const int m = std::max(1, static_cast<int>(std::ceil(longest / spacing)));
     for (int i = 1; i < m; ++i)
-      for (int j = 1; i + j < m; ++j) out.push_back(a + (b - a) * (static_cast<double>(i) / m) + (c - a) * (static_cast<double>(j) / m));
+      for (int j = 1; i + j < m; ++j)
+        out.push_back(a + (b - a) * (static_cast<double>(i) / m) + (c - a) * (static_cast<double>(j) / m));
   }
   return out;
 }
 
 /// Greedy thinning: keeps a candidate when no kept point is closer than `spacing`.
-std::vector<Eigen::Vector3d> thin(const std::vector<Eigen::Vector3d>& points, double spacing, std::size_t limit) {
+std::vector<Eigen::Vector3d> thin(const std::vector<Eigen::Vector3d>& points, double spacing,
+                                  std::size_t limit) {
   std::unordered_map<std::array<long long, 3>, std::vector<std::size_t>, CellHash> cells;
   std::vector<Eigen::Vector3d> kept;
   const double s2 = spacing * spacing;
   for (const auto& p : points) {
-    const std::array<long long, 3> cell{std::llround(std::floor(p.x() / spacing)), std::llround(std::floor(p.y() / spacing)),
+    const std::array<long long, 3> cell{std::llround(std::floor(p.x() / spacing)),
+                                        std::llround(std::floor(p.y() / spacing)),
                                         std::llround(std::floor(p.z() / spacing))};
     bool close = false;
     for (long long dx = -1; dx <= 1 && !close; ++dx)
@@ -95,7 +101,8 @@ std::vector<Eigen::Vector3d> thin(const std::vector<Eigen::Vector3d>& points, do
 
 SurfaceSamples sampleSurface(const TriangleMesh& input, std::size_t count) {
   if (input.empty() || count == 0) return {{}, 0.0};
-  const TriangleMesh mesh = weldMesh(input, 1e-9 * std::max(1.0, (input.boundsMax() - input.boundsMin()).norm()));
+  const TriangleMesh mesh =
+      weldMesh(input, 1e-9 * std::max(1.0, (input.boundsMax() - input.boundsMin()).norm()));
   const auto all = candidates(mesh, count);
   // Bisection on the spacing for the largest point set that fits `count`.
   double lo = 0.0;

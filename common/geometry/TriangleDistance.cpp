@@ -4,8 +4,8 @@
 
 namespace rmpd {
 
-Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                       const Eigen::Vector3d& c) {
+Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                                       const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
   // Voronoi-region walk: vertex regions, then edge regions, then the face.
   const Eigen::Vector3d ab = b - a;
   const Eigen::Vector3d ac = c - a;

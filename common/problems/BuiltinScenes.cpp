@@ -77,15 +77,15 @@ SceneDescription makeCorridorScene() {
   scene.name = "corridor";
   scene.space = SpaceKind::SE3;
   TriangleMesh& env = scene.environment;
-  addBox(env, -t, -t, -slab, roomX + t, endY + t, 0.0 + kOverlap);  // floor
-  addBox(env, -t, -t, h - kOverlap, roomX + t, endY + t, h + slab);  // ceiling
-  addBox(env, -t, -t, 0.0, 0.0 + kOverlap, roomY + t, h);            // room wall at x = 0
-  addBox(env, roomX - kOverlap, -t, 0.0, roomX + t, roomY + t, h);   // room wall at x = 6
-  addBox(env, 0.0, -t, 0.0, roomX, 0.0 + kOverlap, h);               // room wall at y = 0
-  addBox(env, 0.0, roomY, 0.0, c0 - t + kOverlap, roomY + t, h);     // far wall, left of the corridor
-  addBox(env, c1 + t - kOverlap, roomY, 0.0, roomX, roomY + t, h);   // far wall, right of it
-  addBox(env, c0 - t, roomY - kOverlap, 0.0, c0, endY + t, h);       // corridor wall, x < 2.7
-  addBox(env, c1, roomY - kOverlap, 0.0, c1 + t, endY + t, h);       // corridor wall, x > 3.3
+  addBox(env, -t, -t, -slab, roomX + t, endY + t, 0.0 + kOverlap);    // floor
+  addBox(env, -t, -t, h - kOverlap, roomX + t, endY + t, h + slab);   // ceiling
+  addBox(env, -t, -t, 0.0, 0.0 + kOverlap, roomY + t, h);             // room wall at x = 0
+  addBox(env, roomX - kOverlap, -t, 0.0, roomX + t, roomY + t, h);    // room wall at x = 6
+  addBox(env, 0.0, -t, 0.0, roomX, 0.0 + kOverlap, h);                // room wall at y = 0
+  addBox(env, 0.0, roomY, 0.0, c0 - t + kOverlap, roomY + t, h);      // far wall, left of the corridor
+  addBox(env, c1 + t - kOverlap, roomY, 0.0, roomX, roomY + t, h);    // far wall, right of it
+  addBox(env, c0 - t, roomY - kOverlap, 0.0, c0, endY + t, h);        // corridor wall, x < 2.7
+  addBox(env, c1, roomY - kOverlap, 0.0, c1 + t, endY + t, h);        // corridor wall, x > 3.3
   addBox(env, c0 - kOverlap, endY, 0.0, c1 + kOverlap, endY + t, h);  // the corridor's end
 
   // The bar: 3 x 0.3 x 0.3, along x in its own frame, the origin at its centre. It turns in the

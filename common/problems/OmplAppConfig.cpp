@@ -58,7 +58,8 @@ std::map<std::string, std::string> readProblemSection(const std::string& path) {
 
 class Keys {
  public:
-  Keys(std::string path, std::map<std::string, std::string> values) : path_(std::move(path)), values_(std::move(values)) {}
+  Keys(std::string path, std::map<std::string, std::string> values)
+      : path_(std::move(path)), values_(std::move(values)) {}
 
   bool has(const std::string& key) const { return values_.count(key) != 0; }
 
@@ -75,8 +76,8 @@ class Keys {
     char* end = nullptr;
     const double x = std::strtod(value.c_str(), &end);
     if (end == value.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(x))
-      throw std::invalid_argument("problem file '" + path_ + "': '" + key + "' is not a finite number: '" + value +
-                                  "'");
+      throw std::invalid_argument("problem file '" + path_ + "': '" + key + "' is not a finite number: '" +
+                                  value + "'");
     return x;
   }
 
@@ -138,7 +139,8 @@ SceneDescription loadOmplAppConfig(const std::string& path) {
   for (std::size_t a = 0; a < dim; ++a)
     given += keys.has(std::string("volume.min.") + axes[a]) + keys.has(std::string("volume.max.") + axes[a]);
   if (given != 0 && given != 2 * dim)
-    throw std::invalid_argument("problem file '" + path + "': volume.min.* and volume.max.* must be given for all of " +
+    throw std::invalid_argument("problem file '" + path +
+                                "': volume.min.* and volume.max.* must be given for all of " +
                                 (dim == 3 ? "x, y and z" : "x and y") + " or not at all");
   if (given != 0) {
     for (std::size_t a = 0; a < dim; ++a) {

@@ -72,8 +72,8 @@ ProblemPtr buildProblem(const SceneDescription& scene) {
     // a step (~0.15) moves no robot point further than a wall and a link are thick together.
     resolution = 0.01;
   }
-  return std::make_shared<Problem>(scene.name, scene.space, std::move(lower), std::move(upper), std::move(built),
-                                   scene.defaultQuery, resolution);
+  return std::make_shared<Problem>(scene.name, scene.space, std::move(lower), std::move(upper),
+                                   std::move(built), scene.defaultQuery, resolution);
 }
 
 }  // namespace rmpd

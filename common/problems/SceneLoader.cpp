@@ -18,7 +18,8 @@ namespace {
 constexpr const char* kBuiltinPrefix = "builtin:";
 
 std::string lowerCase(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
 }
 
@@ -54,7 +55,9 @@ SceneDescription loadBitmapScene(const std::string& path) {
 
 }  // namespace
 
-std::vector<std::string> builtinSceneNames() { return {"narrow2d", "wallhole", "corridor"}; }
+std::vector<std::string> builtinSceneNames() {
+  return {"narrow2d", "wallhole", "corridor"};
+}
 
 SceneDescription builtinScene(const std::string& name) {
   if (name == "narrow2d") return makeNarrow2dScene();
@@ -66,7 +69,8 @@ SceneDescription builtinScene(const std::string& name) {
 }
 
 SceneDescription loadScene(const std::string& spec) {
-  if (spec.rfind(kBuiltinPrefix, 0) == 0) return builtinScene(spec.substr(std::char_traits<char>::length(kBuiltinPrefix)));
+  if (spec.rfind(kBuiltinPrefix, 0) == 0)
+    return builtinScene(spec.substr(std::char_traits<char>::length(kBuiltinPrefix)));
   const auto names = builtinSceneNames();
   if (std::find(names.begin(), names.end(), spec) != names.end()) return builtinScene(spec);
 
@@ -76,8 +80,9 @@ SceneDescription loadScene(const std::string& spec) {
   std::error_code ec;
   if (!std::filesystem::exists(spec, ec))
     throw std::runtime_error("scene '" + spec + "' is neither a built-in scene nor an existing file");
-  throw std::invalid_argument("scene file '" + spec +
-                              "' is of an unknown kind (expected an OMPL.app .cfg or a .pgm/.ppm/.pbm bitmap)");
+  throw std::invalid_argument(
+      "scene file '" + spec +
+      "' is of an unknown kind (expected an OMPL.app .cfg or a .pgm/.ppm/.pbm bitmap)");
 }
 
 }  // namespace rmpd

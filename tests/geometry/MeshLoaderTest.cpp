@@ -125,11 +125,12 @@ TEST_F(MeshLoaderTest, DirectoryIsNotAMesh) {
 }
 
 TEST_F(MeshLoaderTest, CorruptFilesNameTheFile) {
-  for (const auto& [name, bytes] : {std::pair<std::string, std::string>{"corrupt.dae", "<COLLADA><library_geometries"},
-                                    {"garbage.dae", "this is not a mesh at all\n"},
-                                    {"truncated.stl", std::string("\0\0\0\0binary stl header that ends early", 38)},
-                                    {"empty.obj", ""},
-                                    {"words.obj", "hello world\nnot an obj\n"}}) {
+  for (const auto& [name, bytes] :
+       {std::pair<std::string, std::string>{"corrupt.dae", "<COLLADA><library_geometries"},
+        {"garbage.dae", "this is not a mesh at all\n"},
+        {"truncated.stl", std::string("\0\0\0\0binary stl header that ends early", 38)},
+        {"empty.obj", ""},
+        {"words.obj", "hello world\nnot an obj\n"}}) {
     const std::string path = write(name, bytes);
     const std::string message = loadError(path);
     EXPECT_FALSE(message.empty()) << name << " loaded without error";

@@ -86,10 +86,10 @@ TEST(MeshSceneTest, Se2RobotMovesInThePlaneAndTurnsAboutZ) {
   const auto si = problem.makeSpaceInformation(3);
   auto state = [&](double x, double y, double yaw) { return problem.toState(si, {x, y, yaw}); };
 
-  EXPECT_TRUE(si->isValid(state(0, 0, 0).get()));            // along x, through the gap
-  EXPECT_FALSE(si->isValid(state(0, 0, M_PI / 2).get()));    // across the gap: hits the wall
-  EXPECT_TRUE(si->isValid(state(3, 0, M_PI / 2).get()));     // away from the wall
-  EXPECT_FALSE(si->isValid(state(0, 1.0, 0).get()));         // in the wall beside the gap
+  EXPECT_TRUE(si->isValid(state(0, 0, 0).get()));          // along x, through the gap
+  EXPECT_FALSE(si->isValid(state(0, 0, M_PI / 2).get()));  // across the gap: hits the wall
+  EXPECT_TRUE(si->isValid(state(3, 0, M_PI / 2).get()));   // away from the wall
+  EXPECT_FALSE(si->isValid(state(0, 1.0, 0).get()));       // in the wall beside the gap
   EXPECT_LT(scene->signedClearance(state(0, 0, 0).get()), 0.0);
   EXPECT_GT(scene->signedClearance(state(0, 0, M_PI / 2).get()), 0.0);
   // The pose of an SE2 state: in z = 0, yawed about z.
@@ -104,7 +104,8 @@ TEST(MeshSceneTest, RejectsBadInput) {
   const TriangleMesh cube = rmpd::makeBox(V(0, 0, 0), V(1, 1, 1));
   EXPECT_THROW(MeshScene(SpaceKind::R2, cube, {cube}, {0, 0}, {1, 1}), std::invalid_argument);
   EXPECT_THROW(MeshScene(SpaceKind::SE3, cube, {}, {0, 0, 0}, {1, 1, 1}), std::invalid_argument);
-  EXPECT_THROW(MeshScene(SpaceKind::SE3, TriangleMesh{}, {cube}, {0, 0, 0}, {1, 1, 1}), std::invalid_argument);
+  EXPECT_THROW(MeshScene(SpaceKind::SE3, TriangleMesh{}, {cube}, {0, 0, 0}, {1, 1, 1}),
+               std::invalid_argument);
   EXPECT_THROW(MeshScene(SpaceKind::SE3, cube, {cube}, {0, 0}, {1, 1}), std::invalid_argument);
   EXPECT_THROW(MeshScene(SpaceKind::SE3, cube, {cube}, {0, 0, 2}, {1, 1, 1}), std::invalid_argument);
 }
@@ -114,7 +115,8 @@ TEST(MeshSceneTest, ConcurrentQueriesAgreeWithSequentialOnes) {
   // const BVHs, and the shared field, must give exactly the sequential answers.
   TriangleMesh env;
   for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) env.append(rmpd::makeBox(V(i * 3, j * 3, 0), V(i * 3 + 1.5, j * 3 + 1, 2 + (i + j) % 3)));
+    for (int j = 0; j < 6; ++j)
+      env.append(rmpd::makeBox(V(i * 3, j * 3, 0), V(i * 3 + 1.5, j * 3 + 1, 2 + (i + j) % 3)));
   TriangleMesh robot = rmpd::makeBox(V(-1, -0.2, -0.2), V(1, 0.2, 0.2));
   robot.append(rmpd::makeBox(V(0.8, -0.2, -0.2), V(1.2, 1.5, 0.2)));
   auto scene = std::make_shared<MeshScene>(SpaceKind::SE3, env, std::vector<TriangleMesh>{robot},

@@ -7,9 +7,9 @@
 #include <ompl/base/StateSampler.h>
 
 #include <chrono>
-#include <ctime>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -38,11 +38,16 @@ int main(int argc, char** argv) {
   std::vector<std::string> scenes;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "--samples" && i + 1 < argc) samples = std::strtoul(argv[++i], nullptr, 10);
-    else if (arg == "--points" && i + 1 < argc) options.robotPoints = std::strtoul(argv[++i], nullptr, 10);
-    else if (arg == "--nodes" && i + 1 < argc) options.fieldNodes = std::strtoul(argv[++i], nullptr, 10);
-    else if (arg == "--skin" && i + 1 < argc) options.sheetSkin = std::strtod(argv[++i], nullptr);
-    else scenes.push_back(arg);
+    if (arg == "--samples" && i + 1 < argc)
+      samples = std::strtoul(argv[++i], nullptr, 10);
+    else if (arg == "--points" && i + 1 < argc)
+      options.robotPoints = std::strtoul(argv[++i], nullptr, 10);
+    else if (arg == "--nodes" && i + 1 < argc)
+      options.fieldNodes = std::strtoul(argv[++i], nullptr, 10);
+    else if (arg == "--skin" && i + 1 < argc)
+      options.sheetSkin = std::strtod(argv[++i], nullptr);
+    else
+      scenes.push_back(arg);
   }
   if (scenes.empty()) scenes = {"wallhole", "corridor"};
 
@@ -64,12 +69,12 @@ int main(int argc, char** argv) {
     }
     const auto built = std::chrono::steady_clock::now();
     double cpu = cpuSeconds();
-    auto scene = std::make_shared<rmpd::MeshScene>(description.space, description.environment, description.robot,
-                                                   lower, upper, options);
+    auto scene = std::make_shared<rmpd::MeshScene>(description.space, description.environment,
+                                                   description.robot, lower, upper, options);
     const double buildTime = seconds(built);
     const double buildCpu = cpuSeconds() - cpu;
-    const rmpd::Problem problem(description.name, description.space, lower, upper, scene, description.defaultQuery,
-                                0.01);
+    const rmpd::Problem problem(description.name, description.space, lower, upper, scene,
+                                description.defaultQuery, 0.01);
     const auto si = problem.makeSpaceInformation(1);
     auto sampler = si->allocStateSampler();
     std::vector<ompl::base::State*> states(samples);
@@ -89,20 +94,25 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < samples; ++i) {
       const bool sdfCollides = clearance[i] > 0.0;
       freeCount += free[i];
-      if (sdfCollides == !free[i]) ++agree;
-      else if (free[i]) ++phantom;  // field says collision, FCL says free
-      else ++missed;                // FCL says collision, field says free
+      if (sdfCollides == !free[i])
+        ++agree;
+      else if (free[i])
+        ++phantom;  // field says collision, FCL says free
+      else
+        ++missed;  // FCL says collision, field says free
     }
     for (auto* s : states) si->freeState(s);
     const auto& f = scene->field();
     std::printf(
-        "%-14s load %.3f s; scene build %.3f s wall, %.3f s cpu, of which sdf %.3f s wall; grid %dx%dx%d cell "
-        "%.3g, %.1f MB; robot points %zu; agreement %.2f%% of %zu (free %.1f%%, missed %zu, phantom %zu); cpu per "
+        "%-14s load %.3f s; scene build %.3f s wall, %.3f s cpu, of which sdf %.3f s wall; grid %dx%dx%d "
+        "cell "
+        "%.3g, %.1f MB; robot points %zu; agreement %.2f%% of %zu (free %.1f%%, missed %zu, phantom %zu); "
+        "cpu per "
         "state: signedClearance %.2f us, isCollisionFree %.2f us\n",
         description.name.c_str(), loadTime, buildTime, buildCpu, f.buildSeconds(), f.dimensions().x(),
-        f.dimensions().y(), f.dimensions().z(), f.cellSize(), f.memoryBytes() / 1e6, scene->robotPoints().size(),
-        100.0 * agree / samples, samples, 100.0 * freeCount / samples, missed, phantom, 1e6 * clrTime / samples,
-        1e6 * fclTime / samples);
+        f.dimensions().y(), f.dimensions().z(), f.cellSize(), f.memoryBytes() / 1e6,
+        scene->robotPoints().size(), 100.0 * agree / samples, samples, 100.0 * freeCount / samples, missed,
+        phantom, 1e6 * clrTime / samples, 1e6 * fclTime / samples);
     std::fflush(stdout);
   }
   return 0;

@@ -36,9 +36,12 @@ Agreement measure(const rmpd::ProblemPtr& problem) {
     const bool collisionFree = problem->scene()->isCollisionFree(state);
     const bool penetrating = problem->scene()->signedClearance(state) > 0.0;
     free += collisionFree ? 1 : 0;
-    if (penetrating != collisionFree) ++agree;
-    else if (collisionFree) ++a.phantom;
-    else ++a.missed;
+    if (penetrating != collisionFree)
+      ++agree;
+    else if (collisionFree)
+      ++a.phantom;
+    else
+      ++a.missed;
   }
   si->freeState(state);
   a.fraction = static_cast<double>(agree) / kSamples;
@@ -48,9 +51,10 @@ Agreement measure(const rmpd::ProblemPtr& problem) {
 
 void check(const std::string& name, const rmpd::ProblemPtr& problem) {
   const Agreement a = measure(problem);
-  std::printf("[ sign agreement ] %-14s %6.2f%% of %d uniformly random states (%.1f%% free; %d collisions read as "
-              "free, %d free states read as collisions)\n",
-              name.c_str(), 100.0 * a.fraction, kSamples, 100.0 * a.freeFraction, a.missed, a.phantom);
+  std::printf(
+      "[ sign agreement ] %-14s %6.2f%% of %d uniformly random states (%.1f%% free; %d collisions read as "
+      "free, %d free states read as collisions)\n",
+      name.c_str(), 100.0 * a.fraction, kSamples, 100.0 * a.freeFraction, a.missed, a.phantom);
   std::fflush(stdout);
   EXPECT_GE(a.fraction, 0.99) << name;
   // Both signs occur, or the figure says nothing.
@@ -60,7 +64,9 @@ void check(const std::string& name, const rmpd::ProblemPtr& problem) {
 
 class BuiltinAgreement : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(BuiltinAgreement, SignAgreesWithFcl) { check(GetParam(), rmpd::buildProblem(rmpd::builtinScene(GetParam()))); }
+TEST_P(BuiltinAgreement, SignAgreesWithFcl) {
+  check(GetParam(), rmpd::buildProblem(rmpd::builtinScene(GetParam())));
+}
 
 INSTANTIATE_TEST_SUITE_P(Scenes, BuiltinAgreement, ::testing::Values("wallhole", "corridor"));
 
@@ -72,6 +78,7 @@ TEST_P(SharedAgreement, SignAgreesWithFcl) {
   check(GetParam(), rmpd::buildProblem(rmpd::loadScene(cfg.string())));
 }
 
-INSTANTIATE_TEST_SUITE_P(OmplApp, SharedAgreement, ::testing::Values("Twistycooler", "Apartment", "Twistycool", "Easy"));
+INSTANTIATE_TEST_SUITE_P(OmplApp, SharedAgreement,
+                         ::testing::Values("Twistycooler", "Apartment", "Twistycool", "Easy"));
 
 }  // namespace

@@ -13,7 +13,9 @@ using rmpd::SignedDistanceField;
 using rmpd::TriangleMesh;
 using V = Eigen::Vector3d;
 
-TriangleMesh unitCube() { return rmpd::makeBox(V(0, 0, 0), V(1, 1, 1)); }
+TriangleMesh unitCube() {
+  return rmpd::makeBox(V(0, 0, 0), V(1, 1, 1));
+}
 
 TriangleMesh reversed(const TriangleMesh& mesh) {
   TriangleMesh r = mesh;

@@ -19,8 +19,8 @@ namespace {
 std::string cubeObj(double x, double y, double z, double size = 1.0) {
   std::ostringstream out;
   for (int k = 0; k < 8; ++k)
-    out << "v " << x + ((k & 1) ? size : 0) << ' ' << y + ((k & 2) ? size : 0) << ' ' << z + ((k & 4) ? size : 0)
-        << '\n';
+    out << "v " << x + ((k & 1) ? size : 0) << ' ' << y + ((k & 2) ? size : 0) << ' '
+        << z + ((k & 4) ? size : 0) << '\n';
   out << "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
   return out.str();
 }
@@ -32,7 +32,7 @@ class OmplAppConfigTest : public ::testing::Test {
            ("rmpd_cfg_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::create_directories(dir_ / "meshes");
     write("meshes/env.obj", cubeObj(4, -5, -5, 2.0));  // a block x in [4, 6]
-    write("meshes/robot.obj", cubeObj(10, 10, 10));     // centroid (10.5, 10.5, 10.5)
+    write("meshes/robot.obj", cubeObj(10, 10, 10));    // centroid (10.5, 10.5, 10.5)
   }
   void TearDown() override { fs::remove_all(dir_); }
 
@@ -122,7 +122,8 @@ TEST_F(OmplAppConfigTest, VolumeGivesTheBounds) {
 
 TEST_F(OmplAppConfigTest, ReadsAnSe2Problem) {
   const std::string cfg =
-      "[problem]\nrobot = meshes/robot.obj\nworld = meshes/env.obj\nstart.x = 1\nstart.y = 2\nstart.theta = 0.5\n"
+      "[problem]\nrobot = meshes/robot.obj\nworld = meshes/env.obj\nstart.x = 1\nstart.y = 2\nstart.theta = "
+      "0.5\n"
       "goal.x = 8\ngoal.y = -1\ngoal.theta = -3\nvolume.min.x = -10\nvolume.min.y = -10\nvolume.max.x = 10\n"
       "volume.max.y = 10\n";
   const auto scene = rmpd::loadOmplAppConfig(write("planar.cfg", cfg));
@@ -139,7 +140,8 @@ TEST_F(OmplAppConfigTest, ReadsAnSe2Problem) {
 }
 
 TEST_F(OmplAppConfigTest, MalformedContentNamesFileAndKey) {
-  const std::string noRobot = write("norobot.cfg", "[problem]\nworld = meshes/env.obj\nstart.x=0\nstart.y=0\n");
+  const std::string noRobot =
+      write("norobot.cfg", "[problem]\nworld = meshes/env.obj\nstart.x=0\nstart.y=0\n");
   std::string message = errorOf<std::invalid_argument>(noRobot);
   EXPECT_NE(message.find(noRobot), std::string::npos) << message;
   EXPECT_NE(message.find("'robot'"), std::string::npos) << message;
@@ -211,7 +213,8 @@ TEST_P(SharedConfig, LoadsWithValidQueryAndReferencePath) {
   }
   const auto pdef = problem->makeProblemDefinition(si, *scene.defaultQuery);
   EXPECT_TRUE(si->isValid(pdef->getStartState(0))) << "start in collision or out of bounds";
-  EXPECT_TRUE(si->isValid(problem->toState(si, scene.defaultQuery->goal).get())) << "goal in collision or out of bounds";
+  EXPECT_TRUE(si->isValid(problem->toState(si, scene.defaultQuery->goal).get()))
+      << "goal in collision or out of bounds";
 
   std::ifstream path(dir / (GetParam() + ".path"));
   std::string line;
@@ -227,6 +230,7 @@ TEST_P(SharedConfig, LoadsWithValidQueryAndReferencePath) {
   EXPECT_EQ(invalid, 0) << "of " << states << " reference states";
 }
 
-INSTANTIATE_TEST_SUITE_P(OmplApp, SharedConfig, ::testing::Values("Apartment", "Easy", "Twistycool", "Twistycooler"));
+INSTANTIATE_TEST_SUITE_P(OmplApp, SharedConfig,
+                         ::testing::Values("Apartment", "Easy", "Twistycool", "Twistycooler"));
 
 }  // namespace

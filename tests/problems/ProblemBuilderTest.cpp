@@ -27,7 +27,8 @@ TEST(ProblemBuilderTest, MeshProblemInfersBoundsLikeOmplApp) {
   EXPECT_DOUBLE_EQ(problem->resolution(), 0.01);
   ASSERT_TRUE(problem->defaultQuery());
   const auto si = problem->makeSpaceInformation(1);
-  EXPECT_FALSE(si->isValid(problem->toState(si, {2, 1, 1.0, 0, 0, 0, 1}).get()));  // through the box's top face
+  EXPECT_FALSE(
+      si->isValid(problem->toState(si, {2, 1, 1.0, 0, 0, 0, 1}).get()));  // through the box's top face
   EXPECT_TRUE(si->isValid(problem->toState(si, {2, 1, 2, 0, 0, 0, 1}).get()));
 }
 

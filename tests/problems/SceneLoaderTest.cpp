@@ -24,7 +24,8 @@ TEST(SceneLoaderTest, UnknownBuiltinListsTheKnownOnes) {
   } catch (const std::invalid_argument& e) {
     const std::string message = e.what();
     EXPECT_NE(message.find("maze"), std::string::npos) << message;
-    for (const auto& name : rmpd::builtinSceneNames()) EXPECT_NE(message.find(name), std::string::npos) << message;
+    for (const auto& name : rmpd::builtinSceneNames())
+      EXPECT_NE(message.find(name), std::string::npos) << message;
   }
   EXPECT_THROW(rmpd::loadScene("builtin:maze"), std::invalid_argument);
 }
@@ -91,7 +92,7 @@ TEST_F(SceneFileTest, BitmapBecomesAPointRobotFromCornerToCorner) {
   grid.width = 20;
   grid.height = 10;
   grid.occupied.assign(200, 0);
-  grid.occupied[0] = 1;          // bottom-left corner cell
+  grid.occupied[0] = 1;            // bottom-left corner cell
   grid.occupied[10 * 20 - 1] = 1;  // top-right corner cell
   for (int y = 0; y < 10; ++y)
     if (y != 5) grid.occupied[static_cast<std::size_t>(y) * 20 + 10] = 1;
