@@ -3,6 +3,7 @@
 #include <fcl/narrowphase/collision.h>
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 #include "common/geometry/RigidPose.h"
@@ -97,7 +98,8 @@ double MeshScene::signedClearance(const ompl::base::State* state) const {
 }
 
 bool MeshScene::isCollisionFree(const Eigen::Isometry3d& pose) const {
-  const fcl::CollisionRequestd request;  // one contact is enough to know
+  if (!pose.matrix().allFinite()) return false;  // no such pose; FCL is not to see it
+  const fcl::CollisionRequestd request;          // one contact is enough to know
   fcl::CollisionResultd result;
   const fcl::Transform3d robotPose(pose.matrix());
   return fcl::collide(robot_.get(), robotPose, environment_.get(), fcl::Transform3d::Identity(), request,
@@ -105,6 +107,7 @@ bool MeshScene::isCollisionFree(const Eigen::Isometry3d& pose) const {
 }
 
 double MeshScene::signedClearance(const Eigen::Isometry3d& pose) const {
+  if (!pose.matrix().allFinite()) return std::numeric_limits<double>::infinity();
   return field_->largestPenetration(pose, points_);
 }
 

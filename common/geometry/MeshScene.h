@@ -51,7 +51,8 @@ class MeshScene : public Scene {
   bool isCollisionFree(const ompl::base::State* state) const override;
   double signedClearance(const ompl::base::State* state) const override;
 
-  /** The same two queries for a pose of the robot frame in the world. */
+  /** The same two queries for a pose of the robot frame in the world. A pose that is not finite
+   * is in collision, with an infinite signed clearance. */
   bool isCollisionFree(const Eigen::Isometry3d& pose) const;
   double signedClearance(const Eigen::Isometry3d& pose) const;
 

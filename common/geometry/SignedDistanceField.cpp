@@ -47,8 +47,10 @@ struct Grid {
   }
   /// The node range [first, last] whose coordinate along `axis` lies in [lo, hi] (empty: first > last).
   std::pair<int, int> range(int axis, double lo, double hi) const {
-    const int first = std::max(0, static_cast<int>(std::ceil((lo - origin[axis]) / h)));
-    const int last = std::min(n[axis] - 1, static_cast<int>(std::floor((hi - origin[axis]) / h)));
+    // Clamped in floating point first: geometry far outside the grid must not overflow an int.
+    const double top = n[axis];
+    const auto first = static_cast<int>(std::clamp(std::ceil((lo - origin[axis]) / h), 0.0, top));
+    const auto last = static_cast<int>(std::clamp(std::floor((hi - origin[axis]) / h), -1.0, top - 1.0));
     return {first, last};
   }
 };
@@ -516,6 +518,7 @@ double SignedDistanceField::largestPenetration(const Eigen::Isometry3d& pose,
 }
 
 double SignedDistanceField::atGrid(const Eigen::Vector3d& g) const {
+  if (!g.allFinite()) return std::numeric_limits<double>::quiet_NaN();
   double outside2 = 0.0;
   int i[3];
   double f[3];

@@ -45,12 +45,13 @@ class SignedDistanceField {
   SignedDistanceField(const TriangleMesh& mesh, const Eigen::Vector3d& lower, const Eigen::Vector3d& upper,
                       std::size_t maxNodes, double sheetHalfThickness = 0.0);
 
-  /** The interpolated signed distance at `p` (positive outside). */
+  /** The interpolated signed distance at `p` (positive outside); NaN when `p` is not finite. */
   double distance(const Eigen::Vector3d& p) const;
 
   /** max over `points` of -distance(pose * point): how deep the deepest of them is inside an
    * obstacle, or minus the distance of the nearest to the obstacles. One pass, with the pose folded
-   * into the grid transform; -infinity for no points. */
+   * into the grid transform; -infinity for no points. Points that land on no finite position
+   * are skipped. */
   double largestPenetration(const Eigen::Isometry3d& pose, const std::vector<Eigen::Vector3d>& points) const;
 
   double cellSize() const { return cell_; }

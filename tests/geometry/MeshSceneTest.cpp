@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <thread>
 #include <vector>
@@ -98,6 +99,15 @@ TEST(MeshSceneTest, Se2RobotMovesInThePlaneAndTurnsAboutZ) {
   // Motions: sliding through the gap along x is free, turning in it is not.
   EXPECT_TRUE(si->checkMotion(state(-3, 0, 0).get(), state(3, 0, 0).get()));
   EXPECT_FALSE(si->checkMotion(state(0, 0, 0).get(), state(0, 0, M_PI / 2).get()));
+}
+
+TEST(MeshSceneTest, NonFinitePoseIsInCollision) {
+  const MeshScene scene = wallAndCube();
+  Eigen::Isometry3d pose = at(0, 0, 0);
+  pose.translation().x() = std::nan("");
+  EXPECT_FALSE(scene.isCollisionFree(pose));
+  EXPECT_EQ(scene.signedClearance(pose), std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(std::isnan(scene.field().distance(V(0, std::nan(""), 0))));
 }
 
 TEST(MeshSceneTest, RejectsBadInput) {
