@@ -36,7 +36,7 @@ std::map<std::string, std::string> readProblemSection(const std::string& path) {
   int number = 0;
   while (std::getline(in, line)) {
     ++number;
-    const auto comment = line.find_first_of("#;");
+    const auto comment = line.find('#');  // as Boost.ProgramOptions, which OMPL.app uses
     line = trim(comment == std::string::npos ? line : line.substr(0, comment));
     if (line.empty()) continue;
     if (line.front() == '[') {
