@@ -19,7 +19,7 @@ constexpr double kMinSpan = 1e-12;
 }  // namespace
 
 GridMotionValidator::GridMotionValidator(ob::SpaceInformation* si, double originX, double originY, double cellSize)
-    : MotionValidator(si), originX_(originX), originY_(originY), cellSize_(cellSize) {}
+    : ExactMotionValidator(si), originX_(originX), originY_(originY), cellSize_(cellSize) {}
 
 std::vector<GridMotionValidator::Span> GridMotionValidator::traverse(const ob::State* s1, const ob::State* s2) const {
   const auto* a = s1->as<ob::RealVectorStateSpace::StateType>();

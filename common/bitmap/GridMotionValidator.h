@@ -1,8 +1,8 @@
 #pragma once
 
-#include <ompl/base/MotionValidator.h>
-
 #include <vector>
+
+#include "common/core/ExactMotionValidator.h"
 
 namespace rmpd {
 
@@ -14,7 +14,7 @@ namespace rmpd {
  * Cells are checked from the middle of the segment outwards, alternately (as the paper's local
  * planner marches), skipping the first cell, which holds s1 (valid by the MotionValidator contract).
  * Thread safe. */
-class GridMotionValidator : public ompl::base::MotionValidator {
+class GridMotionValidator : public ExactMotionValidator {
  public:
   GridMotionValidator(ompl::base::SpaceInformation* si, double originX, double originY, double cellSize);
 

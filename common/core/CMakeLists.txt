@@ -3,6 +3,7 @@ add_library(rmpd_core
   MiddleOutMotionValidator.cpp
   OccupancyGrid.cpp
   Problem.cpp
+  RefinedMotionValidator.cpp
   SceneDescription.cpp
   SeededStateSampler.cpp
   SpaceKind.cpp

@@ -6,6 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include "common/core/RefinedMotionValidator.h"
+
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
@@ -30,31 +32,6 @@ class SeededPathSimplifier : public og::PathSimplifier {
   SeededPathSimplifier(const ob::SpaceInformationPtr& si, std::uint64_t seed) : og::PathSimplifier(si) {
     rng_.setLocalSeed(static_cast<std::uint_fast32_t>(seed ^ (seed >> 32)));
   }
-};
-
-/** Multiplies the valid-segment-count factor of a space and of all its subspaces (a compound space
- * takes the largest of its components' counts, so each component needs the factor) while in scope. */
-class RefinedMotionChecks {
- public:
-  RefinedMotionChecks(ob::StateSpace& space, unsigned factor) { apply(space, factor); }
-  ~RefinedMotionChecks() {
-    for (auto it = saved_.rbegin(); it != saved_.rend(); ++it)
-      it->first->setValidSegmentCountFactor(it->second);
-  }
-  RefinedMotionChecks(const RefinedMotionChecks&) = delete;
-  RefinedMotionChecks& operator=(const RefinedMotionChecks&) = delete;
-
- private:
-  void apply(ob::StateSpace& space, unsigned factor) {
-    saved_.emplace_back(&space, space.getValidSegmentCountFactor());
-    space.setValidSegmentCountFactor(space.getValidSegmentCountFactor() * factor);
-    if (space.isCompound()) {
-      auto* compound = space.as<ob::CompoundStateSpace>();
-      for (unsigned i = 0; i < compound->getSubspaceCount(); ++i) apply(*compound->getSubspace(i), factor);
-    }
-  }
-
-  std::vector<std::pair<ob::StateSpace*, unsigned>> saved_;
 };
 
 // OMPL's simplify() repeats each shortcutting operator at most 5 times while it improves the path;
@@ -88,11 +65,8 @@ bool PathPostProcessor::isValid(const og::PathGeometric& path) const {
 }
 
 bool PathPostProcessor::isValidRefined(const og::PathGeometric& path) const {
-  {
-    RefinedMotionChecks refined(*si_->getStateSpace(), refinement_);
-    if (!isValid(path)) return false;
-  }
-  return refinement_ == 1 || isValid(path);
+  const ScopedMotionRefinement refined(si_, refinement_);
+  return isValid(path);
 }
 
 PathPostProcessor::Result PathPostProcessor::process(const og::PathGeometric& raw,
@@ -113,12 +87,15 @@ PathPostProcessor::Result PathPostProcessor::process(const og::PathGeometric& ra
   // Stage 1, iterative shortcutting: vertex reduction, collapsing of close vertices and shortcuts
   // between random points on the path, repeated while a round still improves the path.
   og::PathGeometric shortcut(raw);
-  for (unsigned round = 0; round < kMaxRounds && !ptc; ++round) {
-    bool changed = false;
-    for (unsigned i = 0; i < kRepeats && !ptc && simplifier.reduceVertices(shortcut); ++i) changed = true;
-    if (!ptc && simplifier.collapseCloseVertices(shortcut)) changed = true;
-    for (unsigned i = 0; i < kRepeats && !ptc && simplifier.shortcutPath(shortcut); ++i) changed = true;
-    if (!changed) break;
+  {
+    const ScopedMotionRefinement refined(si_, refinement_);
+    for (unsigned round = 0; round < kMaxRounds && !ptc; ++round) {
+      bool changed = false;
+      for (unsigned i = 0; i < kRepeats && !ptc && simplifier.reduceVertices(shortcut); ++i) changed = true;
+      if (!ptc && simplifier.collapseCloseVertices(shortcut)) changed = true;
+      for (unsigned i = 0; i < kRepeats && !ptc && simplifier.shortcutPath(shortcut); ++i) changed = true;
+      if (!changed) break;
+    }
   }
   // Every operator only accepts connections its motion checks passed, but the result is re-checked
   // like any other: the check is what guarantees the result, not the operators.
@@ -131,7 +108,10 @@ PathPostProcessor::Result PathPostProcessor::process(const og::PathGeometric& ra
   // mid-point fails its own check (a corner that the motion check, sampling at the resolution, stepped
   // over), so it can break validity: then the shortcut stage is kept.
   og::PathGeometric smoothed(shortcut);
-  simplifier.smoothBSpline(smoothed, kSmoothingSteps, kSmoothingMinChangeFraction * smoothed.length());
+  {
+    const ScopedMotionRefinement refined(si_, refinement_);
+    simplifier.smoothBSpline(smoothed, kSmoothingSteps, kSmoothingMinChangeFraction * smoothed.length());
+  }
   if (!isValidRefined(smoothed)) return result;
   result.path = smoothed;
   result.stage = "smoothed";

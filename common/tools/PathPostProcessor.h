@@ -13,17 +13,15 @@ namespace rmpd {
  * and every motion); when a stage breaks validity, the last valid stage is kept. So the returned path
  * is never in collision when the input was valid.
  *
- * The shortcutting and smoothing operators run at the planning resolution, as OMPL's simplify()
- * does. Each stage's result is then checked again with motion checks `refinement` times finer
- * (OMPL's valid-segment-count factor: the finer samples include the planning ones, so a stage that
- * passes also passes at the planning resolution, which is checked as well). Why: shortcuts hug
- * obstacle corners and can clip one between two samples; the finer check catches most of those at
- * the price of one pass over the path, while running the operators themselves finer multiplied the
- * cost of every tentative shortcut and overran request deadlines on large meshes (Apartment: a 5 s
- * budget took 7-10 s). On bitmaps the motion validator is exact and the factor changes nothing.
+ * The shortcutting and smoothing operators, and the check of their results, run with motion checks
+ * `refinement` times finer than planning, through a RefinedMotionValidator: a motion must pass at
+ * the planning resolution first, so a failing tentative shortcut costs no more than at the planning
+ * resolution, and only the motions that pass pay for the finer states. Why finer at all: shortcuts
+ * hug obstacle corners and at the planning resolution alone many of them clip a corner between two
+ * samples (see the .cpp). On bitmaps the motion validator is exact and nothing is refined.
  *
- * process() changes that factor on the SpaceInformation's state space while it runs and restores it
- * after: do not plan on the same SpaceInformation concurrently (the parallel runner gives each
+ * process() installs the refined validator on the SpaceInformation while it runs and restores the
+ * original after: do not plan on the same SpaceInformation concurrently (the parallel runner gives each
  * instance its own). */
 class PathPostProcessor {
  public:
