@@ -18,7 +18,9 @@ namespace rmpd {
  * the planning resolution first, so a failing tentative shortcut costs no more than at the planning
  * resolution, and only the motions that pass pay for the finer states. Why finer at all: shortcuts
  * hug obstacle corners and at the planning resolution alone many of them clip a corner between two
- * samples (see the .cpp). On bitmaps the motion validator is exact and nothing is refined.
+ * samples (see the .cpp); at 4x an independent re-check at other sample points still found a grazing
+ * contact on wallhole, 10x matches crmpd-rrt's own certification. On bitmaps the motion validator
+ * is exact and nothing is refined.
  *
  * process() installs the refined validator on the SpaceInformation while it runs and restores the
  * original after: do not plan on the same SpaceInformation concurrently (the parallel runner gives each
@@ -32,7 +34,7 @@ class PathPostProcessor {
     bool valid = false;  ///< false only when the input was invalid
   };
 
-  static constexpr unsigned kDefaultRefinement = 4;
+  static constexpr unsigned kDefaultRefinement = 10;
 
   /** `seed` seeds the simplifier's own RNG (shortcutting picks random points), so that the same raw
    * path always gives the same result; OMPL would seed it from its process-wide generator.
