@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "common/core/MiddleOutOrder.h"
+
 namespace ob = ompl::base;
 
 namespace rmpd {
@@ -65,23 +67,13 @@ bool GridMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) 
   const auto spans = traverse(s1, s2);
   const auto& space = si_->getStateSpace();
   ob::State* work = si_->allocState();
-  bool valid = true;
-  const int last = static_cast<int>(spans.size()) - 1;
-  const int middle = (last + 1) / 2;
-  for (int offset = 0; valid && offset <= last; ++offset) {
-    for (int side : {-1, 1}) {
-      if (offset == 0 && side == 1) continue;
-      const int k = middle + side * offset;
-      if (k < 1 || k > last) continue;  // span 0 holds s1
-      const Span& span = spans[static_cast<std::size_t>(k)];
-      if (span.exit - span.enter < kMinSpan) continue;
-      space->interpolate(s1, s2, 0.5 * (span.enter + span.exit), work);
-      if (!si_->isValid(work)) {
-        valid = false;
-        break;
-      }
-    }
-  }
+  // Span 0 holds s1, valid by the MotionValidator contract.
+  const bool valid = visitMiddleOut(1, static_cast<int>(spans.size()) - 1, [&](int k) {
+    const Span& span = spans[static_cast<std::size_t>(k)];
+    if (span.exit - span.enter < kMinSpan) return true;
+    space->interpolate(s1, s2, 0.5 * (span.enter + span.exit), work);
+    return si_->isValid(work);
+  });
   si_->freeState(work);
   valid ? valid_++ : invalid_++;
   return valid;

@@ -2,6 +2,8 @@
 
 #include <ompl/base/SpaceInformation.h>
 
+#include "common/core/MiddleOutOrder.h"
+
 namespace ob = ompl::base;
 
 namespace rmpd {
@@ -14,21 +16,10 @@ bool MiddleOutMotionValidator::checkMotion(const ob::State* s1, const ob::State*
   const auto& space = si_->getStateSpace();
   const int n = static_cast<int>(space->validSegmentCount(s1, s2));
   ob::State* work = si_->allocState();
-  bool valid = true;
-  // Indices middle, middle-1, middle+1, middle-2, ... over 1..n-1.
-  const int middle = n / 2;
-  for (int offset = 0; valid && offset <= middle; ++offset) {
-    for (int side : {-1, 1}) {
-      if (offset == 0 && side == 1) continue;
-      const int j = middle + side * offset;
-      if (j < 1 || j > n - 1) continue;
-      space->interpolate(s1, s2, static_cast<double>(j) / n, work);
-      if (!si_->isValid(work)) {
-        valid = false;
-        break;
-      }
-    }
-  }
+  const bool valid = visitMiddleOut(1, n - 1, [&](int j) {
+    space->interpolate(s1, s2, static_cast<double>(j) / n, work);
+    return si_->isValid(work);
+  });
   si_->freeState(work);
   valid ? valid_++ : invalid_++;
   return valid;
