@@ -1,7 +1,6 @@
 #include "common/planners/CrmpdRrt.h"
 
 #include <ompl/base/PlannerData.h>
-#include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/tools/config/SelfConfig.h>
 
@@ -9,6 +8,7 @@
 #include <stdexcept>
 
 #include "common/planners/ScopedSegmentRefinement.h"
+#include "common/planners/SingleQueryEndpoints.h"
 
 namespace rmpd {
 
@@ -272,23 +272,10 @@ ob::PlannerStatus CrmpdRrt::solve(const ob::PlannerTerminationCondition& ptc) {
   local_ = std::make_unique<MidpointDisplacement>(si_, *midpointSampler_,
                                                   MidpointDisplacement::Settings{attemptWaypoints_, alternatives_});
 
-  pis_.restart();
-  const ob::State* start = pis_.nextStart();
-  if (start == nullptr) {
-    OMPL_ERROR("%s: no valid start state (in collision or out of bounds)", getName().c_str());
-    return ob::PlannerStatus::INVALID_START;
-  }
-  if (dynamic_cast<const ob::GoalSampleableRegion*>(pdef_->getGoal().get()) == nullptr) {
-    OMPL_ERROR("%s: the goal cannot be sampled", getName().c_str());
-    return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
-  }
-  Motion* startRoot = addMotion(startTree_, start, nullptr, true);
-  const ob::State* goal = pis_.nextGoal();
-  if (goal == nullptr) {
-    OMPL_ERROR("%s: no valid goal state (in collision or out of bounds)", getName().c_str());
-    return ob::PlannerStatus::INVALID_GOAL;
-  }
-  Motion* goalRoot = addMotion(goalTree_, goal, nullptr, false);
+  const auto endpoints = SingleQueryEndpoints::take(pis_, pdef_, getName());
+  if (endpoints.failure) return *endpoints.failure;
+  Motion* startRoot = addMotion(startTree_, endpoints.start, nullptr, true);
+  Motion* goalRoot = addMotion(goalTree_, endpoints.goal, nullptr, false);
 
   bool growStart = true;
   for (std::uint64_t round = 0; !ptc(); ++round) {

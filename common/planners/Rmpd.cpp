@@ -1,13 +1,13 @@
 #include "common/planners/Rmpd.h"
 
 #include <ompl/base/PlannerData.h>
-#include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Exception.h>
 
 #include <stdexcept>
 
 #include "common/planners/GaussianFreeStateSampler.h"
+#include "common/planners/SingleQueryEndpoints.h"
 
 namespace rmpd {
 
@@ -76,25 +76,11 @@ ob::PlannerStatus Rmpd::solve(const ob::PlannerTerminationCondition& ptc) {
   midpointSampler_ = allocMidpointSampler();
   displacement_ = std::make_unique<MidpointDisplacement>(si_, *midpointSampler_, displacementSettings());
 
-  // Algorithm 1, lines 1-2. restart() so that a second solve() sees the same start and goal again.
-  pis_.restart();
-  const ob::State* start = pis_.nextStart();
-  if (start == nullptr) {
-    OMPL_ERROR("%s: no valid start state (in collision or out of bounds)", getName().c_str());
-    return ob::PlannerStatus::INVALID_START;
-  }
-  if (dynamic_cast<const ob::GoalSampleableRegion*>(pdef_->getGoal().get()) == nullptr) {
-    OMPL_ERROR("%s: the goal cannot be sampled: RMPD plans to one goal state", getName().c_str());
-    return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
-  }
-  ob::State* startCopy = si_->cloneState(start);
-  const ob::State* goal = pis_.nextGoal();
-  if (goal == nullptr) {
-    si_->freeState(startCopy);
-    OMPL_ERROR("%s: no valid goal state (in collision or out of bounds)", getName().c_str());
-    return ob::PlannerStatus::INVALID_GOAL;
-  }
-  ob::State* goalCopy = si_->cloneState(goal);
+  // Algorithm 1, lines 1-2.
+  const auto endpoints = SingleQueryEndpoints::take(pis_, pdef_, getName());
+  if (endpoints.failure) return *endpoints.failure;
+  ob::State* startCopy = si_->cloneState(endpoints.start);
+  ob::State* goalCopy = si_->cloneState(endpoints.goal);
 
   ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
   for (unsigned attempt = 0; (attempts_ == 0 || attempt < attempts_) && !ptc(); ++attempt) {
