@@ -1,6 +1,8 @@
 add_library(rmpd_core
   CountingValidityChecker.cpp
+  MemoizedMotionValidator.cpp
   MiddleOutMotionValidator.cpp
+  MotionKey.cpp
   OccupancyGrid.cpp
   Problem.cpp
   RefinedMotionValidator.cpp

@@ -1,8 +1,10 @@
 #include "common/core/RefinedMotionValidator.h"
 
 #include <stdexcept>
+#include <utility>
 
 #include "common/core/ExactMotionValidator.h"
+#include "common/core/MemoizedMotionValidator.h"
 
 namespace ob = ompl::base;
 
@@ -58,12 +60,14 @@ bool RefinedMotionValidator::checkMotion(const ob::State* s1, const ob::State* s
   return valid;
 }
 
-ScopedMotionRefinement::ScopedMotionRefinement(const ob::SpaceInformationPtr& si, unsigned factor) {
+ScopedMotionRefinement::ScopedMotionRefinement(const ob::SpaceInformationPtr& si, unsigned factor, bool remember) {
   const auto& current = si->getMotionValidator();
   if (factor <= 1 || !current || std::dynamic_pointer_cast<ExactMotionValidator>(current)) return;
   si_ = si;
   original_ = current;
-  si_->setMotionValidator(std::make_shared<RefinedMotionValidator>(si_.get(), original_, factor));
+  ob::MotionValidatorPtr refined = std::make_shared<RefinedMotionValidator>(si_.get(), original_, factor);
+  if (remember) refined = std::make_shared<MemoizedMotionValidator>(si_.get(), std::move(refined));
+  si_->setMotionValidator(refined);
 }
 
 ScopedMotionRefinement::~ScopedMotionRefinement() {

@@ -32,11 +32,12 @@ class RefinedMotionValidator : public ompl::base::MotionValidator {
 };
 
 /** Installs a RefinedMotionValidator on `si` while in scope, and the original validator again
- * after; nothing when the factor is 1 or the validator is exact (ExactMotionValidator). Not for a
- * SpaceInformation another thread plans on at the same time. */
+ * after; nothing when the factor is 1 or the validator is exact (ExactMotionValidator). With
+ * `remember`, the refined validator sits behind a MemoizedMotionValidator, so a motion checked twice
+ * in the scope costs once. Not for a SpaceInformation another thread plans on at the same time. */
 class ScopedMotionRefinement {
  public:
-  ScopedMotionRefinement(const ompl::base::SpaceInformationPtr& si, unsigned factor);
+  ScopedMotionRefinement(const ompl::base::SpaceInformationPtr& si, unsigned factor, bool remember = false);
   ~ScopedMotionRefinement();
   ScopedMotionRefinement(const ScopedMotionRefinement&) = delete;
   ScopedMotionRefinement& operator=(const ScopedMotionRefinement&) = delete;

@@ -4,6 +4,7 @@ add_library(rmpd_tools
   ParallelPlanner.cpp
   PathMetrics.cpp
   PathPostProcessor.cpp
+  PathValidityLedger.cpp
   SpdlogOutputHandler.cpp
 )
 add_library(rmpd::tools ALIAS rmpd_tools)

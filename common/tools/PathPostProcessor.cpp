@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/core/RefinedMotionValidator.h"
+#include "common/tools/PathValidityLedger.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -64,10 +65,20 @@ bool PathPostProcessor::isValid(const og::PathGeometric& path) const {
   return path.check();
 }
 
-bool PathPostProcessor::isValidRefined(const og::PathGeometric& path) const {
-  const ScopedMotionRefinement refined(si_, refinement_);
-  return isValid(path);
+namespace {
+
+/** Runs `op` on `path` and keeps its result only when `ledger` finds it valid: an operator whose
+ * result clips an obstacle loses only its own gain. True when the path changed and was kept. */
+template <typename Operator>
+bool applyChecked(og::PathGeometric& path, PathValidityLedger& ledger, Operator&& op) {
+  og::PathGeometric before(path);
+  if (!op(path)) return false;
+  if (ledger.check(path)) return true;
+  path = before;
+  return false;
 }
+
+}  // namespace
 
 PathPostProcessor::Result PathPostProcessor::process(const og::PathGeometric& raw,
                                                      const ob::PlannerTerminationCondition& ptc) const {
@@ -82,37 +93,43 @@ PathPostProcessor::Result PathPostProcessor::process(const og::PathGeometric& ra
   }
   if (ptc) return result;
 
+  // Everything below checks motions `refinement_` times finer, and remembers each motion's outcome:
+  // an operator's accepted motions are then free to re-check.
+  const ScopedMotionRefinement refined(si_, refinement_, /*remember=*/true);
+  PathValidityLedger ledger(si_);
+  ledger.trust(raw);
   SeededPathSimplifier simplifier(si_, seed_);
 
   // Stage 1, iterative shortcutting: vertex reduction, collapsing of close vertices and shortcuts
-  // between random points on the path, repeated while a round still improves the path.
+  // between random points on the path, repeated while a round still improves the path. Each
+  // operator's result is re-checked at once: the operators check the motions they create, but
+  // shortcutPath() also splits the motions it cuts into, and the pieces, checked at their own
+  // sample points, can clip a corner that the whole motion's samples stepped over.
   og::PathGeometric shortcut(raw);
-  {
-    const ScopedMotionRefinement refined(si_, refinement_);
-    for (unsigned round = 0; round < kMaxRounds && !ptc; ++round) {
-      bool changed = false;
-      for (unsigned i = 0; i < kRepeats && !ptc && simplifier.reduceVertices(shortcut); ++i) changed = true;
-      if (!ptc && simplifier.collapseCloseVertices(shortcut)) changed = true;
-      for (unsigned i = 0; i < kRepeats && !ptc && simplifier.shortcutPath(shortcut); ++i) changed = true;
-      if (!changed) break;
-    }
+  const auto reduceVertices = [&](og::PathGeometric& p) { return simplifier.reduceVertices(p); };
+  const auto collapseCloseVertices = [&](og::PathGeometric& p) { return simplifier.collapseCloseVertices(p); };
+  const auto shortcutPath = [&](og::PathGeometric& p) { return simplifier.shortcutPath(p); };
+  bool shortened = false;
+  for (unsigned round = 0; round < kMaxRounds && !ptc; ++round) {
+    bool changed = false;
+    for (unsigned i = 0; i < kRepeats && !ptc && applyChecked(shortcut, ledger, reduceVertices); ++i) changed = true;
+    if (!ptc && applyChecked(shortcut, ledger, collapseCloseVertices)) changed = true;
+    for (unsigned i = 0; i < kRepeats && !ptc && applyChecked(shortcut, ledger, shortcutPath); ++i) changed = true;
+    if (!changed) break;
+    shortened = true;
   }
-  // Every operator only accepts connections its motion checks passed, but the result is re-checked
-  // like any other: the check is what guarantees the result, not the operators.
-  if (!isValidRefined(shortcut)) return result;
-  result.path = shortcut;
-  result.stage = "shortcut";
+  if (shortened) {
+    result.path = shortcut;
+    result.stage = "shortcut";
+  }
   if (ptc) return result;
 
   // Stage 2, B-spline smoothing. It subdivides the path and keeps every new mid-point even when that
   // mid-point fails its own check (a corner that the motion check, sampling at the resolution, stepped
   // over), so it can break validity: then the shortcut stage is kept.
   og::PathGeometric smoothed(shortcut);
-  {
-    const ScopedMotionRefinement refined(si_, refinement_);
-    simplifier.smoothBSpline(smoothed, kSmoothingSteps, kSmoothingMinChangeFraction * smoothed.length());
-  }
-  if (!isValidRefined(smoothed)) return result;
+  simplifier.smoothBSpline(smoothed, kSmoothingSteps, kSmoothingMinChangeFraction * smoothed.length());
+  if (!ledger.check(smoothed)) return result;
   result.path = smoothed;
   result.stage = "smoothed";
   return result;

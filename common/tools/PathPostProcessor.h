@@ -9,28 +9,30 @@
 namespace rmpd {
 
 /** The paper's post-processing, identical for every planner: OMPL's PathSimplifier shortcutting,
- * then B-spline smoothing. Each stage's result is re-checked at the planning resolution (every state
- * and every motion); when a stage breaks validity, the last valid stage is kept. So the returned path
- * is never in collision when the input was valid.
+ * then B-spline smoothing. Every operator's result is re-checked at once and undone when it breaks
+ * validity (a PathValidityLedger checks only the states and motions it made); when smoothing breaks
+ * it, the shortcut stage is kept. So the returned path is never worse than the input: each of its
+ * motions is either one of the input's, kept verbatim, or checked as described next.
  *
- * The shortcutting and smoothing operators, and the check of their results, run with motion checks
- * `refinement` times finer than planning, through a RefinedMotionValidator: a motion must pass at
- * the planning resolution first, so a failing tentative shortcut costs no more than at the planning
- * resolution, and only the motions that pass pay for the finer states. Why finer at all: shortcuts
- * hug obstacle corners and at the planning resolution alone many of them clip a corner between two
- * samples (see the .cpp); at 4x an independent re-check at other sample points still found a grazing
- * contact on wallhole, 10x matches crmpd-rrt's own certification. On bitmaps the motion validator
- * is exact and nothing is refined.
+ * The operators and the re-checks run with motion checks `refinement` times finer than planning,
+ * through a RefinedMotionValidator (a motion must pass at the planning resolution first, so a failing
+ * tentative shortcut costs no more than at the planning resolution; only the motions that pass pay
+ * for the finer states) behind a MemoizedMotionValidator (a motion an operator accepted costs nothing
+ * to re-check). Why finer at all: shortcuts hug obstacle corners and at the planning resolution alone
+ * many of them clip a corner between two samples (see the .cpp); at 4x an independent re-check at
+ * other sample points still found a grazing contact on wallhole, 10x matches crmpd-rrt's own
+ * certification. On bitmaps the motion validator is exact and nothing is refined.
  *
- * process() installs the refined validator on the SpaceInformation while it runs and restores the
- * original after: do not plan on the same SpaceInformation concurrently (the parallel runner gives each
+ * process() installs its validators on the SpaceInformation while it runs and restores the original
+ * after: do not plan on the same SpaceInformation concurrently (the parallel runner gives each
  * instance its own). */
 class PathPostProcessor {
  public:
   struct Result {
     ompl::geometric::PathGeometric path;
-    std::string stage;   ///< "raw", "shortcut" or "smoothed": the last stage that stayed valid;
-                         ///< "invalid" when the input itself failed the check (path is the input)
+    std::string stage;   ///< "raw", "shortcut" or "smoothed": the last stage that changed the path
+                         ///< and stayed valid; "invalid" when the input itself failed the check
+                         ///< (path is the input)
     bool valid = false;  ///< false only when the input was invalid
   };
 
@@ -52,9 +54,6 @@ class PathPostProcessor {
   bool isValid(const ompl::geometric::PathGeometric& path) const;
 
  private:
-  /** isValid() with motion checks `refinement_` times finer, then isValid() itself. */
-  bool isValidRefined(const ompl::geometric::PathGeometric& path) const;
-
   ompl::base::SpaceInformationPtr si_;
   std::uint64_t seed_;
   unsigned refinement_;

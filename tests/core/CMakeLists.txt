@@ -1,4 +1,5 @@
 add_executable(test_core
+  MemoizedMotionValidatorTest.cpp
   MiddleOutOrderTest.cpp
   SceneDescriptionTest.cpp
   SeededStateSamplerTest.cpp

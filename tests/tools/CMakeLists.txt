@@ -2,6 +2,7 @@ add_executable(test_tools
   ParallelPlannerTest.cpp
   PathMetricsTest.cpp
   PathPostProcessorTest.cpp
+  PathValidityLedgerTest.cpp
   SpdlogOutputHandlerTest.cpp
 )
 target_link_libraries(test_tools PRIVATE rmpd::tools rmpd::bitmap rmpd::planners spdlog::spdlog Eigen3::Eigen

@@ -1,0 +1,70 @@
+#include "common/tools/PathValidityLedger.h"
+
+#include <gtest/gtest.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include <memory>
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace {
+
+// The unit square with a wall at 0.4 <= x <= 0.6 below y = 0.8; counts the validity checks made.
+class PathValidityLedgerTest : public ::testing::Test {
+ protected:
+  PathValidityLedgerTest() {
+    space_->setBounds(0.0, 1.0);
+    si_ = std::make_shared<ob::SpaceInformation>(space_);
+    si_->setStateValidityChecker([this](const ob::State* s) {
+      ++checks_;
+      const auto* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+      return !(v[0] >= 0.4 && v[0] <= 0.6 && v[1] < 0.8);
+    });
+    si_->setStateValidityCheckingResolution(0.01);
+    si_->setup();
+  }
+  og::PathGeometric path(std::initializer_list<std::pair<double, double>> points) const {
+    og::PathGeometric p(si_);
+    for (const auto& [x, y] : points) {
+      ob::ScopedState<> s(space_);
+      s[0] = x;
+      s[1] = y;
+      p.append(s.get());
+    }
+    return p;
+  }
+
+  std::shared_ptr<ob::RealVectorStateSpace> space_ = std::make_shared<ob::RealVectorStateSpace>(2);
+  ob::SpaceInformationPtr si_;
+  int checks_ = 0;
+};
+
+TEST_F(PathValidityLedgerTest, TrustsTheInputAndChecksOnlyWhatIsNew) {
+  rmpd::PathValidityLedger ledger(si_);
+  const auto input = path({{0.1, 0.1}, {0.1, 0.9}, {0.5, 0.95}, {0.9, 0.9}, {0.9, 0.1}});
+  ledger.trust(input);
+  EXPECT_TRUE(ledger.check(input));
+  EXPECT_EQ(checks_, 0);
+
+  // A shortcut over the wall from the second state to the fourth: one new motion, checked once.
+  const auto shortcut = path({{0.1, 0.1}, {0.1, 0.9}, {0.9, 0.9}, {0.9, 0.1}});
+  EXPECT_TRUE(ledger.check(shortcut));
+  const int afterShortcut = checks_;
+  EXPECT_GT(afterShortcut, 0);
+  EXPECT_TRUE(ledger.check(shortcut));
+  EXPECT_EQ(checks_, afterShortcut);
+}
+
+TEST_F(PathValidityLedgerTest, RejectsANewMotionOrStateInCollision) {
+  rmpd::PathValidityLedger ledger(si_);
+  const auto input = path({{0.1, 0.1}, {0.1, 0.9}, {0.9, 0.9}, {0.9, 0.1}});
+  ledger.trust(input);
+  EXPECT_FALSE(ledger.check(path({{0.1, 0.1}, {0.9, 0.1}})));              // through the wall
+  EXPECT_FALSE(ledger.check(path({{0.1, 0.1}, {0.5, 0.5}, {0.9, 0.1}})));  // a state in it
+  EXPECT_FALSE(ledger.check(path({{0.1, 0.1}, {1.5, 0.9}})));              // out of bounds
+  EXPECT_FALSE(ledger.check(og::PathGeometric(si_)));
+}
+
+}  // namespace
