@@ -8,6 +8,7 @@ add_library(rmpd_planners
   LocalGaussianSampler.cpp
   MidpointCost.cpp
   MidpointDisplacement.cpp
+  PlannerParameters.cpp
   PlannerRegistry.cpp
   Rmpd.cpp
   ScopedSegmentRefinement.cpp

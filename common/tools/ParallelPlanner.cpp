@@ -12,6 +12,7 @@
 
 #include "common/core/CountingValidityChecker.h"
 #include "common/core/SeededStateSampler.h"
+#include "common/planners/PlannerParameters.h"
 #include "common/planners/PlannerRegistry.h"
 #include "common/planners/SeedablePlanner.h"
 #include "common/tools/PathMetrics.h"
@@ -55,31 +56,6 @@ double secondsSince(Clock::time_point begin) {
 
 std::string statusName(ob::PlannerStatus::StatusType status) {
   return ob::PlannerStatus(status).asString();
-}
-
-void setParameters(ob::Planner& planner, const std::string& name,
-                   const std::map<std::string, std::string>& params) {
-  // Key by key rather than one setParams(kv, false), so that the error names the offending key.
-  for (const auto& [key, value] : params) {
-    if (!planner.params().hasParam(key)) {
-      std::vector<std::string> known;
-      planner.params().getParamNames(known);
-      std::string list;
-      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-      throw std::invalid_argument("planner '" + name + "' has no parameter '" + key +
-                                  "' (its parameters: " + list + ")");
-    }
-    bool ok = false;
-    try {
-      ok = planner.params().setParam(key, value);
-    } catch (const std::exception& e) {
-      throw std::invalid_argument("planner '" + name + "': parameter '" + key + "' = '" + value +
-                                  "': " + e.what());
-    }
-    if (!ok)
-      throw std::invalid_argument("planner '" + name + "': invalid value '" + value + "' for parameter '" +
-                                  key + "'");
-  }
 }
 
 /** Empty when `state` is a valid start/goal of `si`, else what is wrong with it. */
@@ -178,7 +154,7 @@ PlanOutcome planParallel(const Problem& problem, const Query& query, const PlanO
     instance.si = problem.makeSpaceInformation(instance.outcome.seed);
     instance.pdef = problem.makeProblemDefinition(instance.si, query);
     instance.planner = allocatePlanner(name, instance.si);
-    setParameters(*instance.planner, name, options.params);
+    setPlannerParameters(*instance.planner, name, options.params);
     if (auto* seedable = dynamic_cast<SeedablePlanner*>(instance.planner.get()))
       seedable->setLocalSeed(SeededSamplerAllocator::deriveSeed(instance.outcome.seed, kPlannerSeedIndex));
     instance.planner->setProblemDefinition(instance.pdef);

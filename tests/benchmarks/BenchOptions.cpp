@@ -1,5 +1,6 @@
 #include "tests/benchmarks/BenchOptions.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -39,6 +40,19 @@ double parsePositiveSeconds(const std::string& flag, const std::string& text) {
   return value;
 }
 
+/** "PLANNER.KEY=VALUE" into options.plannerParams. Planner names have no '.', keys no '='. */
+void addPlannerParam(BenchOptions& options, const std::string& flag, const std::string& text) {
+  const auto dot = text.find('.');
+  const auto equals = text.find('=', dot == std::string::npos ? 0 : dot);
+  if (dot == std::string::npos || dot == 0 || equals == std::string::npos || equals == dot + 1)
+    throw std::invalid_argument(flag + " needs PLANNER.KEY=VALUE (e.g. crmpd-rrt.certify_factor=1), got '" + text + "'");
+  const std::string planner = text.substr(0, dot);
+  const std::string key = text.substr(dot + 1, equals - dot - 1);
+  auto& params = options.plannerParams[planner];
+  if (params.count(key)) throw std::invalid_argument(flag + " sets " + planner + "." + key + " twice");
+  params[key] = text.substr(equals + 1);
+}
+
 }  // namespace
 
 BenchOptions parseBenchOptions(int argc, const char* const* argv) {
@@ -68,6 +82,8 @@ BenchOptions parseBenchOptions(int argc, const char* const* argv) {
     } else if (flag == "--optimize-until-limit") {
       const std::string text = value();
       options.optimizeUntilLimit = text == "none" ? std::vector<std::string>{} : splitList(flag, text);
+    } else if (flag == "--param") {
+      addPlannerParam(options, flag, value());
     } else if (flag == "--json") {
       options.jsonFile = value();
     } else if (flag == "--log") {
@@ -87,6 +103,9 @@ BenchOptions parseBenchOptions(int argc, const char* const* argv) {
   if (options.help) return options;
   if (options.problem.empty()) throw std::invalid_argument("--problem is required (see --help)");
   if (!plannersGiven) throw std::invalid_argument("--planners is required (see --help)");
+  for (const auto& [planner, params] : options.plannerParams)
+    if (std::find(options.planners.begin(), options.planners.end(), planner) == options.planners.end())
+      throw std::invalid_argument("--param names planner '" + planner + "', which is not in --planners");
   return options;
 }
 
@@ -105,6 +124,9 @@ usage: rmpd-bench --problem NAME|FILE.cfg --planners LIST [options]
   --optimize-until-limit LIST
                           planners that keep improving until the time limit (default rrtstar;
                           "none" for none); all others stop at their first exact solution
+  --param PLANNER.KEY=VALUE
+                          a planner parameter (its declareParam name), repeatable; for crmpd-par it
+                          goes to every instance, e.g. --param crmpd-rrt.certify_factor=1
   --json FILE             summary: medians over solved runs
   --log FILE              OMPL benchmark log (ompl_benchmark_statistics FILE -d out.db)
   --plot FILE.svg         box plots of time and length; for 2D bitmaps the map with each best path

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +29,9 @@ struct BenchOptions {
   /// Planners that keep improving until the time limit (asymptotically optimal ones). Every other
   /// planner stops at its first exact solution. Their Time is still the time to the first solution.
   std::vector<std::string> optimizeUntilLimit = {"rrtstar"};
+  /// --param PLANNER.KEY=VALUE: planner parameters (OMPL ParamSet keys) by planner name; for
+  /// crmpd-par they go to each of its instances.
+  std::map<std::string, std::map<std::string, std::string>> plannerParams;
   std::string jsonFile;
   std::string logFile;
   std::string plotFile;

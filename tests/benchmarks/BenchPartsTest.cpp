@@ -96,6 +96,30 @@ TEST(BenchOptions, NamesTheBadFlag) {
   EXPECT_NE(parseError({"--problem", "x", "--planners", "rrt", "--json"}).find("--json"), std::string::npos);
 }
 
+TEST(BenchOptions, ParsesPlannerParameters) {
+  const auto options = parse({"--problem", "x", "--planners", "crmpd-rrt,crmpd-par", "--param",
+                              "crmpd-rrt.certify_factor=1", "--param", "crmpd-par.range=0.5=x"});
+  EXPECT_EQ(options.plannerParams.at("crmpd-rrt").at("certify_factor"), "1");
+  EXPECT_EQ(options.plannerParams.at("crmpd-par").at("range"), "0.5=x");  // the value may hold '='
+}
+
+TEST(BenchOptions, NamesTheBadPlannerParameter) {
+  const std::vector<const char*> base = {"--problem", "x", "--planners", "rrt", "--param"};
+  const auto errorFor = [&](const char* param) {
+    auto args = base;
+    args.push_back(param);
+    return parseError(args);
+  };
+  EXPECT_NE(errorFor("rrt").find("PLANNER.KEY=VALUE"), std::string::npos);
+  EXPECT_NE(errorFor("rrt.range").find("PLANNER.KEY=VALUE"), std::string::npos);
+  EXPECT_NE(errorFor(".range=1").find("PLANNER.KEY=VALUE"), std::string::npos);
+  EXPECT_NE(errorFor("rrt.=1").find("PLANNER.KEY=VALUE"), std::string::npos);
+  EXPECT_NE(errorFor("prm.max_nearest_neighbors=8").find("'prm', which is not in --planners"), std::string::npos);
+  EXPECT_NE(parseError({"--problem", "x", "--planners", "rrt", "--param", "rrt.range=1", "--param", "rrt.range=2"})
+                .find("rrt.range twice"),
+            std::string::npos);
+}
+
 TEST(BenchSummary, MediansOverSolvedRunsOnly) {
   rb::PlannerRuns planner;
   planner.name = "p";

@@ -15,12 +15,14 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <unistd.h>
 
 #include "common/planners/PlannerRegistry.h"
 #include "common/problems/ProblemBuilder.h"
 #include "common/problems/SceneLoader.h"
+#include "tests/benchmarks/BenchmarkRunner.h"
 #include "tests/benchmarks/Json.h"
 #include "tests/benchmarks/PathFile.h"
 
@@ -245,3 +247,31 @@ INSTANTIATE_TEST_SUITE_P(Problems, BenchSmoke,
                          ::testing::Values(SmokeCase{"narrow2d", 0.5, ""}, SmokeCase{"wallhole", 1.0, ""},
                                            SmokeCase{"corridor", 5.0, "rrtconnect,crmpd-rrt"}),
                          [](const auto& info) { return info.param.problem; });
+
+TEST(BenchRunner, SetsPlannerParametersAndNamesABadOne) {
+  const auto problem = rmpd::buildProblem(rmpd::loadScene("narrow2d"));
+  rb::BenchmarkRunner::Settings settings;
+  settings.plannerParams["crmpd-rrt"]["certify_factor"] = "1";
+  settings.plannerParams["crmpd-par"]["certify_factor"] = "3";
+  const rb::BenchmarkRunner runner(problem, settings);
+  EXPECT_NO_THROW(runner.checkPlannerName("crmpd-rrt"));
+  EXPECT_EQ(runner.plannerSettings("crmpd-rrt").at("certify_factor"), "1");
+  EXPECT_EQ(runner.plannerSettings("crmpd-par").at("certify_factor"), "3");
+  EXPECT_TRUE(runner.run("crmpd-rrt", 0).solved);
+
+  settings.plannerParams["rrt"]["no_such_key"] = "1";
+  settings.plannerParams["crmpd-rrt"]["certify_factor"] = "0";
+  const rb::BenchmarkRunner bad(problem, settings);
+  try {
+    bad.checkPlannerName("rrt");
+    ADD_FAILURE() << "an unknown parameter was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such_key"), std::string::npos) << e.what();
+  }
+  try {
+    bad.checkPlannerName("crmpd-rrt");
+    ADD_FAILURE() << "a rejected value was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("certify_factor"), std::string::npos) << e.what();
+  }
+}

@@ -12,6 +12,7 @@
 
 #include "common/core/CountingValidityChecker.h"
 #include "common/core/SeededStateSampler.h"
+#include "common/planners/PlannerParameters.h"
 #include "common/planners/PlannerRegistry.h"
 #include "common/planners/SeedablePlanner.h"
 #include "common/tools/ParallelPlanner.h"
@@ -47,10 +48,21 @@ BenchmarkRunner::BenchmarkRunner(ProblemPtr problem, Settings settings)
 }
 
 void BenchmarkRunner::checkPlannerName(const std::string& name) const {
-  if (name == kParallelPlannerName || isKnownPlanner(name)) return;
-  std::string known;
-  for (const auto& planner : plannerNames()) known += planner + ", ";
-  throw std::invalid_argument("unknown planner '" + name + "' (known: " + known + kParallelPlannerName + ")");
+  if (name != kParallelPlannerName && !isKnownPlanner(name)) {
+    std::string known;
+    for (const auto& planner : plannerNames()) known += planner + ", ";
+    throw std::invalid_argument("unknown planner '" + name + "' (known: " + known + kParallelPlannerName + ")");
+  }
+  // A bad parameter is reported now, not after the planners before it have run.
+  const std::string instanceName = name == kParallelPlannerName ? defaultPlannerName() : name;
+  auto planner = allocatePlanner(instanceName, problem_->makeSpaceInformation(settings_.seed));
+  setPlannerParameters(*planner, name, paramsOf(name));
+}
+
+const std::map<std::string, std::string>& BenchmarkRunner::paramsOf(const std::string& name) const {
+  static const std::map<std::string, std::string> none;
+  const auto it = settings_.plannerParams.find(name);
+  return it == settings_.plannerParams.end() ? none : it->second;
 }
 
 bool BenchmarkRunner::optimizesUntilLimit(const std::string& name) const {
@@ -64,9 +76,11 @@ std::map<std::string, std::string> BenchmarkRunner::plannerSettings(const std::s
     settings["planner"] = defaultPlannerName();
     settings["instances"] = std::to_string(settings_.instances);
     settings["objective"] = "length";
+    for (const auto& [key, value] : paramsOf(name)) settings[key] = value;
     return settings;
   }
   auto planner = allocatePlanner(name, problem_->makeSpaceInformation(settings_.seed));
+  setPlannerParameters(*planner, name, paramsOf(name));
   planner->params().getParams(settings);
   settings["optimize_until_limit"] = std::to_string(static_cast<int>(optimizesUntilLimit(name)));
   return settings;
@@ -94,6 +108,7 @@ RunRecord BenchmarkRunner::runPlanner(const std::string& name, std::uint64_t see
   pdef->setOptimizationObjective(objective);
 
   auto planner = allocatePlanner(name, si);
+  setPlannerParameters(*planner, name, paramsOf(name));
   if (auto* seedable = dynamic_cast<SeedablePlanner*>(planner.get())) seedable->setLocalSeed(seed);
   planner->setProblemDefinition(pdef);
 
@@ -156,6 +171,7 @@ RunRecord BenchmarkRunner::runParallel(std::uint64_t seed) const {
   options.firstSolutionWins = false;
   options.seed = seed;
   options.postProcess = true;
+  options.params = paramsOf(kParallelPlannerName);
 
   RunRecord record;
   PlanOutcome outcome;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -21,12 +22,15 @@ class BenchmarkRunner {
     std::uint64_t seed = 1;
     unsigned instances = 4;
     std::vector<std::string> optimizeUntilLimit;
+    /// Planner parameters by planner name (crmpd-par: its instances'), set on every run's planner.
+    std::map<std::string, std::map<std::string, std::string>> plannerParams;
   };
 
   /** Throws std::invalid_argument when the problem has no default query. */
   BenchmarkRunner(ProblemPtr problem, Settings settings);
 
-  /** Throws std::invalid_argument naming an unknown planner and listing the known ones. */
+  /** Throws std::invalid_argument naming an unknown planner and listing the known ones, or a
+   * parameter of Settings::plannerParams that the planner does not have or rejects. */
   void checkPlannerName(const std::string& name) const;
 
   /** The planner's parameters (or the runner's, for crmpd-par), for the log's common properties. */
@@ -44,6 +48,7 @@ class BenchmarkRunner {
   RunRecord runPlanner(const std::string& name, std::uint64_t seed) const;
   RunRecord runParallel(std::uint64_t seed) const;
   bool optimizesUntilLimit(const std::string& name) const;
+  const std::map<std::string, std::string>& paramsOf(const std::string& name) const;
 
   ProblemPtr problem_;
   Query query_;

@@ -77,6 +77,7 @@ int runBenchmark(const BenchOptions& options) {
   settings.seed = options.seed;
   settings.instances = options.instances;
   settings.optimizeUntilLimit = options.optimizeUntilLimit;
+  settings.plannerParams = options.plannerParams;
   const BenchmarkRunner runner(problem, settings);
   std::set<std::string> seen;
   for (const auto& name : options.planners) {
