@@ -60,8 +60,11 @@ namespace rmpd {
  * Measured: on the built-in corridor and wallhole 2 of 8 uncertified paths collide between the
  * planning samples; certified, none does at 2000 samples per segment in 24 runs but 3, each a
  * sliver under 2.5% of a short segment. The cost is the path's length in fine steps: on Apartment,
- * whose piano turns a lot, about 7000 checks, several times the planning's ~1800. A caller that
- * re-checks the path itself (PathPostProcessor) may set certify_factor = 1.
+ * whose piano turns a lot, about 7000 checks, several times the planning's ~1800 (0.45 s of the
+ * 0.57 s median first solution, rmpd-bench, 5 runs). certify_factor = 1 gives the raw path the
+ * treatment OMPL's planners give theirs: checked at the planning resolution only. PathPostProcessor
+ * does not make up for that: it checks finer only the motions it makes, and a raw motion it keeps
+ * verbatim stays as checked as it came (rmpd-bench --param crmpd-rrt.certify_factor=1 measures it).
  *
  * Parameters (declareParam) and defaults, chosen by measurement on Twistycool, Apartment and
  * Twistycooler (direct-attempt success per setting, tests/planners/PlannerMeasure.cpp):
