@@ -124,14 +124,33 @@ PathPostProcessor::Result PathPostProcessor::process(const og::PathGeometric& ra
   }
   if (ptc) return result;
 
-  // Stage 2, B-spline smoothing. It subdivides the path and keeps every new mid-point even when that
-  // mid-point fails its own check (a corner that the motion check, sampling at the resolution, stepped
-  // over), so it can break validity: then the shortcut stage is kept.
+  // Stage 2, B-spline smoothing, one step at a time. A step subdivides the path and moves every other
+  // state towards its neighbours' mid-point, checking the motions to the moved state but not those
+  // around a state it leaves in place (those are pieces of checked motions, sampled at other points,
+  // and can clip a corner the whole motion's samples stepped over). So each step's result is checked,
+  // and a step that breaks validity is undone and ends the smoothing: the steps before it are kept
+  // (checking only the whole result, one grazing piece used to discard all three steps).
   og::PathGeometric smoothed(shortcut);
-  simplifier.smoothBSpline(smoothed, kSmoothingSteps, kSmoothingMinChangeFraction * smoothed.length());
-  if (!ledger.check(smoothed)) return result;
-  result.path = smoothed;
-  result.stage = "smoothed";
+  const double minChange = kSmoothingMinChangeFraction * smoothed.length();
+  const auto smoothingStep = [&](og::PathGeometric& p) {
+    const og::PathGeometric original(p);
+    simplifier.smoothBSpline(p, 1, minChange);
+    // Nothing moved: smoothBSpline() only subdivided, which gains nothing and would cost a check.
+    og::PathGeometric subdivided(original);
+    subdivided.subdivide();
+    if (p.getStateCount() != subdivided.getStateCount()) return false;  // too short to smooth: untouched
+    for (std::size_t i = 0; i < p.getStateCount(); ++i)
+      if (!si_->equalStates(p.getState(i), subdivided.getState(i))) return true;
+    p = original;
+    return false;
+  };
+  bool smoothedAny = false;
+  for (unsigned step = 0; step < kSmoothingSteps && !ptc && applyChecked(smoothed, ledger, smoothingStep); ++step)
+    smoothedAny = true;
+  if (smoothedAny) {
+    result.path = smoothed;
+    result.stage = "smoothed";
+  }
   return result;
 }
 

@@ -9,9 +9,10 @@
 namespace rmpd {
 
 /** The paper's post-processing, identical for every planner: OMPL's PathSimplifier shortcutting,
- * then B-spline smoothing. Every operator's result is re-checked at once and undone when it breaks
- * validity (a PathValidityLedger checks only the states and motions it made); when smoothing breaks
- * it, the shortcut stage is kept. So the returned path is never worse than the input: each of its
+ * then B-spline smoothing. Every operator's result, and every smoothing step's, is re-checked at once
+ * and undone when it breaks validity (a PathValidityLedger checks only the states and motions it
+ * made); a smoothing step that breaks it ends the smoothing, keeping the steps before it. So the
+ * returned path is never worse than the input: each of its
  * motions is either one of the input's, kept verbatim, or checked as described next.
  *
  * The operators and the re-checks run with motion checks `refinement` times finer than planning,
@@ -31,7 +32,7 @@ class PathPostProcessor {
   struct Result {
     ompl::geometric::PathGeometric path;
     std::string stage;   ///< "raw", "shortcut" or "smoothed": the last stage that changed the path
-                         ///< and stayed valid; "invalid" when the input itself failed the check
+                         ///< and stayed valid ("smoothed": at least one smoothing step kept); "invalid" when the input itself failed the check
                          ///< (path is the input)
     bool valid = false;  ///< false only when the input was invalid
   };
