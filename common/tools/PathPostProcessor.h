@@ -32,7 +32,8 @@ class PathPostProcessor {
   struct Result {
     ompl::geometric::PathGeometric path;
     std::string stage;   ///< "raw", "shortcut" or "smoothed": the last stage that changed the path
-                         ///< and stayed valid ("smoothed": at least one smoothing step kept); "invalid" when the input itself failed the check
+                         ///< and stayed valid ("smoothed": at least one smoothing step kept);
+                         ///< "invalid" when the input itself failed the check
                          ///< (path is the input)
     bool valid = false;  ///< false only when the input was invalid
   };
