@@ -134,13 +134,13 @@ PathPostProcessor::Result PathPostProcessor::process(const og::PathGeometric& ra
   const double minChange = kSmoothingMinChangeFraction * smoothed.length();
   const auto smoothingStep = [&](og::PathGeometric& p) {
     const og::PathGeometric original(p);
+    const std::size_t n = original.getStateCount();
     simplifier.smoothBSpline(p, 1, minChange);
-    // Nothing moved: smoothBSpline() only subdivided, which gains nothing and would cost a check.
-    og::PathGeometric subdivided(original);
-    subdivided.subdivide();
-    if (p.getStateCount() != subdivided.getStateCount()) return false;  // too short to smooth: untouched
-    for (std::size_t i = 0; i < p.getStateCount(); ++i)
-      if (!si_->equalStates(p.getState(i), subdivided.getState(i))) return true;
+    if (p.getStateCount() != 2 * n - 1) return false;  // too short to smooth: left untouched
+    // The step subdivided (state k went to 2k, mid-points to the odd places) and moved some of the
+    // original states. When none moved, it only subdivided: no gain, and its pieces would cost a check.
+    for (std::size_t k = 1; k + 1 < n; ++k)
+      if (!si_->equalStates(p.getState(2 * k), original.getState(k))) return true;
     p = original;
     return false;
   };

@@ -254,7 +254,7 @@ TEST(BenchRunner, SetsPlannerParametersAndNamesABadOne) {
   settings.plannerParams["crmpd-rrt"]["certify_factor"] = "1";
   settings.plannerParams["crmpd-par"]["certify_factor"] = "3";
   const rb::BenchmarkRunner runner(problem, settings);
-  EXPECT_NO_THROW(runner.checkPlannerName("crmpd-rrt"));
+  EXPECT_NO_THROW(runner.checkPlannerParameters("crmpd-rrt"));
   EXPECT_EQ(runner.plannerSettings("crmpd-rrt").at("certify_factor"), "1");
   EXPECT_EQ(runner.plannerSettings("crmpd-par").at("certify_factor"), "3");
   EXPECT_TRUE(runner.run("crmpd-rrt", 0).solved);
@@ -263,15 +263,22 @@ TEST(BenchRunner, SetsPlannerParametersAndNamesABadOne) {
   settings.plannerParams["crmpd-rrt"]["certify_factor"] = "0";
   const rb::BenchmarkRunner bad(problem, settings);
   try {
-    bad.checkPlannerName("rrt");
+    bad.checkPlannerParameters("rrt");
     ADD_FAILURE() << "an unknown parameter was accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("no_such_key"), std::string::npos) << e.what();
   }
   try {
-    bad.checkPlannerName("crmpd-rrt");
+    bad.checkPlannerParameters("crmpd-rrt");
     ADD_FAILURE() << "a rejected value was accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("certify_factor"), std::string::npos) << e.what();
   }
+  // The runs apply them too, not only the up-front check: a rejected value stops a run of each kind.
+  EXPECT_THROW(bad.run("crmpd-rrt", 0), std::invalid_argument);
+  settings.plannerParams["crmpd-par"]["certify_factor"] = "0";
+  const rb::BenchmarkRunner badParallel(problem, settings);
+  const auto parallel = badParallel.run("crmpd-par", 0);
+  EXPECT_FALSE(parallel.solved);
+  EXPECT_NE(parallel.status.find("certify_factor"), std::string::npos) << parallel.status;
 }

@@ -48,12 +48,15 @@ BenchmarkRunner::BenchmarkRunner(ProblemPtr problem, Settings settings)
 }
 
 void BenchmarkRunner::checkPlannerName(const std::string& name) const {
-  if (name != kParallelPlannerName && !isKnownPlanner(name)) {
-    std::string known;
-    for (const auto& planner : plannerNames()) known += planner + ", ";
-    throw std::invalid_argument("unknown planner '" + name + "' (known: " + known + kParallelPlannerName + ")");
-  }
-  // A bad parameter is reported now, not after the planners before it have run.
+  if (name == kParallelPlannerName || isKnownPlanner(name)) return;
+  std::string known;
+  for (const auto& planner : plannerNames()) known += planner + ", ";
+  throw std::invalid_argument("unknown planner '" + name + "' (known: " + known + kParallelPlannerName + ")");
+}
+
+void BenchmarkRunner::checkPlannerParameters(const std::string& name) const {
+  checkPlannerName(name);
+  if (paramsOf(name).empty()) return;
   const std::string instanceName = name == kParallelPlannerName ? defaultPlannerName() : name;
   auto planner = allocatePlanner(instanceName, problem_->makeSpaceInformation(settings_.seed));
   setPlannerParameters(*planner, name, paramsOf(name));

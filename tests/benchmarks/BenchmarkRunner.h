@@ -29,9 +29,14 @@ class BenchmarkRunner {
   /** Throws std::invalid_argument when the problem has no default query. */
   BenchmarkRunner(ProblemPtr problem, Settings settings);
 
-  /** Throws std::invalid_argument naming an unknown planner and listing the known ones, or a
-   * parameter of Settings::plannerParams that the planner does not have or rejects. */
+  /** Throws std::invalid_argument naming an unknown planner and listing the known ones. */
   void checkPlannerName(const std::string& name) const;
+
+  /** checkPlannerName(), then throws std::invalid_argument naming a parameter of
+   * Settings::plannerParams that the planner does not have or rejects: call it for every planner
+   * before the first run, so that a typo does not surface after the planners before it have run.
+   * (run() applies the parameters again and throws the same error.) */
+  void checkPlannerParameters(const std::string& name) const;
 
   /** The planner's parameters (or the runner's, for crmpd-par), for the log's common properties. */
   std::map<std::string, std::string> plannerSettings(const std::string& name) const;

@@ -81,7 +81,7 @@ int runBenchmark(const BenchOptions& options) {
   const BenchmarkRunner runner(problem, settings);
   std::set<std::string> seen;
   for (const auto& name : options.planners) {
-    runner.checkPlannerName(name);
+    runner.checkPlannerParameters(name);
     if (!seen.insert(name).second) throw std::invalid_argument("planner '" + name + "' is listed twice");
   }
   if (!options.savePathsDir.empty()) std::filesystem::create_directories(options.savePathsDir);
