@@ -1,11 +1,12 @@
 add_library(rmpd_core
+  CertifiedMotions.cpp
+  ContinuousMotionValidator.cpp
   CountingValidityChecker.cpp
   MemoizedMotionValidator.cpp
   MiddleOutMotionValidator.cpp
   MotionKey.cpp
   OccupancyGrid.cpp
   Problem.cpp
-  RefinedMotionValidator.cpp
   SceneDescription.cpp
   SeededStateSampler.cpp
   SpaceKind.cpp

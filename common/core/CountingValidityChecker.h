@@ -20,16 +20,27 @@ namespace rmpd {
  * so that counts stay per instance. */
 class CountingValidityChecker : public ompl::base::StateValidityChecker {
  public:
-  CountingValidityChecker(ompl::base::SpaceInformation* si, std::shared_ptr<const Scene> scene);
+  /** `margin` > 0 pads the robot: a state is valid only when the robot keeps more than `margin` from
+   * the obstacles (the scene's ClearanceOracle decides; throws std::invalid_argument when the scene
+   * has none, or the margin is negative or not finite). */
+  CountingValidityChecker(ompl::base::SpaceInformation* si, std::shared_ptr<const Scene> scene, double margin = 0.0);
 
   bool isValid(const ompl::base::State* state) const override;
   double clearance(const ompl::base::State* state) const override;
 
+  const std::shared_ptr<const Scene>& scene() const { return scene_; }
+  /// The clearance every valid state keeps (0: touching is the limit).
+  double margin() const { return margin_; }
+
   std::uint64_t collisionChecks() const { return checks_.load(std::memory_order_relaxed); }
+  /** Counts a check made elsewhere (a distance query of ContinuousMotionValidator), so that #CC
+   * covers every question asked of the scene. */
+  void countCheck() const { checks_.fetch_add(1, std::memory_order_relaxed); }
   void resetCollisionChecks() { checks_.store(0, std::memory_order_relaxed); }
 
  private:
   std::shared_ptr<const Scene> scene_;
+  double margin_;
   mutable std::atomic<std::uint64_t> checks_{0};
 };
 

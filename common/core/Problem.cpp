@@ -60,11 +60,11 @@ ob::StateSpacePtr Problem::makeStateSpace() const {
   throw std::logic_error("unknown space kind");
 }
 
-ob::SpaceInformationPtr Problem::makeSpaceInformation(std::uint64_t seed) const {
+ob::SpaceInformationPtr Problem::makeSpaceInformation(std::uint64_t seed, double margin) const {
   auto space = makeStateSpace();
   installSeededSamplers(*space, seed);
   auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker(std::make_shared<CountingValidityChecker>(si.get(), scene_));
+  si->setStateValidityChecker(std::make_shared<CountingValidityChecker>(si.get(), scene_, margin));
   auto validator = scene_->makeMotionValidator(si.get());
   si->setMotionValidator(validator ? validator : std::make_shared<MiddleOutMotionValidator>(si.get()));
   si->setStateValidityCheckingResolution(resolution_);

@@ -39,8 +39,9 @@ class Problem {
 
   /** A fresh, set-up SpaceInformation for one planner instance: its own state space (samplers seeded
    * from `seed`, see SeededSamplerAllocator), its own CountingValidityChecker over the shared scene
-   * and the scene's exact motion validator, or else the MiddleOutMotionValidator at resolution(). */
-  ompl::base::SpaceInformationPtr makeSpaceInformation(std::uint64_t seed = 0) const;
+   * and the scene's exact motion validator, or else the MiddleOutMotionValidator at resolution().
+   * `margin` is the checker's clearance margin (robot padding, see CountingValidityChecker). */
+  ompl::base::SpaceInformationPtr makeSpaceInformation(std::uint64_t seed = 0, double margin = 0.0) const;
 
   /** `values` in OMPL's matrix format as a state of `si`'s space. Quaternions are normalised.
    * Throws std::invalid_argument naming `what` on a wrong dimension, a non-finite value or a zero

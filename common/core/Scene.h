@@ -3,6 +3,8 @@
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/State.h>
 
+#include "common/core/ClearanceOracle.h"
+
 namespace rmpd {
 
 /** The obstacles and the robot of a problem, built once and then read-only.
@@ -28,6 +30,11 @@ class Scene {
   virtual ompl::base::MotionValidatorPtr makeMotionValidator(ompl::base::SpaceInformation* /*si*/) const {
     return nullptr;
   }
+
+  /** Exact distance queries for proving motions free (ContinuousMotionValidator), or nullptr when
+   * the scene has none; then makeMotionValidator() must be exact for motions to be proved. The
+   * oracle lives as long as the scene. */
+  virtual const ClearanceOracle* clearanceOracle() const { return nullptr; }
 };
 
 }  // namespace rmpd

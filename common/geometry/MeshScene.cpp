@@ -1,6 +1,7 @@
 #include "common/geometry/MeshScene.h"
 
 #include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
 #include <limits>
@@ -42,7 +43,10 @@ MeshScene::MeshScene(SpaceKind space, const TriangleMesh& environment, const std
 
   Eigen::Vector3d robotLo = body.boundsMin();
   Eigen::Vector3d robotHi = body.boundsMax();
-  for (const auto& v : body.vertices) radius_ = std::max(radius_, v.norm());
+  for (const auto& v : body.vertices) {
+    radius_ = std::max(radius_, v.norm());
+    planarRadius_ = std::max(planarRadius_, v.head<2>().norm());
+  }
 
   // The field covers every place a robot point can reach, cut down to the environment's box plus a
   // margin (beyond it all is free space, and the query's clamping adds the distance to the box).
@@ -55,11 +59,9 @@ MeshScene::MeshScene(SpaceKind space, const TriangleMesh& environment, const std
     }
   } else {
     // Planar: a yaw keeps z, so only the horizontal radius widens x and y.
-    double planar = 0.0;
-    for (const auto& v : body.vertices) planar = std::max(planar, v.head<2>().norm());
     for (int a = 0; a < 2; ++a) {
-      reachLo[a] = lowerBounds[a] - planar;
-      reachHi[a] = upperBounds[a] + planar;
+      reachLo[a] = lowerBounds[a] - planarRadius_;
+      reachHi[a] = upperBounds[a] + planarRadius_;
     }
     reachLo.z() = robotLo.z();
     reachHi.z() = robotHi.z();
@@ -104,6 +106,24 @@ bool MeshScene::isCollisionFree(const Eigen::Isometry3d& pose) const {
   const fcl::Transform3d robotPose(pose.matrix());
   return fcl::collide(robot_.get(), robotPose, environment_.get(), fcl::Transform3d::Identity(), request,
                       result) == 0;
+}
+
+double MeshScene::distanceUpTo(const ompl::base::State* state, double cap) const {
+  return distanceUpTo(poseFromState(space_, state), cap);
+}
+
+double MeshScene::sweepBound(const ompl::base::State* from, const ompl::base::State* to) const {
+  return rigidSweepBound(space_, from, to, space_ == SpaceKind::SE2 ? planarRadius_ : radius_);
+}
+
+double MeshScene::distanceUpTo(const Eigen::Isometry3d& pose, double cap) const {
+  if (!pose.matrix().allFinite() || !(cap > 0.0)) return 0.0;
+  const fcl::DistanceRequestd request;  // exact: no relative or absolute error allowed
+  fcl::DistanceResultd result;
+  result.min_distance = cap;  // FCL only lowers it, and prunes whatever lies beyond it
+  fcl::distance(robot_.get(), fcl::Transform3d(pose.matrix()), environment_.get(), fcl::Transform3d::Identity(),
+                request, result);
+  return std::clamp(result.min_distance, 0.0, cap);
 }
 
 double MeshScene::signedClearance(const Eigen::Isometry3d& pose) const {

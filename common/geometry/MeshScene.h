@@ -37,9 +37,13 @@ struct MeshSceneOptions {
  * positive (an estimate of the penetration depth) when some point lies inside an obstacle and
  * otherwise minus the smallest distance from the robot to the obstacles.
  *
+ * It is also its own ClearanceOracle: distanceUpTo() is FCL's exact distance between the same two
+ * BVHs, cut off at the cap (see there), and sweepBound() the largest distance a robot vertex can
+ * travel along a motion as OMPL interpolates SE2 and SE3 (see RigidPose.h).
+ *
  * Thread safe: everything is built in the constructor and read-only afterwards; each FCL query uses
  * its own request, result and transforms on the shared const models (see FclModel.h). */
-class MeshScene : public Scene {
+class MeshScene : public Scene, public ClearanceOracle {
  public:
   /** `robot` parts are in the robot frame, `environment` in the world frame. The translation bounds
    * (x y z for SE3, x y for SE2) only size the field: the robot's points can reach them plus the
@@ -50,11 +54,22 @@ class MeshScene : public Scene {
 
   bool isCollisionFree(const ompl::base::State* state) const override;
   double signedClearance(const ompl::base::State* state) const override;
+  const ClearanceOracle* clearanceOracle() const override { return this; }
+
+  double distanceUpTo(const ompl::base::State* state, double cap) const override;
+  double sweepBound(const ompl::base::State* from, const ompl::base::State* to) const override;
+  double lengthScale() const override { return radius_; }
 
   /** The same two queries for a pose of the robot frame in the world. A pose that is not finite
    * is in collision, with an infinite signed clearance. */
   bool isCollisionFree(const Eigen::Isometry3d& pose) const;
   double signedClearance(const Eigen::Isometry3d& pose) const;
+  /** The exact distance between the robot's and the environment's triangles when below `cap`, else
+   * `cap`; 0 when they touch or cross, and for a pose that is not finite. FCL's BVH distance
+   * traversal skips every pair of bounding volumes farther apart than the smallest distance found so
+   * far; starting that distance at `cap` instead of infinity makes it skip everything beyond the
+   * cap, so a small cap costs about what a collision check costs. */
+  double distanceUpTo(const Eigen::Isometry3d& pose, double cap) const;
 
   SpaceKind space() const { return space_; }
   const SignedDistanceField& field() const { return *field_; }
@@ -62,6 +77,8 @@ class MeshScene : public Scene {
   const std::vector<Eigen::Vector3d>& robotPoints() const { return points_; }
   /// The largest distance of a robot vertex from the robot frame's origin.
   double robotRadius() const { return radius_; }
+  /// The largest distance of a robot vertex from the robot frame's z axis (what a yaw turns).
+  double robotPlanarRadius() const { return planarRadius_; }
 
  private:
   SpaceKind space_;
@@ -70,6 +87,7 @@ class MeshScene : public Scene {
   std::unique_ptr<const SignedDistanceField> field_;
   std::vector<Eigen::Vector3d> points_;
   double radius_ = 0.0;
+  double planarRadius_ = 0.0;
 };
 
 }  // namespace rmpd

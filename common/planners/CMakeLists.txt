@@ -8,10 +8,10 @@ add_library(rmpd_planners
   LocalGaussianSampler.cpp
   MidpointCost.cpp
   MidpointDisplacement.cpp
+  PathCertifier.cpp
   PlannerParameters.cpp
   PlannerRegistry.cpp
   Rmpd.cpp
-  ScopedSegmentRefinement.cpp
   SingleQueryEndpoints.cpp
 )
 add_library(rmpd::planners ALIAS rmpd_planners)

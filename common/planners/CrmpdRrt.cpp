@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "common/planners/ScopedSegmentRefinement.h"
 #include "common/planners/SingleQueryEndpoints.h"
 
 namespace rmpd {
@@ -36,8 +35,6 @@ CrmpdRrt::CrmpdRrt(const ob::SpaceInformationPtr& si) : ob::Planner(si, "crmpd-r
                          "1:1:100000");
   declareParam<unsigned>("validation_budget", this, &CrmpdRrt::setValidationBudget, &CrmpdRrt::getValidationBudget,
                          "0:1:10000");
-  declareParam<unsigned>("certify_factor", this, &CrmpdRrt::setCertifyFactor, &CrmpdRrt::getCertifyFactor,
-                         "1:1:100");
   declareParam<double>("rotation_sigma", this, &CrmpdRrt::setRotationSigma, &CrmpdRrt::getRotationSigma,
                        "-1.:0.1:3.2");
   addPlannerProgressProperty("rounds INTEGER", [this] { return std::to_string(rounds_); });
@@ -45,7 +42,6 @@ CrmpdRrt::CrmpdRrt(const ob::SpaceInformationPtr& si) : ob::Planner(si, "crmpd-r
   addPlannerProgressProperty("cost evaluations INTEGER", [this] {
     return std::to_string(midpointSampler_ ? midpointSampler_->cost().evaluations() : 0);
   });
-  addPlannerProgressProperty("repaired segments INTEGER", [this] { return std::to_string(repairs_); });
   addPlannerProgressProperty("tree states INTEGER", [this] {
     return std::to_string((startTree_ ? startTree_->size() : 0) + (goalTree_ ? goalTree_->size() : 0));
   });
@@ -55,11 +51,6 @@ CrmpdRrt::~CrmpdRrt() {
   freeTrees();
   if (work_ != nullptr) si_->freeState(work_);
   if (work2_ != nullptr) si_->freeState(work2_);
-}
-
-void CrmpdRrt::setCertifyFactor(unsigned v) {
-  if (v == 0) throw std::invalid_argument("crmpd-rrt: certify_factor must be at least 1");
-  certifyFactor_ = v;
 }
 
 void CrmpdRrt::setTreeAttempts(double v) {
@@ -120,7 +111,10 @@ void CrmpdRrt::clear() {
   freeTrees();
   rounds_ = 0;
   rrtIterationsDone_ = 0;
-  repairs_ = 0;
+}
+
+CostAwareFreeStateSampler::Settings CrmpdRrt::defaultSamplerSettings(const ob::SpaceInformationPtr& si) {
+  return CrmpdRrt(si).samplerSettings();
 }
 
 CostAwareFreeStateSampler::Settings CrmpdRrt::samplerSettings() const {
@@ -159,8 +153,7 @@ CrmpdRrt::Motion* CrmpdRrt::addChain(Tree& tree, Motion* from, const std::vector
   return last;
 }
 
-bool CrmpdRrt::reportSolution(Motion* s, Motion* g, const std::vector<const ob::State*>& bridge,
-                              const ob::PlannerTerminationCondition& ptc) {
+void CrmpdRrt::reportSolution(Motion* s, Motion* g, const std::vector<const ob::State*>& bridge) {
   auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
   std::vector<const ob::State*> head;
   for (Motion* m = s; m != nullptr; m = m->parent) head.push_back(m->state);
@@ -170,34 +163,8 @@ bool CrmpdRrt::reportSolution(Motion* s, Motion* g, const std::vector<const ob::
   Motion* tail = g;
   if (bridge.size() <= 2 && si_->equalStates(s->state, g->state)) tail = g->parent;
   for (Motion* m = tail; m != nullptr; m = m->parent) path->append(m->state);
-  if (!certify(*path, ptc)) return false;
   solution_ = {s, g};
   pdef_->addSolutionPath(path, false, 0.0, getName());
-  return true;
-}
-
-bool CrmpdRrt::certify(ompl::geometric::PathGeometric& path, const ob::PlannerTerminationCondition& ptc) {
-  if (certifyFactor_ <= 1) return true;
-  ScopedSegmentRefinement finer(*si_->getStateSpace(), certifyFactor_);
-  ompl::geometric::PathGeometric certified(si_);
-  certified.append(path.getState(0));
-  for (std::size_t i = 1; i < path.getStateCount(); ++i) {
-    const ob::State* a = path.getState(i - 1);
-    const ob::State* b = path.getState(i);
-    if (si_->checkMotion(a, b)) {
-      certified.append(b);
-      continue;
-    }
-    ++repairs_;
-    if (local_->plan(a, b, ptc) != MidpointDisplacement::Outcome::CONNECTED) {
-      OMPL_DEBUG("%s: a segment of the solution failed the finer check and could not be repaired",
-                 getName().c_str());
-      return false;
-    }
-    for (std::size_t j = 1; j < local_->path().size(); ++j) certified.append(local_->path()[j]);
-  }
-  path = certified;
-  return true;
 }
 
 CrmpdRrt::Grow CrmpdRrt::extend(Tree& tree, bool startTree, const ob::State* target, Motion*& added) {
@@ -231,21 +198,24 @@ bool CrmpdRrt::rrtConnectIteration(bool growStart, const ob::PlannerTerminationC
   Grow g = Grow::ADVANCED;
   while (g == Grow::ADVANCED) g = extend(other, !growStart, added->state, last);
   if (g != Grow::REACHED) return false;
-  if (growStart) return reportSolution(added, last, {added->state, last->state}, ptc);
-  return reportSolution(last, added, {last->state, added->state}, ptc);
+  if (growStart)
+    reportSolution(added, last, {added->state, last->state});
+  else
+    reportSolution(last, added, {last->state, added->state});
+  return true;
 }
 
 bool CrmpdRrt::attempt(Motion* from, Motion* to, const ob::PlannerTerminationCondition& ptc) {
   const auto outcome = local_->plan(from->state, to->state, ptc);
   if (outcome == MidpointDisplacement::Outcome::CONNECTED) {
-    // Copies: certification re-uses the local planner, which owns these states.
-    std::vector<ob::State*> owned;
-    for (const auto* state : local_->path()) owned.push_back(si_->cloneState(state));
-    std::vector<const ob::State*> bridge(owned.begin(), owned.end());
+    // The path copies the states; the local planner keeps its own.
+    std::vector<const ob::State*> bridge = local_->path();
     if (!from->startTree) std::reverse(bridge.begin(), bridge.end());
-    const bool reported = from->startTree ? reportSolution(from, to, bridge, ptc) : reportSolution(to, from, bridge, ptc);
-    for (auto* state : owned) si_->freeState(state);
-    return reported;
+    if (from->startTree)
+      reportSolution(from, to, bridge);
+    else
+      reportSolution(to, from, bridge);
+    return true;
   }
   if (outcome == MidpointDisplacement::Outcome::FAILED)
     addChain(from->startTree ? startTree_ : goalTree_, from, local_->bestPrefix(), from->startTree);

@@ -38,8 +38,7 @@ namespace rmpd {
  *     greedily extend the other tree towards the new node. This layer alone is probabilistically
  *     complete, so the planner is too.
  *
- * The fixes of each attempt, measured on OMPL.app's Twistycool and Apartment (see the report in
- * tests/planners/PlannerMeasure.cpp's header):
+ * The fixes of each attempt (measured on OMPL.app's Twistycool and Apartment, docs/crmpd-rrt-parameters.md):
  *  - rotation-aware sigma (rotation_sigma): translations get sigma = sigma_fraction * d(p_s, p_g),
  *    rotations their own sigma_r = rotation_sigma * min(1, 4 d / maximum extent), instead of OMPL's
  *    SE(3) sampleGaussian spending the translation's sigma on the rotation (a uniformly random
@@ -52,35 +51,21 @@ namespace rmpd {
  *  - h: SE(2)/SE(3) use the greedy update, where h plays no role; on real-vector spaces the softmax
  *    scales costs by the segment length (exp(-h f / d)), so h means the same at every map scale.
  *
- * The solution is certified before it is reported (certify_factor, default 10): every segment is
- * re-checked with motion checks that many times finer than planning, and one that fails (a segment
- * grazing an obstacle between two checked states, typical of thin walls and of rotating robots
- * threading a hole) is replaced by a cRMPD detour planned at the finer resolution. So the raw path
- * holds up against checks ten times finer than planning, as the post-processor's output does.
- * Measured: on the built-in corridor and wallhole 2 of 8 uncertified paths collide between the
- * planning samples; certified, none does at 2000 samples per segment in 24 runs but 3, each a
- * sliver under 2.5% of a short segment. The cost is the path's length in fine steps: on Apartment,
- * whose piano turns a lot, about 7000 checks, several times the planning's ~1800 (0.45 s of the
- * 0.57 s median first solution, rmpd-bench, 5 runs). certify_factor = 1 gives the raw path the
- * treatment OMPL's planners give theirs: checked at the planning resolution only. PathPostProcessor
- * does not make up for that: it checks finer only the motions it makes, and a raw motion it keeps
- * verbatim stays as checked as it came (rmpd-bench --param crmpd-rrt.certify_factor=1 measures it).
+ * The solution is checked at the problem's resolution, as every planner's is; PathPostProcessor then
+ * proves each of its motions free (docs/certified-motions.md), for this planner as for OMPL's.
  *
  * Parameters (declareParam) and defaults, chosen by measurement on Twistycool, Apartment and
- * Twistycooler (direct-attempt success per setting, tests/planners/PlannerMeasure.cpp):
- *   attempt_waypoints 200   N_max of each attempt (100: Apartment 11/20 per attempt with
- *                           alternatives 3; 200: 17/20)
- *   alternatives      4     displacements per blocked segment (1, the paper's: Apartment 0/20)
+ * Twistycooler (the figures behind each: docs/crmpd-rrt-parameters.md):
+ *   attempt_waypoints 200   N_max of each attempt
+ *   alternatives      4     displacements per blocked segment (1 is the paper's)
  *   rotation_sigma    0.6   rad at segments of a quarter of the maximum extent; < 0 is OMPL's
- *                           whole-state sampleGaussian (Twistycool 1/20 per attempt, 0.6: 16/20)
+ *                           whole-state sampleGaussian
  *   k 10, lambda 0.5, h 5, sigma_fraction 1/6   the paper's
- *   max_iterations    5     greedy iterations per mid-point (20 costs 2x the clearance queries for
- *                           the same success)
+ *   max_iterations    5     greedy iterations per mid-point
  *   validation_budget 5     cheapest candidates validity-checked per mid-point
  *   root_attempts 0.1, tree_attempts 0.2 (extend attempts the remaining 0.7), extend_range 0 (none)
  *   rrt_iterations    100   RRT-Connect iterations per round; range 0 = OMPL's default (0.2 of the
  *                           maximum extent)
- *   certify_factor    10    see above
  *
  * Status as Rmpd: EXACT_SOLUTION, INVALID_START, INVALID_GOAL, UNRECOGNIZED_GOAL_TYPE, TIMEOUT. */
 class CrmpdRrt : public ompl::base::Planner, public SeedablePlanner {
@@ -93,6 +78,10 @@ class CrmpdRrt : public ompl::base::Planner, public SeedablePlanner {
   void clear() override;
   void getPlannerData(ompl::base::PlannerData& data) const override;
   void setLocalSeed(std::uint64_t seed) override;
+
+  /** The settings of this planner's cost-aware mid-point search at its default parameters: also those
+   * of PathCertifier's detours, which face the same blocked segments. */
+  static CostAwareFreeStateSampler::Settings defaultSamplerSettings(const ompl::base::SpaceInformationPtr& si);
 
   void setRange(double v) { range_ = v; }
   double getRange() const { return range_; }
@@ -120,8 +109,6 @@ class CrmpdRrt : public ompl::base::Planner, public SeedablePlanner {
   unsigned getMaxIterations() const { return maxIterations_; }
   void setValidationBudget(unsigned v) { validationBudget_ = v; }
   unsigned getValidationBudget() const { return validationBudget_; }
-  void setCertifyFactor(unsigned v);
-  unsigned getCertifyFactor() const { return certifyFactor_; }
   void setRotationSigma(double v) { rotationSigma_ = v; }
   double getRotationSigma() const { return rotationSigma_; }
 
@@ -151,11 +138,7 @@ class CrmpdRrt : public ompl::base::Planner, public SeedablePlanner {
   Motion* addChain(Tree& tree, Motion* from, const std::vector<const ompl::base::State*>& chain, bool startTree);
   /** Start ... goal through `a` (in one tree), the local path `bridge` (from b's state to a's state),
    * and `b` (in the other tree). */
-  bool reportSolution(Motion* a, Motion* b, const std::vector<const ompl::base::State*>& bridge,
-                      const ompl::base::PlannerTerminationCondition& ptc);
-  /** Re-checks `path` with motion checks certify_factor times finer than planning and replaces every
-   * segment that fails by a cRMPD detour planned at that resolution; false when a detour fails. */
-  bool certify(ompl::geometric::PathGeometric& path, const ompl::base::PlannerTerminationCondition& ptc);
+  void reportSolution(Motion* a, Motion* b, const std::vector<const ompl::base::State*>& bridge);
   void freeTrees();
   CostAwareFreeStateSampler::Settings samplerSettings() const;
 
@@ -173,7 +156,6 @@ class CrmpdRrt : public ompl::base::Planner, public SeedablePlanner {
   unsigned maxIterations_ = 5;
   unsigned validationBudget_ = 5;
   double rotationSigma_ = 0.6;
-  unsigned certifyFactor_ = 10;
 
   ompl::RNG rng_;
   std::unique_ptr<LocalGaussianSampler> gaussian_;
@@ -187,7 +169,6 @@ class CrmpdRrt : public ompl::base::Planner, public SeedablePlanner {
   ompl::base::StateSamplerPtr sampler_;
   ompl::base::State* work_ = nullptr;
   ompl::base::State* work2_ = nullptr;
-  std::uint64_t repairs_ = 0;
 };
 
 }  // namespace rmpd

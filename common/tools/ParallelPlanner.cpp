@@ -81,16 +81,11 @@ void runInstance(Instance& instance, const Problem& problem, const PlanOptions& 
                                         SeededSamplerAllocator::deriveSeed(out.seed, kPostProcessSeedIndex));
       og::PathGeometric path(*solution);
       planningChecks = collisionChecks(*instance.si);
-      bool valid = false;
-      if (options.postProcess) {
-        PathPostProcessor::Result processed = processor.process(path, finishPtc);
-        valid = processed.valid;
-        out.stage = processed.stage;
-        path = processed.path;
-      } else {
-        valid = processor.isValid(path);
-        out.stage = valid ? "raw" : "invalid";
-      }
+      const PathPostProcessor::Result processed =
+          options.postProcess ? processor.process(path, finishPtc) : processor.certify(path, finishPtc);
+      const bool valid = processed.valid;
+      out.stage = processed.stage;
+      path = processed.path;
       if (valid) {
         out.solved = true;
         out.length = pathLength(path);
@@ -100,7 +95,9 @@ void runInstance(Instance& instance, const Problem& problem, const PlanOptions& 
           out.path.push_back(problem.toValues(instance.si, state));
         someoneSolved.store(true);
       } else {
-        out.message = "the planner's path failed the validity check";
+        out.message = processed.stage == "unproved"  ? "a motion of the planner's path could not be proved free"
+                      : processed.stage == "stopped" ? "the time ran out while the path was being proved free"
+                                                     : "the planner's path failed the validity check";
       }
     } else if (out.status == ob::PlannerStatus::EXACT_SOLUTION ||
                out.status == ob::PlannerStatus::APPROXIMATE_SOLUTION) {

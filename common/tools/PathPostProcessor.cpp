@@ -6,24 +6,14 @@
 #include <utility>
 #include <vector>
 
-#include "common/core/RefinedMotionValidator.h"
+#include "common/core/CertifiedMotions.h"
+#include "common/planners/PathCertifier.h"
 #include "common/tools/PathValidityLedger.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 namespace rmpd {
-
-// Why a finer re-check at all — measured on narrow2d while its motions were still checked every half
-// cell (bitmaps now have an exact motion validator, so these figures no longer apply there), 200
-// RRT-Connect paths, seeds 1..200, each
-// re-checked independently every 1/20 cell:
-//   operators and checks at the planning resolution: 55 of 200 post-processed paths collide at the
-//     fine check although they pass at the planning resolution (shortcuts cut pixel corners between
-//     two samples); 24 stages fell back; ~14k collision checks per post-processing;
-//   refinement 10 for operators and checks: 1 of 200 collides (a raw path kept as is), 4 stages fell back,
-//     ~110k collision checks, still a few milliseconds on a bitmap.
-// The raw RRT-Connect paths themselves: 4 of 200 fail the fine check.
 
 namespace {
 
@@ -46,10 +36,9 @@ constexpr double kSmoothingMinChangeFraction = 0.01;
 
 }  // namespace
 
-PathPostProcessor::PathPostProcessor(ob::SpaceInformationPtr si, std::uint64_t seed, unsigned refinement)
-    : si_(std::move(si)), seed_(seed), refinement_(refinement) {
+PathPostProcessor::PathPostProcessor(ob::SpaceInformationPtr si, std::uint64_t seed)
+    : si_(std::move(si)), seed_(seed) {
   if (!si_) throw std::invalid_argument("PathPostProcessor: no space information");
-  if (refinement_ == 0) throw std::invalid_argument("PathPostProcessor: refinement must be at least 1");
 }
 
 bool PathPostProcessor::isValid(const og::PathGeometric& path) const {
@@ -80,24 +69,53 @@ bool applyChecked(og::PathGeometric& path, PathValidityLedger& ledger, Operator&
 
 }  // namespace
 
-PathPostProcessor::Result PathPostProcessor::process(const og::PathGeometric& raw,
-                                                     const ob::PlannerTerminationCondition& ptc) const {
+PathPostProcessor::Result PathPostProcessor::certifyInScope(const og::PathGeometric& raw,
+                                                            const ScopedCertifiedMotions& proof,
+                                                            const ob::PlannerTerminationCondition& ptc) const {
   if (raw.getSpaceInformation() != si_)
     throw std::invalid_argument("PathPostProcessor: the path belongs to another SpaceInformation");
-  Result result{raw, "raw", true};
-  if (!isValid(raw)) {
-    // Nothing to improve from: shortcutting keeps invalid segments, smoothing may hide them.
+  Result result{raw, "raw", false, proof.certifying(), 0};
+  // The check at the planning resolution, with the validator the planner used. Nothing to improve
+  // from a path that fails it: shortcutting keeps invalid segments, smoothing may hide them.
+  const ob::MotionValidatorPtr& planning = proof.replaced() ? proof.replaced() : si_->getMotionValidator();
+  bool valid = raw.getStateCount() > 0;
+  for (std::size_t i = 0; i < raw.getStateCount() && valid; ++i)
+    valid = si_->satisfiesBounds(raw.getState(i)) && si_->isValid(raw.getState(i));
+  for (std::size_t i = 0; i + 1 < raw.getStateCount() && valid; ++i)
+    valid = planning->checkMotion(raw.getState(i), raw.getState(i + 1));
+  if (!valid) {
     result.stage = "invalid";
-    result.valid = false;
     return result;
   }
-  if (ptc) return result;
+  // Where the scope installed a proof, the motions that passed at sample points are proved now.
+  if (proof.replaced()) {
+    PathCertifier certifier(si_);
+    if (!certifier.certify(result.path, ptc)) {
+      result.stage = ptc ? "stopped" : "unproved";
+      return result;
+    }
+    result.repairs = certifier.repairs();
+  }
+  result.valid = true;
+  return result;
+}
 
-  // Everything below checks motions `refinement_` times finer, and remembers each motion's outcome:
-  // an operator's accepted motions are then free to re-check.
-  const ScopedMotionRefinement refined(si_, refinement_, /*remember=*/true);
+PathPostProcessor::Result PathPostProcessor::certify(const og::PathGeometric& raw,
+                                                     const ob::PlannerTerminationCondition& ptc) const {
+  const ScopedCertifiedMotions proof(si_);
+  return certifyInScope(raw, proof, ptc);
+}
+
+PathPostProcessor::Result PathPostProcessor::process(const og::PathGeometric& raw,
+                                                     const ob::PlannerTerminationCondition& ptc) const {
+  // Everything below proves motions, and remembers each motion's outcome: an operator's accepted
+  // motions are then free to re-check.
+  const ScopedCertifiedMotions proof(si_, /*remember=*/true);
+  Result result = certifyInScope(raw, proof, ptc);
+  if (!result.valid || ptc) return result;
+  const og::PathGeometric certified(result.path);
   PathValidityLedger ledger(si_);
-  ledger.trust(raw);
+  ledger.trust(certified);
   SeededPathSimplifier simplifier(si_, seed_);
 
   // Stage 1, iterative shortcutting: vertex reduction, collapsing of close vertices and shortcuts
@@ -105,7 +123,7 @@ PathPostProcessor::Result PathPostProcessor::process(const og::PathGeometric& ra
   // operator's result is re-checked at once: the operators check the motions they create, but
   // shortcutPath() also splits the motions it cuts into, and the pieces, checked at their own
   // sample points, can clip a corner that the whole motion's samples stepped over.
-  og::PathGeometric shortcut(raw);
+  og::PathGeometric shortcut(certified);
   const auto reduceVertices = [&](og::PathGeometric& p) { return simplifier.reduceVertices(p); };
   const auto collapseCloseVertices = [&](og::PathGeometric& p) { return simplifier.collapseCloseVertices(p); };
   const auto shortcutPath = [&](og::PathGeometric& p) { return simplifier.shortcutPath(p); };

@@ -8,47 +8,52 @@
 
 namespace rmpd {
 
-/** The paper's post-processing, identical for every planner: OMPL's PathSimplifier shortcutting,
- * then B-spline smoothing. Every operator's result, and every smoothing step's, is re-checked at once
- * and undone when it breaks validity (a PathValidityLedger checks only the states and motions it
- * made); a smoothing step that breaks it ends the smoothing, keeping the steps before it. So the
- * returned path is never worse than the input: each of its
- * motions is either one of the input's, kept verbatim, or checked as described next.
+class ScopedCertifiedMotions;
+
+/** The paper's post-processing, identical for every planner: the raw path's motions proved free,
+ * then OMPL's PathSimplifier shortcutting, then B-spline smoothing.
  *
- * The operators and the re-checks run with motion checks `refinement` times finer than planning,
- * through a RefinedMotionValidator (a motion must pass at the planning resolution first, so a failing
- * tentative shortcut costs no more than at the planning resolution; only the motions that pass pay
- * for the finer states) behind a MemoizedMotionValidator (a motion an operator accepted costs nothing
- * to re-check). Why finer at all: shortcuts hug obstacle corners and at the planning resolution alone
- * many of them clip a corner between two samples (see the .cpp); at 4x an independent re-check at
- * other sample points still found a grazing contact on wallhole, 10x matches crmpd-rrt's own
- * certification. On bitmaps the motion validator is exact and nothing is refined.
+ * Every motion the returned path has is proved free where the scene allows it (ScopedCertifiedMotions:
+ * on mesh scenes the robot keeps a distance from the obstacles along all of the motion; on bitmaps the
+ * cell traversal is exact), not merely checked at sample points, which miss a corner clipped between
+ * two of them. First the raw path: a motion that cannot be proved is replaced by a detour
+ * (PathCertifier). Then each operator's result, and each smoothing step's, is re-checked at once and
+ * undone when it breaks validity (a PathValidityLedger checks only the states and motions it made);
+ * a smoothing step that breaks it ends the smoothing, keeping the steps before it. So the returned
+ * path is never worse than the certified input. A MemoizedMotionValidator behind the proof makes a
+ * motion an operator accepted free to re-check.
  *
- * process() installs its validators on the SpaceInformation while it runs and restores the original
- * after: do not plan on the same SpaceInformation concurrently (the parallel runner gives each
- * instance its own). */
+ * The methods install their validators on the SpaceInformation while they run and restore the
+ * original after: do not plan on the same SpaceInformation concurrently (the parallel runner gives
+ * each instance its own). */
 class PathPostProcessor {
  public:
   struct Result {
     ompl::geometric::PathGeometric path;
-    std::string stage;   ///< "raw", "shortcut" or "smoothed": the last stage that changed the path
-                         ///< and stayed valid ("smoothed": at least one smoothing step kept);
-                         ///< "invalid" when the input itself failed the check
-                         ///< (path is the input)
-    bool valid = false;  ///< false only when the input was invalid
+    /// "raw", "shortcut" or "smoothed": the last stage that changed the path and stayed valid
+    /// ("smoothed": at least one smoothing step kept; "raw" includes repairs). When not valid (path is
+    /// the input): "invalid" when the input failed the check at the planning resolution (it is not
+    /// repaired: post-processing is not planning), "unproved" when one of its motions passed that
+    /// check but could be neither proved free nor repaired, "stopped" when the termination condition
+    /// fired before the input was proved.
+    std::string stage;
+    bool valid = false;    ///< the path is usable: checked, and proved where the scene allows
+    bool proved = false;   ///< every motion proved free (false on scenes that can only be sampled)
+    unsigned repairs = 0;  ///< raw motions replaced by detours
   };
 
-  static constexpr unsigned kDefaultRefinement = 10;
-
   /** `seed` seeds the simplifier's own RNG (shortcutting picks random points), so that the same raw
-   * path always gives the same result; OMPL would seed it from its process-wide generator.
-   * `refinement` >= 1, see above. */
-  explicit PathPostProcessor(ompl::base::SpaceInformationPtr si, std::uint64_t seed = 0,
-                             unsigned refinement = kDefaultRefinement);
+   * path always gives the same result; OMPL would seed it from its process-wide generator. */
+  explicit PathPostProcessor(ompl::base::SpaceInformationPtr si, std::uint64_t seed = 0);
 
-  /** Stops early (keeping the last valid stage) when `ptc` fires. */
+  /** Proves the raw path, then shortcuts and smooths it. The proof is not optional: when `ptc` fires
+   * before it is complete the result is not valid. Once it is, `ptc` stops the improvement early,
+   * keeping the last valid stage. */
   Result process(const ompl::geometric::PathGeometric& raw,
                  const ompl::base::PlannerTerminationCondition& ptc) const;
+
+  /** The first stage of process() alone: the raw path checked, proved and repaired where needed. */
+  Result certify(const ompl::geometric::PathGeometric& raw, const ompl::base::PlannerTerminationCondition& ptc) const;
 
   /** The check at the planning resolution: OMPL's PathGeometric::check() plus every state's bounds
    * and validity and every consecutive motion through the SpaceInformation's motion validator. An
@@ -56,9 +61,12 @@ class PathPostProcessor {
   bool isValid(const ompl::geometric::PathGeometric& path) const;
 
  private:
+  /** Checks `raw` at the planning resolution and proves it, under the caller's `proof`. */
+  Result certifyInScope(const ompl::geometric::PathGeometric& raw, const ScopedCertifiedMotions& proof,
+                        const ompl::base::PlannerTerminationCondition& ptc) const;
+
   ompl::base::SpaceInformationPtr si_;
   std::uint64_t seed_;
-  unsigned refinement_;
 };
 
 }  // namespace rmpd

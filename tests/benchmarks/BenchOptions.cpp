@@ -45,7 +45,7 @@ void addPlannerParam(BenchOptions& options, const std::string& flag, const std::
   const auto dot = text.find('.');
   const auto equals = text.find('=', dot == std::string::npos ? 0 : dot);
   if (dot == std::string::npos || dot == 0 || equals == std::string::npos || equals == dot + 1)
-    throw std::invalid_argument(flag + " needs PLANNER.KEY=VALUE (e.g. crmpd-rrt.certify_factor=1), got '" + text + "'");
+    throw std::invalid_argument(flag + " needs PLANNER.KEY=VALUE (e.g. crmpd-rrt.k=5), got '" + text + "'");
   const std::string planner = text.substr(0, dot);
   const std::string key = text.substr(dot + 1, equals - dot - 1);
   auto& params = options.plannerParams[planner];
@@ -126,7 +126,7 @@ usage: rmpd-bench --problem NAME|FILE.cfg --planners LIST [options]
                           "none" for none); all others stop at their first exact solution
   --param PLANNER.KEY=VALUE
                           a planner parameter (its declareParam name), repeatable; for crmpd-par it
-                          goes to every instance, e.g. --param crmpd-rrt.certify_factor=1
+                          goes to every instance, e.g. --param crmpd-rrt.k=5
   --json FILE             summary: medians over solved runs
   --log FILE              OMPL benchmark log (ompl_benchmark_statistics FILE -d out.db)
   --plot FILE.svg         box plots of time and length; for 2D bitmaps the map with each best path

@@ -98,8 +98,8 @@ TEST(BenchOptions, NamesTheBadFlag) {
 
 TEST(BenchOptions, ParsesPlannerParameters) {
   const auto options = parse({"--problem", "x", "--planners", "crmpd-rrt,crmpd-par", "--param",
-                              "crmpd-rrt.certify_factor=1", "--param", "crmpd-par.range=0.5=x"});
-  EXPECT_EQ(options.plannerParams.at("crmpd-rrt").at("certify_factor"), "1");
+                              "crmpd-rrt.k=5", "--param", "crmpd-par.range=0.5=x"});
+  EXPECT_EQ(options.plannerParams.at("crmpd-rrt").at("k"), "5");
   EXPECT_EQ(options.plannerParams.at("crmpd-par").at("range"), "0.5=x");  // the value may hold '='
 }
 

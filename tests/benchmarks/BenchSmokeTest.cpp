@@ -1,8 +1,9 @@
 // The benchmark's smoke test: a few short runs of rmpd-bench on narrow2d and wallhole with every
 // registered planner and crmpd-par. Checks the JSON report's schema (every key, every type), that
 // the OMPL log goes through ompl_benchmark_statistics, and re-validates every saved path with a
-// check of its own: each state in bounds and collision-free through the Problem's Scene, and states
-// interpolated between consecutive ones at a quarter of the planning resolution. No timing asserts.
+// check of its own: each state in bounds and collision-free through the Problem's Scene and, on mesh
+// scenes, every motion proved free by the independent ContinuousRecheck (not sampled: samples, even
+// ten times finer than planning, miss a corner clipped between two of them). No timing asserts.
 
 #include <gtest/gtest.h>
 
@@ -23,6 +24,7 @@
 #include "common/problems/ProblemBuilder.h"
 #include "common/problems/SceneLoader.h"
 #include "tests/benchmarks/BenchmarkRunner.h"
+#include "tests/benchmarks/ContinuousRecheck.h"
 #include "tests/benchmarks/Json.h"
 #include "tests/benchmarks/PathFile.h"
 
@@ -33,9 +35,6 @@ using Type = rb::JsonValue::Type;
 namespace {
 
 constexpr unsigned kRuns = 2;
-// The post-processor validates at the planning resolution; this check looks 4 times closer.
-constexpr double kFinerBy = 4.0;
-
 std::string readFile(const fs::path& file) {
   std::ifstream in(file);
   std::stringstream text;
@@ -102,16 +101,11 @@ void expectKeys(const rb::JsonValue& object, const std::set<std::string>& keys, 
   for (const auto& key : keys) EXPECT_TRUE(seen.count(key)) << what << " lacks '" << key << "'";
 }
 
-/** The dense, independent re-check of one saved path. */
-void validatePath(const rmpd::Problem& problem, const std::vector<std::vector<double>>& values,
-                  const std::string& what) {
+/** The independent re-check of one saved path: its ends, each state, and every motion proved free. */
+void validatePath(const rmpd::Problem& problem, const rb::ContinuousRecheck& recheck,
+                  const std::vector<std::vector<double>>& values, const std::string& what) {
   ASSERT_GE(values.size(), 2u) << what;
   const auto si = problem.makeSpaceInformation();
-  const auto& space = si->getStateSpace();
-  const auto& scene = *problem.scene();
-  const std::size_t translation = problem.lowerBounds().size();
-  const double step = problem.resolution() * space->getMaximumExtent() / kFinerBy;
-
   std::vector<ompl::base::ScopedState<>> states;
   for (std::size_t i = 0; i < values.size(); ++i) {
     ASSERT_EQ(values[i].size(), problem.stateDimension()) << what << " state " << i;
@@ -120,37 +114,19 @@ void validatePath(const rmpd::Problem& problem, const std::vector<std::vector<do
   const auto& query = *problem.defaultQuery();
   EXPECT_LT(si->distance(states.front().get(), problem.toState(si, query.start).get()), 1e-6) << what << ": start";
   EXPECT_LT(si->distance(states.back().get(), problem.toState(si, query.goal).get()), 1e-6) << what << ": goal";
-
-  const auto checkState = [&](const ompl::base::State* state, const std::string& where) {
-    const auto reals = problem.toValues(si, state);
+  const std::size_t translation = problem.lowerBounds().size();
+  for (std::size_t i = 0; i < states.size(); ++i) {
     for (std::size_t d = 0; d < translation; ++d) {
       const double slack = 1e-9 * (problem.upperBounds()[d] - problem.lowerBounds()[d]);
-      if (reals[d] < problem.lowerBounds()[d] - slack || reals[d] > problem.upperBounds()[d] + slack) {
-        ADD_FAILURE() << what << ": " << where << " is out of bounds in dimension " << d << " (" << reals[d] << ")";
-        return false;
-      }
+      EXPECT_TRUE(values[i][d] >= problem.lowerBounds()[d] - slack && values[i][d] <= problem.upperBounds()[d] + slack)
+          << what << ": state " << i << " is out of bounds in dimension " << d;
     }
-    if (!scene.isCollisionFree(state)) {
-      ADD_FAILURE() << what << ": " << where << " collides (signed clearance " << scene.signedClearance(state)
-                    << ", state " << ::testing::PrintToString(reals) << ")";
-      return false;
-    }
-    return true;
-  };
-
-  ompl::base::ScopedState<> between(si);
-  for (std::size_t i = 0; i < states.size(); ++i) {
-    if (!checkState(states[i].get(), "state " + std::to_string(i))) return;
-    if (i + 1 == states.size()) break;
-    const double distance = si->distance(states[i].get(), states[i + 1].get());
-    const auto steps = static_cast<unsigned>(std::ceil(distance / step));
-    for (unsigned j = 1; j < steps; ++j) {
-      space->interpolate(states[i].get(), states[i + 1].get(), static_cast<double>(j) / steps, between.get());
-      if (!checkState(between.get(), "segment " + std::to_string(i) + " at " + std::to_string(j) + "/" +
-                                         std::to_string(steps)))
-        return;
-    }
+    EXPECT_TRUE(problem.scene()->isCollisionFree(states[i].get())) << what << ": state " << i << " collides";
   }
+  const auto outcome = recheck.check(values);
+  if (outcome.failure)
+    ADD_FAILURE() << what << ": motion " << outcome.failure->motion << " at " << outcome.failure->fraction << ": "
+                  << outcome.failure->what;
 }
 
 }  // namespace
@@ -172,7 +148,9 @@ TEST_P(BenchSmoke, WritesTheReportLogPlotAndValidPaths) {
   const auto& planners = report.find("planners")->asArray();
   ASSERT_EQ(planners.size(), plannerCount());
 
-  const auto problem = rmpd::buildProblem(rmpd::loadScene(problemName));
+  const auto description = rmpd::loadScene(problemName);
+  const auto problem = rmpd::buildProblem(description);
+  const rb::ContinuousRecheck recheck(description, problem);
   unsigned pathsChecked = 0;
   for (const auto& planner : planners) {
     expectKeys(planner, {"name", "runs", "solved", "time_median_s", "time_mean_s", "length_median", "qsmt_median",
@@ -208,7 +186,7 @@ TEST_P(BenchSmoke, WritesTheReportLogPlotAndValidPaths) {
       const fs::path file = dir_ / "paths" / (name + "-" + std::to_string(run) + ".path");
       if (!fs::exists(file)) continue;
       ++saved;
-      validatePath(*problem, rb::readPathFile(file.string()), file.filename().string());
+      validatePath(*problem, recheck, rb::readPathFile(file.string()), file.filename().string());
       ++pathsChecked;
     }
     EXPECT_EQ(saved, solved) << name << ": one .path file per solved run";
@@ -251,16 +229,16 @@ INSTANTIATE_TEST_SUITE_P(Problems, BenchSmoke,
 TEST(BenchRunner, SetsPlannerParametersAndNamesABadOne) {
   const auto problem = rmpd::buildProblem(rmpd::loadScene("narrow2d"));
   rb::BenchmarkRunner::Settings settings;
-  settings.plannerParams["crmpd-rrt"]["certify_factor"] = "1";
-  settings.plannerParams["crmpd-par"]["certify_factor"] = "3";
+  settings.plannerParams["crmpd-rrt"]["k"] = "5";
+  settings.plannerParams["crmpd-par"]["k"] = "7";
   const rb::BenchmarkRunner runner(problem, settings);
   EXPECT_NO_THROW(runner.checkPlannerParameters("crmpd-rrt"));
-  EXPECT_EQ(runner.plannerSettings("crmpd-rrt").at("certify_factor"), "1");
-  EXPECT_EQ(runner.plannerSettings("crmpd-par").at("certify_factor"), "3");
+  EXPECT_EQ(runner.plannerSettings("crmpd-rrt").at("k"), "5");
+  EXPECT_EQ(runner.plannerSettings("crmpd-par").at("k"), "7");
   EXPECT_TRUE(runner.run("crmpd-rrt", 0).solved);
 
   settings.plannerParams["rrt"]["no_such_key"] = "1";
-  settings.plannerParams["crmpd-rrt"]["certify_factor"] = "0";
+  settings.plannerParams["crmpd-rrt"]["k"] = "0";
   const rb::BenchmarkRunner bad(problem, settings);
   try {
     bad.checkPlannerParameters("rrt");
@@ -272,13 +250,13 @@ TEST(BenchRunner, SetsPlannerParametersAndNamesABadOne) {
     bad.checkPlannerParameters("crmpd-rrt");
     ADD_FAILURE() << "a rejected value was accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("certify_factor"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'k'"), std::string::npos) << e.what();
   }
   // The runs apply them too, not only the up-front check: a rejected value stops a run of each kind.
   EXPECT_THROW(bad.run("crmpd-rrt", 0), std::invalid_argument);
-  settings.plannerParams["crmpd-par"]["certify_factor"] = "0";
+  settings.plannerParams["crmpd-par"]["k"] = "0";
   const rb::BenchmarkRunner badParallel(problem, settings);
   const auto parallel = badParallel.run("crmpd-par", 0);
   EXPECT_FALSE(parallel.solved);
-  EXPECT_NE(parallel.status.find("certify_factor"), std::string::npos) << parallel.status;
+  EXPECT_NE(parallel.status.find("'k'"), std::string::npos) << parallel.status;
 }

@@ -3,6 +3,7 @@
 
 add_library(rmpd_benchmarks
   BenchOptions.cpp
+  ContinuousRecheck.cpp
   BenchmarkRunner.cpp
   Json.cpp
   JsonReport.cpp
@@ -17,10 +18,14 @@ add_library(rmpd::benchmarks ALIAS rmpd_benchmarks)
 target_include_directories(rmpd_benchmarks PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rmpd_benchmarks
   PUBLIC rmpd::core rmpd::planners rmpd::tools rmpd::ompl
-  PRIVATE Threads::Threads rmpd_warnings)
+  PRIVATE rmpd::geometry fcl Threads::Threads rmpd_warnings)
 
 add_executable(rmpd-bench main.cpp)
 target_link_libraries(rmpd-bench PRIVATE rmpd::benchmarks rmpd::problems spdlog::spdlog rmpd_warnings)
+
+# The independent continuous re-check of saved paths (ContinuousRecheck).
+add_executable(rmpd-recheck recheck_main.cpp)
+target_link_libraries(rmpd-recheck PRIVATE rmpd::benchmarks rmpd::problems rmpd_warnings)
 
 add_executable(test_benchmarks
   BenchPartsTest.cpp

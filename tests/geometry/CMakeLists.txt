@@ -1,4 +1,5 @@
 add_executable(test_geometry
+  ClearanceOracleTest.cpp
   MeshLoaderTest.cpp
   MeshSceneTest.cpp
   SignAgreementTest.cpp

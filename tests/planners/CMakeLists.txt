@@ -13,7 +13,7 @@ gtest_discover_tests(test_planners DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 # OMPL.app data; those tests skip when it is absent.
 add_executable(test_planners_narrow NarrowPassageTest.cpp)
 target_link_libraries(test_planners_narrow
-  PRIVATE rmpd::planners rmpd::problems rmpd_planner_test_scenes GTest::gtest_main rmpd_warnings)
+  PRIVATE rmpd::planners rmpd::problems rmpd::tools rmpd_planner_test_scenes GTest::gtest_main rmpd_warnings)
 target_compile_definitions(test_planners_narrow PRIVATE RMPD_SHARED_DIR="${RMPD_SHARED_DIR}")
 gtest_discover_tests(test_planners_narrow DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 

@@ -14,6 +14,7 @@
 #include "common/planners/SeedablePlanner.h"
 #include "common/problems/ProblemBuilder.h"
 #include "common/problems/SceneLoader.h"
+#include "common/tools/PathPostProcessor.h"
 #include "tests/planners/TestScenes.h"
 
 namespace rmpd {
@@ -35,8 +36,12 @@ std::string solveAndCheck(const Problem& problem, const std::string& name, std::
   planner->setup();
   if (planner->solve(ob::timedPlannerTerminationCondition(seconds)) != ob::PlannerStatus::EXACT_SOLUTION)
     return "unsolved";
-  const auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
-  return test::checkPathFinely(problem, si, *path, test::fineStep(problem, si));
+  // What a planner returns is checked at the planning resolution; the pipeline proves it before it
+  // is reported (PathPostProcessor::certify), and that is what must hold up at the fine check.
+  const auto certified = PathPostProcessor(si, seed).certify(*pdef->getSolutionPath()->as<og::PathGeometric>(),
+                                                             ob::timedPlannerTerminationCondition(seconds));
+  if (!certified.valid) return "not certified: " + certified.stage;
+  return test::checkPathFinely(problem, si, certified.path, test::fineStep(problem, si));
 }
 
 unsigned countSolved(const Problem& problem, const std::string& name, unsigned seeds, double seconds,

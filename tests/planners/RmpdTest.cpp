@@ -185,26 +185,12 @@ TEST(CrmpdRrt, IsTheDefaultAndDeclaresItsParameters) {
   auto& params = planner->params();
   for (const char* key : {"attempt_waypoints", "alternatives", "rotation_sigma", "k", "lambda", "h", "sigma_fraction",
                           "max_iterations", "validation_budget", "root_attempts", "tree_attempts", "extend_range",
-                          "rrt_iterations", "range", "certify_factor"})
+                          "rrt_iterations", "range"})
     EXPECT_TRUE(params.hasParam(key)) << key;
   EXPECT_DOUBLE_EQ(std::stod(params["lambda"].getValue()), 0.5);
   EXPECT_DOUBLE_EQ(std::stod(params["k"].getValue()), 10);
-  EXPECT_FALSE(params.setParam("certify_factor", "0"));
+  EXPECT_FALSE(params.setParam("k", "0"));
   EXPECT_FALSE(params.setParam("root_attempts", "1.5"));
-}
-
-TEST(CrmpdRrt, CertifiesItsPathAtTheFinerResolution) {
-  // With certification every segment of the returned path passes motion checks ten times finer
-  // than planning.
-  const auto problem = test::rodWallProblem(true);
-  const auto s = solveWith("crmpd-rrt", *problem, 5, {}, 10.0);
-  ASSERT_EQ(s.status, ob::PlannerStatus::EXACT_SOLUTION);
-  auto* path = s.pdef->getSolutionPath()->as<og::PathGeometric>();
-  auto& space = *s.si->getStateSpace();
-  auto* compound = space.as<ob::CompoundStateSpace>();
-  for (unsigned i = 0; i < compound->getSubspaceCount(); ++i) compound->getSubspace(i)->setValidSegmentCountFactor(10);
-  for (std::size_t i = 1; i < path->getStateCount(); ++i)
-    EXPECT_TRUE(s.si->checkMotion(path->getState(i - 1), path->getState(i))) << "segment " << i - 1;
 }
 
 TEST(Rmpd, FailsOnceThePathHoldsMaxWaypoints) {

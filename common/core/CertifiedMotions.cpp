@@ -1,0 +1,59 @@
+#include "common/core/CertifiedMotions.h"
+
+#include <utility>
+
+#include "common/core/ContinuousMotionValidator.h"
+#include "common/core/CountingValidityChecker.h"
+#include "common/core/ExactMotionValidator.h"
+#include "common/core/MemoizedMotionValidator.h"
+
+namespace ob = ompl::base;
+
+namespace rmpd {
+
+namespace {
+
+// In units of the oracle's length scale (the robot's radius). A distance query capped at a quarter
+// of the radius costs a few collision checks and proves a stretch half a radius long; asking for more
+// costs as much as an exact distance and proves little more on paths that run close to walls. Below
+// 1e-4 of the radius a distance proves nothing: a motion that grazes an obstacle that closely is
+// rejected rather than bisected without end.
+constexpr double kMaxQueryDistance = 0.25;
+constexpr double kContactTolerance = 1e-4;
+
+}  // namespace
+
+ob::MotionValidatorPtr makeCertifyingMotionValidator(ob::SpaceInformation* si) {
+  const auto* checker = dynamic_cast<const CountingValidityChecker*>(si->getStateValidityChecker().get());
+  if (checker == nullptr) return nullptr;
+  if (const ClearanceOracle* oracle = checker->scene()->clearanceOracle()) {
+    const double scale = oracle->lengthScale();
+    ContinuousMotionValidator::Settings settings;
+    settings.margin = checker->margin();
+    settings.contactTolerance = kContactTolerance * scale;
+    settings.maxQueryDistance = kMaxQueryDistance * scale;
+    return std::make_shared<ContinuousMotionValidator>(si, *oracle, settings, si->getMotionValidator());
+  }
+  auto own = si->getMotionValidator();
+  if (std::dynamic_pointer_cast<ExactMotionValidator>(own)) return own;
+  return nullptr;
+}
+
+ScopedCertifiedMotions::ScopedCertifiedMotions(const ob::SpaceInformationPtr& si, bool remember) {
+  ob::MotionValidatorPtr certifying = makeCertifyingMotionValidator(si.get());
+  if (!certifying) return;
+  certifying_ = true;
+  if (certifying == si->getMotionValidator()) return;  // already exact, nothing to install
+  si_ = si;
+  original_ = si->getMotionValidator();
+  if (remember) certifying = std::make_shared<MemoizedMotionValidator>(si.get(), std::move(certifying));
+  si_->setMotionValidator(certifying);
+}
+
+ScopedCertifiedMotions::~ScopedCertifiedMotions() {
+  if (!si_) return;
+  si_->setMotionValidator(original_);
+  si_->setup();  // setMotionValidator() marks the SpaceInformation as not set up; nothing else changed
+}
+
+}  // namespace rmpd

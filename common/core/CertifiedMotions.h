@@ -1,0 +1,42 @@
+#pragma once
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/SpaceInformation.h>
+
+namespace rmpd {
+
+/** The motion validator that proves motions free on `si`'s scene, with the clearance margin of
+ * `si`'s CountingValidityChecker: a ContinuousMotionValidator when the scene has a ClearanceOracle,
+ * the scene's own validator when that is exact (ExactMotionValidator, e.g. cell traversal on a
+ * bitmap), else nullptr (a scene that can only be sampled). The proof is screened by `si`'s motion
+ * validator as installed at the call (planning's discrete check): call it with that one installed. */
+ompl::base::MotionValidatorPtr makeCertifyingMotionValidator(ompl::base::SpaceInformation* si);
+
+/** Installs makeCertifyingMotionValidator() on `si` while in scope, and the original validator
+ * again after; nothing where there is none. With `remember`, it sits behind a
+ * MemoizedMotionValidator, so a motion proved twice in the scope costs once (post-processing's
+ * operators and their re-checks ask about the same motions).
+ *
+ * Why a scope and not the planning validator: planning asks about many motions that fail, and a
+ * discrete check at the planning resolution finds most of them blocked sooner; only what is
+ * reported needs the proof. Not for a SpaceInformation another thread plans on at the same time. */
+class ScopedCertifiedMotions {
+ public:
+  explicit ScopedCertifiedMotions(const ompl::base::SpaceInformationPtr& si, bool remember = false);
+  ~ScopedCertifiedMotions();
+  ScopedCertifiedMotions(const ScopedCertifiedMotions&) = delete;
+  ScopedCertifiedMotions& operator=(const ScopedCertifiedMotions&) = delete;
+
+  /// Whether motions are proved in this scope (false: the scene can only be sampled).
+  bool certifying() const { return certifying_; }
+  /** The validator that was installed before, when this scope replaced it (the planning validator,
+   * whose discrete check a planner's path has passed); nullptr when nothing was replaced. */
+  const ompl::base::MotionValidatorPtr& replaced() const { return original_; }
+
+ private:
+  ompl::base::SpaceInformationPtr si_;
+  ompl::base::MotionValidatorPtr original_;
+  bool certifying_ = false;
+};
+
+}  // namespace rmpd

@@ -1,0 +1,32 @@
+#pragma once
+
+#include <ompl/base/State.h>
+
+namespace rmpd {
+
+/** The two exact quantities that prove a motion free without sampling it (ContinuousMotionValidator):
+ * how far the robot is from the obstacles, and how far any point of the robot can travel along a
+ * motion. A scene that can answer both returns one from Scene::clearanceOracle().
+ *
+ * The implementation of this class must be thread safe: one oracle serves every planner instance. */
+class ClearanceOracle {
+ public:
+  virtual ~ClearanceOracle() = default;
+
+  /** The exact distance between the robot at `state` and the obstacles when it is below `cap`, else
+   * `cap`; 0 when they touch or intersect. Never more than the true distance, so it is a lower bound
+   * that the collision check agrees with: a positive value means the state is collision free. A
+   * smaller cap costs less (only the parts of the scene within `cap` of the robot are looked at). */
+  virtual double distanceUpTo(const ompl::base::State* state, double cap) const = 0;
+
+  /** An upper bound on the distance any point of the robot travels along the motion from `from` to
+   * `to`, as the state space interpolates it. The bound is linear in the motion: the part between
+   * fractions u and v of it travels at most (v - u) times this. */
+  virtual double sweepBound(const ompl::base::State* from, const ompl::base::State* to) const = 0;
+
+  /** The robot's size (its radius): the unit in which a validator's tolerances are set, so that
+   * they mean the same in a scene in metres and in one in centimetres. */
+  virtual double lengthScale() const = 0;
+};
+
+}  // namespace rmpd

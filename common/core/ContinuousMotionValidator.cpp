@@ -1,0 +1,129 @@
+#include "common/core/ContinuousMotionValidator.h"
+
+#include <ompl/base/SpaceInformation.h>
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <stdexcept>
+#include <utility>
+
+#include "common/core/CountingValidityChecker.h"
+
+namespace ob = ompl::base;
+
+namespace rmpd {
+
+namespace {
+
+/** One stretch [a, b] of a motion still to be proved, with the slacks at its ends. */
+struct Stretch {
+  double a;
+  double b;
+  double slackA;
+  double slackB;
+  unsigned depth;
+};
+
+}  // namespace
+
+ContinuousMotionValidator::ContinuousMotionValidator(ob::SpaceInformation* si, const ClearanceOracle& oracle,
+                                                     Settings settings, ob::MotionValidatorPtr screen)
+    : MotionValidator(si), oracle_(oracle), settings_(settings), screen_(std::move(screen)) {
+  if (!(settings_.margin >= 0.0) || !std::isfinite(settings_.margin))
+    throw std::invalid_argument("ContinuousMotionValidator: the margin must be finite and at least 0");
+  if (!(settings_.contactTolerance > 0.0) || !std::isfinite(settings_.contactTolerance))
+    throw std::invalid_argument("ContinuousMotionValidator: the contact tolerance must be positive");
+  if (!(settings_.maxQueryDistance > settings_.contactTolerance) || !std::isfinite(settings_.maxQueryDistance))
+    throw std::invalid_argument("ContinuousMotionValidator: the query distance must exceed the contact tolerance");
+  if (settings_.maxDepth == 0 || settings_.maxDepth > 60)
+    throw std::invalid_argument("ContinuousMotionValidator: the bisection depth must be in 1..60");
+}
+
+double ContinuousMotionValidator::slack(const ob::State* state, double need) const {
+  queries_.fetch_add(1, std::memory_order_relaxed);
+  if (auto* counter = dynamic_cast<const CountingValidityChecker*>(si_->getStateValidityChecker().get()))
+    counter->countCheck();
+  if (!si_->satisfiesBounds(state)) return 0.0;
+  // Ask for a little more than is needed, so that a state that has it proves the stretch outright.
+  const double cap = std::clamp(need + 2.0 * settings_.contactTolerance, 2.0 * settings_.contactTolerance,
+                                settings_.maxQueryDistance);
+  return oracle_.distanceUpTo(state, settings_.margin + cap) - settings_.margin;
+}
+
+bool ContinuousMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
+  if (screen_ && !screen_->checkMotion(s1, s2)) {
+    invalid_++;
+    return false;
+  }
+  const double sweep = oracle_.sweepBound(s1, s2);
+  const double tolerance = settings_.contactTolerance;
+  const double slack1 = slack(s1, 0.5 * sweep);
+  const double slack2 = slack1 > tolerance ? slack(s2, 0.5 * sweep) : 0.0;
+  bool valid = slack1 > tolerance && slack2 > tolerance;
+  if (valid) {
+    ob::State* work = si_->allocState();
+    std::deque<Stretch> todo{{0.0, 1.0, slack1, slack2, 0}};
+    while (valid && !todo.empty()) {
+      const Stretch s = todo.front();
+      todo.pop_front();
+      const double travel = (s.b - s.a) * sweep;
+      if (travel < s.slackA + s.slackB) continue;  // proved free
+      if (s.depth >= settings_.maxDepth) {
+        valid = false;
+        break;
+      }
+      const double middle = 0.5 * (s.a + s.b);
+      si_->getStateSpace()->interpolate(s1, s2, middle, work);
+      // The slack at the middle that proves both halves at once.
+      const double slackMiddle = slack(work, 0.5 * travel - std::min(s.slackA, s.slackB));
+      if (slackMiddle <= tolerance) {
+        valid = false;
+        break;
+      }
+      todo.push_back({s.a, middle, s.slackA, slackMiddle, s.depth + 1});
+      todo.push_back({middle, s.b, slackMiddle, s.slackB, s.depth + 1});
+    }
+    si_->freeState(work);
+  }
+  valid ? valid_++ : invalid_++;
+  return valid;
+}
+
+bool ContinuousMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
+                                            std::pair<ob::State*, double>& lastValid) const {
+  const double sweep = oracle_.sweepBound(s1, s2);
+  const double tolerance = settings_.contactTolerance;
+  const double smallestStep = std::ldexp(1.0, -static_cast<int>(settings_.maxDepth));
+  ob::State* work = si_->allocState();
+  double t = 0.0;
+  double slackT = slack(s1, sweep);
+  bool valid = slackT > tolerance;
+  // Conservative advancement: the robot at t keeps its slack for slack / sweep of the motion, so the
+  // next state to measure is that far on; [t, next] is proved once the next state has any slack.
+  while (valid && t < 1.0) {
+    const double step = sweep > 0.0 ? slackT / sweep : 1.0;
+    if (step < smallestStep) {
+      valid = false;
+      break;
+    }
+    const double next = std::min(1.0, t + step);
+    si_->getStateSpace()->interpolate(s1, s2, next, work);
+    const double slackNext = slack(work, (1.0 - next) * sweep);
+    if (slackNext <= tolerance) {
+      valid = false;
+      break;
+    }
+    t = next;
+    slackT = slackNext;
+  }
+  if (!valid) {
+    lastValid.second = t;
+    if (lastValid.first != nullptr) si_->getStateSpace()->interpolate(s1, s2, t, lastValid.first);
+  }
+  si_->freeState(work);
+  valid ? valid_++ : invalid_++;
+  return valid;
+}
+
+}  // namespace rmpd

@@ -1,0 +1,71 @@
+#pragma once
+
+#include <ompl/base/MotionValidator.h>
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+
+#include "common/core/ClearanceOracle.h"
+
+namespace rmpd {
+
+/** Proves motions free instead of sampling them: a motion is valid when the robot keeps more than
+ * `margin` from the obstacles along all of it, not only at sample points.
+ *
+ * The proof (LaValle, Planning Algorithms, Section 5.3.4; Schwarzer, Saha and Latombe, "Adaptive
+ * dynamic collision checking for single and multiple articulated robots in complex environments",
+ * T-RO 2005): when the robot is at distance d_a at fraction a of the motion and d_b at fraction b,
+ * and no robot point travels more than (b - a) * S between them (S = the oracle's sweep bound), the
+ * stretch [a, b] is free whenever (b - a) * S < (d_a - margin) + (d_b - margin). Where the distances
+ * do not add up to that, the stretch is split at its middle and each half is proved alone, breadth
+ * first, so that a blocked motion is found blocked near its middle first, as with the middle-out
+ * discrete check.
+ *
+ * Each distance query asks only for as much as the stretch needs (the oracle's cap), which keeps
+ * queries near the cost of a collision check; `maxQueryDistance` bounds it, since a query that looks
+ * far costs as much as an exact distance. A stretch shorter than 2^-maxDepth of the motion, or a
+ * distance within `contactTolerance` of the margin, is not proved: the motion is reported invalid
+ * (a motion that grazes an obstacle that closely is not one a robot should execute).
+ *
+ * Every distance query counts as one collision check on the SpaceInformation's
+ * CountingValidityChecker. Thread safe as the oracle is. */
+class ContinuousMotionValidator : public ompl::base::MotionValidator {
+ public:
+  struct Settings {
+    double margin = 0.0;            ///< clearance every point of the motion keeps, workspace units
+    double contactTolerance = 0.0;  ///< slack below which a distance proves nothing; > 0
+    double maxQueryDistance = 0.0;  ///< the largest cap asked of the oracle; > 0
+    unsigned maxDepth = 20;         ///< bisection depth at most, 2^-maxDepth of a motion
+  };
+
+  /** `oracle` must outlive the validator (the Scene that owns it is held by the problem). `screen`, when
+   * given, is asked first and a motion it rejects is invalid without a proof: the discrete check at the
+   * planning resolution finds most blocked motions with a few collision checks, each several times
+   * cheaper than a distance query, and post-processing asks about many blocked shortcuts. Throws
+   * std::invalid_argument on settings out of range. */
+  ContinuousMotionValidator(ompl::base::SpaceInformation* si, const ClearanceOracle& oracle, Settings settings,
+                            ompl::base::MotionValidatorPtr screen = nullptr);
+
+  bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
+  /** Conservative advancement from s1: the last valid state is the last one proved to be at more than
+   * the margin, and every state before it along the motion is proved free too. */
+  bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
+                   std::pair<ompl::base::State*, double>& lastValid) const override;
+
+  /** The slack (distance - margin) of `state`, asking the oracle for no more than `need` of it;
+   * counted as a collision check. Out of bounds is a slack of 0. */
+  double slack(const ompl::base::State* state, double need) const;
+
+  const Settings& settings() const { return settings_; }
+  /// Distance queries made so far.
+  std::uint64_t queries() const { return queries_.load(std::memory_order_relaxed); }
+
+ private:
+  const ClearanceOracle& oracle_;
+  Settings settings_;
+  ompl::base::MotionValidatorPtr screen_;
+  mutable std::atomic<std::uint64_t> queries_{0};
+};
+
+}  // namespace rmpd

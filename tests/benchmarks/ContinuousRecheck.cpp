@@ -1,0 +1,129 @@
+#include "tests/benchmarks/ContinuousRecheck.h"
+
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/math/bv/OBBRSS.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <limits>
+
+#include "common/geometry/RigidPose.h"
+
+namespace ob = ompl::base;
+
+namespace rmpd::bench {
+
+namespace {
+
+using Model = fcl::BVHModel<fcl::OBBRSSd>;
+constexpr int kMaxDepth = 20;
+
+std::shared_ptr<Model> buildModel(const std::vector<TriangleMesh>& parts) {
+  auto model = std::make_shared<Model>();
+  model->beginModel();
+  for (const auto& part : parts) {
+    std::vector<fcl::Vector3d> points(part.vertices.begin(), part.vertices.end());
+    std::vector<fcl::Triangle> triangles;
+    for (const auto& t : part.triangles)
+      triangles.emplace_back(static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]),
+                             static_cast<std::size_t>(t[2]));
+    model->addSubModel(points, triangles);
+  }
+  model->endModel();
+  model->computeLocalAABB();
+  return model;
+}
+
+}  // namespace
+
+struct ContinuousRecheck::Models {
+  std::shared_ptr<Model> robot;
+  std::shared_ptr<Model> environment;
+  std::vector<Eigen::Vector3d> vertices;
+  SpaceKind space = SpaceKind::SE3;
+};
+
+ContinuousRecheck::ContinuousRecheck(const SceneDescription& scene, ProblemPtr problem)
+    : problem_(std::move(problem)), models_(std::make_unique<Models>()) {
+  models_->space = scene.space;
+  if (scene.space == SpaceKind::R2) return;
+  models_->robot = buildModel(scene.robot);
+  models_->environment = buildModel({scene.environment});
+  for (const auto& part : scene.robot) models_->vertices.insert(models_->vertices.end(), part.vertices.begin(), part.vertices.end());
+}
+
+ContinuousRecheck::~ContinuousRecheck() = default;
+
+ContinuousRecheck::Outcome ContinuousRecheck::check(const std::vector<std::vector<double>>& path) const {
+  Outcome outcome;
+  if (models_->space == SpaceKind::R2) return outcome;
+  outcome.checked = true;
+  outcome.minDistance = std::numeric_limits<double>::infinity();
+  const auto si = problem_->makeSpaceInformation();
+  const auto& space = si->getStateSpace();
+
+  const auto distanceAt = [&](const ob::State* state) {
+    ++outcome.queries;
+    const Eigen::Isometry3d pose = poseFromState(models_->space, state);
+    fcl::DistanceRequestd request;
+    fcl::DistanceResultd result;
+    fcl::distance(models_->robot.get(), fcl::Transform3d(pose.matrix()), models_->environment.get(),
+                  fcl::Transform3d::Identity(), request, result);
+    outcome.minDistance = std::min(outcome.minDistance, result.min_distance);
+    return result.min_distance;
+  };
+  // The farthest any vertex moves between two poses: computed from the vertices themselves, so that
+  // it depends on nothing the validators use. Linear in the fraction for OMPL's interpolation.
+  const auto travel = [&](const ob::State* a, const ob::State* b) {
+    const Eigen::Isometry3d pa = poseFromState(models_->space, a);
+    const Eigen::Isometry3d pb = poseFromState(models_->space, b);
+    const double angle = Eigen::AngleAxisd(pa.linear().transpose() * pb.linear()).angle();
+    double radius = 0.0;
+    for (const auto& v : models_->vertices)
+      radius = std::max(radius, models_->space == SpaceKind::SE2 ? v.head<2>().norm() : v.norm());
+    return ((pb.translation() - pa.translation()).norm() + radius * angle) * (1.0 + 1e-9);
+  };
+
+  std::vector<ob::ScopedState<>> states;
+  for (const auto& values : path) states.push_back(problem_->toState(si, values));
+  ob::State* work = si->allocState();
+  for (std::size_t i = 0; i + 1 < states.size() && !outcome.failure; ++i) {
+    const ob::State* a = states[i].get();
+    const ob::State* b = states[i + 1].get();
+    if (!si->satisfiesBounds(a) || !si->satisfiesBounds(b)) {
+      outcome.failure = Failure{i, 0.0, "state out of bounds"};
+      break;
+    }
+    const double sweep = travel(a, b);
+    struct Stretch {
+      double a, b, da, db;
+      int depth;
+    };
+    std::deque<Stretch> todo{{0.0, 1.0, distanceAt(a), distanceAt(b), 0}};
+    while (!todo.empty()) {
+      const Stretch s = todo.front();
+      todo.pop_front();
+      if (s.da <= 0.0 || s.db <= 0.0) {
+        outcome.failure = Failure{i, s.da <= 0.0 ? s.a : s.b, "collision"};
+        break;
+      }
+      if ((s.b - s.a) * sweep < s.da + s.db) continue;
+      if (s.depth >= kMaxDepth) {
+        outcome.failure = Failure{i, s.a, "not provable at 2^-20 of the motion"};
+        break;
+      }
+      const double middle = 0.5 * (s.a + s.b);
+      space->interpolate(a, b, middle, work);
+      const double dm = distanceAt(work);
+      todo.push_back({s.a, middle, s.da, dm, s.depth + 1});
+      todo.push_back({middle, s.b, dm, s.db, s.depth + 1});
+    }
+  }
+  si->freeState(work);
+  return outcome;
+}
+
+}  // namespace rmpd::bench

@@ -1,0 +1,145 @@
+// MeshScene as a ClearanceOracle against FCL's exact collision check: the capped distance must never
+// call a colliding state free (at least 100,000 states of every scene, a tenth of them drawn next to
+// contact, where a bound is tested hardest), must equal the exact distance below its cap, and the
+// sweep bound must cover the travel of every robot vertex along interpolated motions.
+#include <gtest/gtest.h>
+#include <ompl/base/StateSampler.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <string>
+
+#include "common/core/Problem.h"
+#include "common/geometry/MeshScene.h"
+#include "common/geometry/RigidPose.h"
+#include "common/problems/ProblemBuilder.h"
+#include "common/problems/SceneLoader.h"
+
+namespace fs = std::filesystem;
+namespace ob = ompl::base;
+
+namespace {
+
+constexpr int kStates = 100000;
+constexpr int kNearContactEvery = 10;  // every 10th state is drawn next to a contact
+constexpr int kExactComparisons = 1000;
+constexpr int kMotions = 2000;
+
+std::vector<std::string> scenes() {
+  std::vector<std::string> all = {"wallhole", "corridor"};
+  const fs::path shared = fs::path(RMPD_SHARED_DIR) / "omplapp" / "3D";
+  for (const char* name : {"Apartment", "Easy", "Twistycool", "Twistycooler"})
+    if (fs::exists(shared / (std::string(name) + ".cfg"))) all.push_back((shared / (std::string(name) + ".cfg")).string());
+  return all;
+}
+
+/** A state within 2^-10 of a segment's length of the boundary between a free and a colliding state. */
+bool sampleNearContact(const ob::SpaceInformation& si, const rmpd::MeshScene& scene, ob::StateSampler& sampler,
+                       ob::State* out, ob::State* free, ob::State* blocked) {
+  sampler.sampleUniform(free);
+  sampler.sampleUniform(blocked);
+  bool freeOk = scene.isCollisionFree(free);
+  if (freeOk == scene.isCollisionFree(blocked)) return false;
+  if (!freeOk) std::swap(free, blocked);
+  double lo = 0.0, hi = 1.0;  // free at lo, colliding at hi
+  for (int i = 0; i < 10; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    si.getStateSpace()->interpolate(free, blocked, mid, out);
+    (scene.isCollisionFree(out) ? lo : hi) = mid;
+  }
+  si.getStateSpace()->interpolate(free, blocked, lo, out);
+  return true;
+}
+
+class ClearanceOracle : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ClearanceOracle, NeverCallsACollidingStateFreeAndIsExactBelowItsCap) {
+  const auto description = rmpd::loadScene(GetParam());
+  const auto problem = rmpd::buildProblem(description);
+  const auto* scene = dynamic_cast<const rmpd::MeshScene*>(problem->scene().get());
+  ASSERT_NE(scene, nullptr);
+  const auto si = problem->makeSpaceInformation(77);
+  auto sampler = si->allocStateSampler();
+  ob::State* state = si->allocState();
+  ob::State* a = si->allocState();
+  ob::State* b = si->allocState();
+  ompl::RNG rng(5);
+  const double scale = scene->lengthScale();
+  int provedFree = 0, nearContact = 0, wrong = 0, inexact = 0;
+  for (int i = 0; i < kStates; ++i) {
+    if (i % kNearContactEvery == 0 && sampleNearContact(*si, *scene, *sampler, state, a, b))
+      ++nearContact;
+    else
+      sampler->sampleUniform(state);
+    const double cap = rng.uniformReal(1e-6, 0.5) * scale;
+    const double bound = scene->distanceUpTo(state, cap);
+    ASSERT_GE(bound, 0.0);
+    ASSERT_LE(bound, cap);
+    if (bound > 0.0) {
+      ++provedFree;
+      if (!scene->isCollisionFree(state)) ++wrong;
+    }
+    if (i < kExactComparisons) {
+      const double exact = scene->distanceUpTo(state, std::numeric_limits<double>::infinity());
+      if (std::abs(bound - std::min(exact, cap)) > 1e-9 * (1.0 + exact)) ++inexact;
+    }
+  }
+  si->freeState(state);
+  si->freeState(a);
+  si->freeState(b);
+  std::printf("[ clearance oracle ] %s: %d states (%d next to contact), %d proved free, %d of them in collision\n",
+              GetParam().c_str(), kStates, nearContact, provedFree, wrong);
+  EXPECT_EQ(wrong, 0) << "the capped distance called colliding states free";
+  EXPECT_EQ(inexact, 0) << "the capped distance differs from the exact one below the cap";
+  EXPECT_GT(provedFree, 0);
+  EXPECT_GT(nearContact, kStates / kNearContactEvery / 20) << "too few states next to contact to say anything";
+}
+
+TEST_P(ClearanceOracle, SweepBoundCoversEveryVertexAlongInterpolatedMotions) {
+  const auto description = rmpd::loadScene(GetParam());
+  const auto problem = rmpd::buildProblem(description);
+  const auto* scene = dynamic_cast<const rmpd::MeshScene*>(problem->scene().get());
+  ASSERT_NE(scene, nullptr);
+  std::vector<Eigen::Vector3d> vertices;
+  for (const auto& part : description.robot) vertices.insert(vertices.end(), part.vertices.begin(), part.vertices.end());
+  const auto si = problem->makeSpaceInformation(78);
+  auto sampler = si->allocStateSampler();
+  ob::State* from = si->allocState();
+  ob::State* to = si->allocState();
+  ob::State* u = si->allocState();
+  ob::State* v = si->allocState();
+  ompl::RNG rng(6);
+  double worst = 0.0;
+  for (int i = 0; i < kMotions; ++i) {
+    sampler->sampleUniform(from);
+    if (i % 2 == 0) {
+      sampler->sampleUniform(to);
+    } else {  // short motions, where rounding matters most
+      sampler->sampleUniformNear(to, from, rng.uniformReal(1e-6, 0.1) * si->getMaximumExtent());
+    }
+    const double bound = scene->sweepBound(from, to);
+    const double fu = rng.uniform01();
+    const double fv = rng.uniformReal(fu, 1.0);
+    si->getStateSpace()->interpolate(from, to, fu, u);
+    si->getStateSpace()->interpolate(from, to, fv, v);
+    const auto pu = rmpd::poseFromState(scene->space(), u);
+    const auto pv = rmpd::poseFromState(scene->space(), v);
+    double travel = 0.0;
+    for (const auto& p : vertices) travel = std::max(travel, (pu * p - pv * p).norm());
+    const double allowed = (fv - fu) * bound;
+    worst = std::max(worst, travel / std::max(allowed, 1e-300));
+    ASSERT_LE(travel, allowed + 1e-12) << "motion " << i << " from " << fu << " to " << fv;
+  }
+  for (auto* s : {from, to, u, v}) si->freeState(s);
+  std::printf("[ sweep bound ] %s: largest vertex travel %.4f of the bound over %d motions\n", GetParam().c_str(),
+              worst, kMotions);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, ClearanceOracle, ::testing::ValuesIn(scenes()),
+                         [](const testing::TestParamInfo<std::string>& info) {
+                           return fs::path(info.param).stem().string();
+                         });
+
+}  // namespace

@@ -1,0 +1,123 @@
+// The proof of motions on a mesh scene, end to end: the ContinuousMotionValidator against dense
+// sampling, and post-processing's output against the validator itself and dense sampling. wallhole
+// is built in: a crank-shaped robot through a small hole, where grazing motions are common.
+#include <gtest/gtest.h>
+#include <ompl/base/StateSampler.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+
+#include "common/core/CertifiedMotions.h"
+#include "common/core/ContinuousMotionValidator.h"
+#include "common/core/CountingValidityChecker.h"
+#include "common/problems/ProblemBuilder.h"
+#include "common/problems/SceneLoader.h"
+#include "common/tools/PathPostProcessor.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace {
+
+constexpr int kDenseSamples = 400;
+
+/** The smallest fraction along the motion at which a dense sample collides, or -1. */
+double firstDenseCollision(const ob::SpaceInformation& si, const ob::State* a, const ob::State* b) {
+  ob::State* work = si.allocState();
+  double hit = -1.0;
+  for (int k = 0; k <= kDenseSamples && hit < 0.0; ++k) {
+    si.getStateSpace()->interpolate(a, b, static_cast<double>(k) / kDenseSamples, work);
+    if (!si.isValid(work)) hit = static_cast<double>(k) / kDenseSamples;
+  }
+  si.freeState(work);
+  return hit;
+}
+
+TEST(ContinuousMotionValidator, ProvesOnlyMotionsThatDenseSamplingFindsFree) {
+  const auto problem = rmpd::buildProblem(rmpd::loadScene("wallhole"));
+  const auto si = problem->makeSpaceInformation(3);
+  const auto validator = rmpd::makeCertifyingMotionValidator(si.get());
+  ASSERT_TRUE(std::dynamic_pointer_cast<rmpd::ContinuousMotionValidator>(validator));
+  auto sampler = si->allocStateSampler();
+  ob::State* a = si->allocState();
+  ob::State* b = si->allocState();
+  ob::State* last = si->allocState();
+  int proved = 0, discreteOnly = 0;
+  for (int i = 0; i < 600; ++i) {
+    do sampler->sampleUniform(a);
+    while (!si->isValid(a));
+    do sampler->sampleUniformNear(b, a, 0.05 * si->getMaximumExtent());
+    while (!si->isValid(b));
+    const bool valid = validator->checkMotion(a, b);
+    if (valid) {
+      ++proved;
+      EXPECT_LT(firstDenseCollision(*si, a, b), 0.0) << "motion " << i << " proved free but collides";
+    } else if (si->checkMotion(a, b)) {
+      ++discreteOnly;  // passed at the planning resolution, not proved: a graze or a real clip
+    }
+    // The last valid state of the advancement variant: everything before it is free.
+    std::pair<ob::State*, double> lastValid{last, 0.0};
+    const bool advanced = validator->checkMotion(a, b, lastValid);
+    EXPECT_EQ(advanced, valid) << "the two variants disagree on motion " << i;
+    if (!advanced) {
+      og::PathGeometric prefix(si, a, last);
+      const double hit = firstDenseCollision(*si, a, last);
+      EXPECT_LT(hit, 0.0) << "motion " << i << ": the part before the last valid state collides at " << hit;
+    }
+  }
+  for (auto* s : {a, b, last}) si->freeState(s);
+  std::printf("[ continuous ] wallhole: %d of 600 short motions proved free, %d more passed only at the planning "
+              "resolution\n",
+              proved, discreteOnly);
+  EXPECT_GT(proved, 100);
+}
+
+TEST(ContinuousMotionValidator, KeepsTheMarginOfTheValidityChecker) {
+  const auto problem = rmpd::buildProblem(rmpd::loadScene("wallhole"));
+  const double margin = 0.05;
+  const auto si = problem->makeSpaceInformation(4, margin);
+  const auto validator = rmpd::makeCertifyingMotionValidator(si.get());
+  const auto* oracle = problem->scene()->clearanceOracle();
+  auto sampler = si->allocStateSampler();
+  ob::State* a = si->allocState();
+  ob::State* b = si->allocState();
+  ob::State* work = si->allocState();
+  int proved = 0;
+  for (int i = 0; i < 300; ++i) {
+    do sampler->sampleUniform(a);
+    while (!si->isValid(a));
+    do sampler->sampleUniformNear(b, a, 0.05 * si->getMaximumExtent());
+    while (!si->isValid(b));
+    if (!validator->checkMotion(a, b)) continue;
+    ++proved;
+    for (int k = 0; k <= 100; ++k) {
+      si->getStateSpace()->interpolate(a, b, k / 100.0, work);
+      EXPECT_GT(oracle->distanceUpTo(work, 1.0), margin) << "motion " << i << " at " << k / 100.0;
+    }
+  }
+  for (auto* s : {a, b, work}) si->freeState(s);
+  EXPECT_GT(proved, 50);
+}
+
+TEST(PathPostProcessor, ProvesEveryMotionOfAMeshPath) {
+  const auto problem = rmpd::buildProblem(rmpd::loadScene("wallhole"));
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const auto si = problem->makeSpaceInformation(seed);
+    auto pdef = problem->makeProblemDefinition(si, *problem->defaultQuery());
+    auto planner = std::make_shared<og::RRTConnect>(si);
+    planner->setProblemDefinition(pdef);
+    planner->setup();
+    ASSERT_EQ(planner->solve(ob::timedPlannerTerminationCondition(20.0)), ob::PlannerStatus::EXACT_SOLUTION);
+    const auto raw = *pdef->getSolutionPath()->as<og::PathGeometric>();
+    const auto result = rmpd::PathPostProcessor(si, seed).process(raw, ob::plannerNonTerminatingCondition());
+    ASSERT_TRUE(result.valid) << result.stage;
+    EXPECT_TRUE(result.proved);
+    // The planning validator is back in place after post-processing.
+    EXPECT_FALSE(std::dynamic_pointer_cast<rmpd::ContinuousMotionValidator>(si->getMotionValidator()));
+    const auto proof = rmpd::makeCertifyingMotionValidator(si.get());
+    for (std::size_t i = 0; i + 1 < result.path.getStateCount(); ++i) {
+      EXPECT_TRUE(proof->checkMotion(result.path.getState(i), result.path.getState(i + 1))) << "motion " << i;
+      EXPECT_LT(firstDenseCollision(*si, result.path.getState(i), result.path.getState(i + 1)), 0.0) << "motion " << i;
+    }
+  }
+}
+
+}  // namespace
