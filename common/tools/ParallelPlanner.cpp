@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <stdexcept>
 #include <thread>
 
@@ -65,9 +66,39 @@ std::string endpointProblem(const ob::SpaceInformation& si, const ob::State* sta
   return {};
 }
 
+/** The end of the race: no deadline until the first instance has a path, then its time stretched by
+ * the grace. Shared by the instances' threads. */
+class RaceDeadline {
+ public:
+  RaceDeadline(Clock::time_point begin, double grace) : begin_(begin), grace_(grace) {}
+
+  /** Called by an instance that has its post-processed path: the first one sets the deadline. */
+  void finished() {
+    const double elapsed = secondsSince(begin_);
+    const double allowed = std::isfinite(grace_) ? elapsed * (1.0 + grace_) : std::numeric_limits<double>::max();
+    const auto deadline = allowed >= 1e9 ? kNone
+                                         : (begin_ + std::chrono::duration_cast<Clock::duration>(
+                                                         std::chrono::duration<double>(allowed)))
+                                               .time_since_epoch()
+                                               .count();
+    Clock::rep expected = kNone;
+    deadline_.compare_exchange_strong(expected, deadline);
+  }
+  bool over() const {
+    const Clock::rep deadline = deadline_.load(std::memory_order_relaxed);
+    return deadline != kNone && Clock::now().time_since_epoch().count() >= deadline;
+  }
+
+ private:
+  static constexpr Clock::rep kNone = std::numeric_limits<Clock::rep>::max();
+  Clock::time_point begin_;
+  double grace_;
+  std::atomic<Clock::rep> deadline_{kNone};
+};
+
 void runInstance(Instance& instance, const Problem& problem, const PlanOptions& options,
                  const std::string& name, const ob::PlannerTerminationCondition& planPtc,
-                 const ob::PlannerTerminationCondition& finishPtc, std::atomic<bool>& someoneSolved) {
+                 const ob::PlannerTerminationCondition& finishPtc, RaceDeadline& race) {
   const auto begin = Clock::now();
   InstanceOutcome& out = instance.outcome;
   std::uint64_t planningChecks = 0;  // set once planning is over and post-processing starts
@@ -93,7 +124,7 @@ void runInstance(Instance& instance, const Problem& problem, const PlanOptions& 
         out.path.reserve(path.getStateCount());
         for (const ob::State* state : path.getStates())
           out.path.push_back(problem.toValues(instance.si, state));
-        someoneSolved.store(true);
+        race.finished();
       } else {
         out.message = processed.stage == "unproved"  ? "a motion of the planner's path could not be proved free"
                       : processed.stage == "stopped" ? "the time ran out while the path was being proved free"
@@ -111,6 +142,7 @@ void runInstance(Instance& instance, const Problem& problem, const PlanOptions& 
     out.status = ob::PlannerStatus::CRASH;
     out.message = "planner '" + name + "' threw an unknown exception";
   }
+  out.stoppedByRace = !out.solved && race.over();
   out.collisionChecks = collisionChecks(*instance.si);
   if (planningChecks > 0) out.postProcessingChecks = out.collisionChecks - planningChecks;
   out.time = secondsSince(begin);
@@ -137,6 +169,8 @@ PlanOutcome planParallel(const Problem& problem, const Query& query, const PlanO
   if (options.instances == 0 || options.instances > kMaxInstances)
     throw std::invalid_argument("instances must be in 1.." + std::to_string(kMaxInstances) + ", got " +
                                 std::to_string(options.instances));
+  if (!(options.raceGrace >= 0.0))
+    throw std::invalid_argument("the race grace must be at least 0, got " + std::to_string(options.raceGrace));
   if (!(options.timeLimit > 0.0) || !std::isfinite(options.timeLimit))
     throw std::invalid_argument("time limit must be positive and finite, got " +
                                 std::to_string(options.timeLimit));
@@ -185,7 +219,7 @@ PlanOutcome planParallel(const Problem& problem, const Query& query, const PlanO
                                 ? begin + std::chrono::duration_cast<Clock::duration>(limit * kPlanningShare)
                                 : finalDeadline;
   std::atomic<bool> cancelled{false};
-  std::atomic<bool> someoneSolved{false};
+  RaceDeadline race(begin, options.raceGrace);
   // Once seen, a cancel stays seen: the caller's condition need not be latching.
   auto isCancelled = [&] {
     if (cancelled.load()) return true;
@@ -193,20 +227,18 @@ PlanOutcome planParallel(const Problem& problem, const Query& query, const PlanO
     cancelled.store(true);
     return true;
   };
-  const bool firstWins = options.firstSolutionWins;
 
   std::vector<std::thread> threads;
   threads.reserve(instances.size());
   for (auto& instance : instances) {
     // One condition object per thread; they share only the atomics and the caller's cancel.
-    ob::PlannerTerminationCondition planPtc([&, planDeadline, firstWins] {
-      return isCancelled() || (firstWins && someoneSolved.load()) || Clock::now() >= planDeadline;
-    });
+    ob::PlannerTerminationCondition planPtc(
+        [&, planDeadline] { return isCancelled() || race.over() || Clock::now() >= planDeadline; });
     ob::PlannerTerminationCondition finishPtc(
-        [&, finalDeadline] { return isCancelled() || Clock::now() >= finalDeadline; });
+        [&, finalDeadline] { return isCancelled() || race.over() || Clock::now() >= finalDeadline; });
     try {
-      threads.emplace_back([&instance, &problem, &options, &name, planPtc, finishPtc, &someoneSolved] {
-        runInstance(instance, problem, options, name, planPtc, finishPtc, someoneSolved);
+      threads.emplace_back([&instance, &problem, &options, &name, planPtc, finishPtc, &race] {
+        runInstance(instance, problem, options, name, planPtc, finishPtc, race);
       });
     } catch (const std::system_error& e) {
       instance.outcome.status = ob::PlannerStatus::CRASH;
@@ -222,7 +254,10 @@ PlanOutcome planParallel(const Problem& problem, const Query& query, const PlanO
     outcome.collisionChecks += o.collisionChecks;
     outcome.postProcessingChecks += o.postProcessingChecks;
     const bool rejected = !o.solved && o.status == ob::PlannerStatus::EXACT_SOLUTION;
-    ++statusCounts[o.solved ? "solved" : rejected ? "rejected path" : statusName(o.status)];
+    ++statusCounts[o.solved           ? "solved"
+                   : o.stoppedByRace ? "stopped by the race"
+                   : rejected        ? "rejected path"
+                                     : statusName(o.status)];
     if (!o.solved) continue;
     ++outcome.instancesSolved;
     // Ties go to the lowest index, so that the choice does not depend on thread timing.

@@ -19,9 +19,12 @@ struct PlanOptions {
   unsigned instances = 1;
   double timeLimit = 5.0;  ///< seconds, end to end: planning and post-processing
   Objective objective = Objective::LENGTH;
-  /// Stop the other instances at the first post-processed solution. Lower latency, but which instance
-  /// finishes first depends on thread timing, so the result is not reproducible from the seed.
-  bool firstSolutionWins = false;
+  /// The instances race: once the first has a post-processed path, after t seconds, the others have
+  /// until (1 + raceGrace) * t to finish theirs (never past the budget), then the best finished path
+  /// wins and the rest stop. So more instances mean a sooner answer (the fastest of N) that is still
+  /// chosen among several. 0: the first path wins; infinity: every instance finishes, and the result
+  /// is reproducible from the seed (with a finite grace, which instances finish depends on timing).
+  double raceGrace = 0.5;
   std::uint64_t seed = 0;
   bool postProcess = true;
   std::map<std::string, std::string> params;  ///< planner parameters (OMPL ParamSet keys)
@@ -40,6 +43,7 @@ struct InstanceOutcome {
   std::uint64_t collisionChecks = 0;       ///< planning and post-processing
   std::uint64_t postProcessingChecks = 0;  ///< the part of collisionChecks spent post-processing
   double time = 0.0;                       ///< wall time of this instance, seconds
+  bool stoppedByRace = false;              ///< stopped when the race's grace ran out
 };
 
 struct PlanOutcome {

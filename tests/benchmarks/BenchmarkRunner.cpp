@@ -171,7 +171,6 @@ RunRecord BenchmarkRunner::runParallel(std::uint64_t seed) const {
   options.instances = settings_.instances;
   options.timeLimit = settings_.timeLimit;
   options.objective = Objective::LENGTH;
-  options.firstSolutionWins = false;
   options.seed = seed;
   options.postProcess = true;
   options.params = paramsOf(kParallelPlannerName);

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <atomic>
 #include <chrono>
 #include <stdexcept>
@@ -37,6 +39,8 @@ rmpd::PlanOptions options(const std::string& planner, unsigned instances, std::u
   o.instances = instances;
   o.seed = seed;
   o.timeLimit = 10.0;
+  // Every instance finishes: results reproducible from the seed (the race has its own test).
+  o.raceGrace = std::numeric_limits<double>::infinity();
   return o;
 }
 
@@ -232,7 +236,7 @@ TEST(ParallelPlanner, FirstSolutionWinsStopsTheOthers) {
   ASSERT_GT(planningChecks(all.instanceOutcomes[slowest]), 10 * planningChecks(all.instanceOutcomes[fastest]))
       << "the seed no longer gives instances of very different difficulty";
 
-  o.firstSolutionWins = true;
+  o.raceGrace = 0.0;
   const rmpd::PlanOutcome first = rmpd::planParallel(*problem, *problem->defaultQuery(), o);
   expectValidSolution(*problem, first);
   EXPECT_LT(first.instancesSolved, 4u) << first.message;
@@ -243,6 +247,8 @@ TEST(ParallelPlanner, FirstSolutionWinsStopsTheOthers) {
               stopped.status == ob::PlannerStatus::APPROXIMATE_SOLUTION)
       << ob::PlannerStatus(stopped.status).asString();
   EXPECT_LT(planningChecks(stopped), planningChecks(all.instanceOutcomes[slowest]));
+  EXPECT_TRUE(stopped.stoppedByRace);
+  EXPECT_NE(first.message.find("stopped by the race"), std::string::npos) << first.message;
   for (const auto& instance : first.instanceOutcomes) EXPECT_NE(instance.status, ob::PlannerStatus::CRASH);
 }
 
