@@ -16,10 +16,10 @@ namespace {
 // In units of the oracle's length scale (the robot's radius). A distance query capped at a quarter
 // of the radius costs a few collision checks and proves a stretch half a radius long; asking for more
 // costs as much as an exact distance and proves little more on paths that run close to walls. Below
-// 1e-4 of the radius a distance proves nothing: a motion that grazes an obstacle that closely is
+// 1e-5 of the radius a distance proves nothing: a motion that grazes an obstacle that closely is
 // rejected rather than bisected without end.
 constexpr double kMaxQueryDistance = 0.25;
-constexpr double kContactTolerance = 1e-4;
+constexpr double kContactTolerance = 1e-5;
 
 }  // namespace
 

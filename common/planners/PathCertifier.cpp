@@ -18,7 +18,8 @@ namespace {
 // backtracking, which connect most blocked segments of the shared problems.
 constexpr unsigned kDetourWaypoints = 200;
 constexpr unsigned kDetourAlternatives = 4;
-constexpr std::size_t kMaxWidening = 3;
+// Widenings tried: the motion alone, then 1, 2, 4, ... motions more on either side, up to the whole path.
+constexpr std::size_t kFirstWidening = 1;
 
 }  // namespace
 
@@ -48,7 +49,8 @@ bool PathCertifier::certify(og::PathGeometric& path, const ompl::base::PlannerTe
     }
     // From `back` states before the motion to `ahead` states after it.
     bool repaired = false;
-    for (std::size_t widen = 0; widen <= kMaxWidening && !repaired && !ptc; ++widen) {
+    for (std::size_t widen = 0; !repaired && !ptc; widen = widen == 0 ? kFirstWidening : 2 * widen) {
+      if (widen > 0 && widen / 2 >= std::max(certified.getStateCount(), n - i)) break;  // the whole path was tried
       const std::size_t back = std::min(widen, certified.getStateCount() - 1);
       const std::size_t to = std::min(i + widen, n - 1);
       og::PathGeometric kept(si_);

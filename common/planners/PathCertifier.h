@@ -15,8 +15,8 @@ class MidpointDisplacement;
 /** Proves every motion of a path free, and replaces each motion that cannot be proved by a cRMPD
  * detour (MidpointDisplacement with crmpd-rrt's cost-aware mid-point search and backtracking) planned
  * under the same proof, so that the detour's motions are proved as they are made. When no detour
- * connects the motion's own ends, the detour spans one more motion on either side, up to three: a
- * path vertex that hugs a wall can leave no room for a detour next to it. This is what makes a path that was checked at sample points
+ * connects the motion's own ends, the detour spans 1, 2, 4, ... more motions on either side, up to
+ * the whole path: a path vertex that hugs a wall can leave no room for a detour next to it. This is what makes a path that was checked at sample points
  * (every planner's, at the problem's resolution) one whose every motion is proved free: a motion
  * that grazes an obstacle between two samples is usually a small detour away from a free one.
  *
