@@ -42,7 +42,7 @@ std::shared_ptr<Model> buildModel(const std::vector<TriangleMesh>& parts) {
 struct ContinuousRecheck::Models {
   std::shared_ptr<Model> robot;
   std::shared_ptr<Model> environment;
-  std::vector<Eigen::Vector3d> vertices;
+  double radius = 0.0;  ///< the largest vertex distance from the frame's origin (SE3) or z axis (SE2)
   SpaceKind space = SpaceKind::SE3;
 };
 
@@ -52,7 +52,9 @@ ContinuousRecheck::ContinuousRecheck(const SceneDescription& scene, ProblemPtr p
   if (scene.space == SpaceKind::R2) return;
   models_->robot = buildModel(scene.robot);
   models_->environment = buildModel({scene.environment});
-  for (const auto& part : scene.robot) models_->vertices.insert(models_->vertices.end(), part.vertices.begin(), part.vertices.end());
+  for (const auto& part : scene.robot)
+    for (const auto& v : part.vertices)
+      models_->radius = std::max(models_->radius, scene.space == SpaceKind::SE2 ? v.head<2>().norm() : v.norm());
 }
 
 ContinuousRecheck::~ContinuousRecheck() = default;
@@ -81,10 +83,7 @@ ContinuousRecheck::Outcome ContinuousRecheck::check(const std::vector<std::vecto
     const Eigen::Isometry3d pa = poseFromState(models_->space, a);
     const Eigen::Isometry3d pb = poseFromState(models_->space, b);
     const double angle = Eigen::AngleAxisd(pa.linear().transpose() * pb.linear()).angle();
-    double radius = 0.0;
-    for (const auto& v : models_->vertices)
-      radius = std::max(radius, models_->space == SpaceKind::SE2 ? v.head<2>().norm() : v.norm());
-    return ((pb.translation() - pa.translation()).norm() + radius * angle) * (1.0 + 1e-9);
+    return ((pb.translation() - pa.translation()).norm() + models_->radius * angle) * (1.0 + 1e-9);
   };
 
   std::vector<ob::ScopedState<>> states;

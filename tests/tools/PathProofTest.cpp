@@ -58,7 +58,6 @@ TEST(ContinuousMotionValidator, ProvesOnlyMotionsThatDenseSamplingFindsFree) {
     const bool advanced = validator->checkMotion(a, b, lastValid);
     EXPECT_EQ(advanced, valid) << "the two variants disagree on motion " << i;
     if (!advanced) {
-      og::PathGeometric prefix(si, a, last);
       const double hit = firstDenseCollision(*si, a, last);
       EXPECT_LT(hit, 0.0) << "motion " << i << ": the part before the last valid state collides at " << hit;
     }
