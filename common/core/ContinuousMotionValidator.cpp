@@ -29,7 +29,11 @@ struct Stretch {
 
 ContinuousMotionValidator::ContinuousMotionValidator(ob::SpaceInformation* si, const ClearanceOracle& oracle,
                                                      Settings settings, ob::MotionValidatorPtr screen)
-    : MotionValidator(si), oracle_(oracle), settings_(settings), screen_(std::move(screen)) {
+    : MotionValidator(si),
+      oracle_(oracle),
+      settings_(settings),
+      screen_(std::move(screen)),
+      counter_(dynamic_cast<const CountingValidityChecker*>(si->getStateValidityChecker().get())) {
   if (!(settings_.margin >= 0.0) || !std::isfinite(settings_.margin))
     throw std::invalid_argument("ContinuousMotionValidator: the margin must be finite and at least 0");
   if (!(settings_.contactTolerance > 0.0) || !std::isfinite(settings_.contactTolerance))
@@ -42,8 +46,7 @@ ContinuousMotionValidator::ContinuousMotionValidator(ob::SpaceInformation* si, c
 
 double ContinuousMotionValidator::slack(const ob::State* state, double need) const {
   queries_.fetch_add(1, std::memory_order_relaxed);
-  if (auto* counter = dynamic_cast<const CountingValidityChecker*>(si_->getStateValidityChecker().get()))
-    counter->countCheck();
+  if (counter_ != nullptr) counter_->countCheck();
   if (!si_->satisfiesBounds(state)) return 0.0;
   // Ask for a little more than is needed, so that a state that has it proves the stretch outright.
   const double cap = std::clamp(need + 2.0 * settings_.contactTolerance, 2.0 * settings_.contactTolerance,

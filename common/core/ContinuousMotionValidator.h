@@ -10,6 +10,8 @@
 
 namespace rmpd {
 
+class CountingValidityChecker;
+
 /** Proves motions free instead of sampling them: a motion is valid when the robot keeps more than
  * `margin` from the obstacles along all of it, not only at sample points.
  *
@@ -29,7 +31,7 @@ namespace rmpd {
  * (a motion that grazes an obstacle that closely is not one a robot should execute).
  *
  * Every distance query counts as one collision check on the SpaceInformation's
- * CountingValidityChecker. Thread safe as the oracle is. */
+ * CountingValidityChecker (the one installed at construction). Thread safe as the oracle is. */
 class ContinuousMotionValidator : public ompl::base::MotionValidator {
  public:
   struct Settings {
@@ -65,6 +67,7 @@ class ContinuousMotionValidator : public ompl::base::MotionValidator {
   const ClearanceOracle& oracle_;
   Settings settings_;
   ompl::base::MotionValidatorPtr screen_;
+  const CountingValidityChecker* counter_;  ///< si's checker, counting the queries; nullptr if another
   mutable std::atomic<std::uint64_t> queries_{0};
 };
 

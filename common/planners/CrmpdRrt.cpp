@@ -187,7 +187,7 @@ CrmpdRrt::Grow CrmpdRrt::extend(Tree& tree, bool startTree, const ob::State* tar
   return destination == target ? Grow::REACHED : Grow::ADVANCED;
 }
 
-bool CrmpdRrt::rrtConnectIteration(bool growStart, const ob::PlannerTerminationCondition& ptc) {
+bool CrmpdRrt::rrtConnectIteration(bool growStart) {
   ++rrtIterationsDone_;
   Tree& grow = growStart ? startTree_ : goalTree_;
   Tree& other = growStart ? goalTree_ : startTree_;
@@ -286,7 +286,7 @@ ob::PlannerStatus CrmpdRrt::solve(const ob::PlannerTerminationCondition& ptc) {
     }
     // 2. RRT-Connect on the same trees: the probabilistically complete layer.
     for (unsigned i = 0; i < rrtIterations_ && !ptc(); ++i) {
-      if (rrtConnectIteration(growStart, ptc)) return ob::PlannerStatus::EXACT_SOLUTION;
+      if (rrtConnectIteration(growStart)) return ob::PlannerStatus::EXACT_SOLUTION;
       growStart = !growStart;
     }
   }

@@ -133,7 +133,7 @@ class CrmpdRrt : public ompl::base::Planner, public SeedablePlanner {
   Motion* attemptExtend(Tree& tree, bool startTree, const ompl::base::State* target, bool& reached,
                         const ompl::base::PlannerTerminationCondition& ptc);
   /** One RRT-Connect iteration; true when the trees connected. */
-  bool rrtConnectIteration(bool growStart, const ompl::base::PlannerTerminationCondition& ptc);
+  bool rrtConnectIteration(bool growStart);
   /** Adds the states after the first of `chain` to `tree` as a chain hanging from `from`; returns the last. */
   Motion* addChain(Tree& tree, Motion* from, const std::vector<const ompl::base::State*>& chain, bool startTree);
   /** Start ... goal through `a` (in one tree), the local path `bridge` (from b's state to a's state),

@@ -29,45 +29,52 @@ PathCertifier::PathCertifier(ompl::base::SpaceInformationPtr si) : si_(std::move
 
 PathCertifier::~PathCertifier() = default;
 
-bool PathCertifier::certify(og::PathGeometric& path, const ompl::base::PlannerTerminationCondition& ptc) {
+PathCertifier::Outcome PathCertifier::certify(og::PathGeometric& path, const ompl::base::PlannerTerminationCondition& ptc,
+                                              const ompl::base::MotionValidator* planning) {
   repairs_ = 0;
   const std::size_t n = path.getStateCount();
-  if (n == 0) return false;
+  if (n == 0) return Outcome::UNPROVED;
   og::PathGeometric certified(si_);
   certified.append(path.getState(0));
   for (std::size_t i = 1; i < n; ++i) {
-    if (ptc) return false;
-    if (si_->checkMotion(certified.getState(certified.getStateCount() - 1), path.getState(i))) {
+    if (ptc) return Outcome::STOPPED;
+    // The last certified state is always one of the path's own, so this is one of its motions.
+    const auto* from = certified.getState(certified.getStateCount() - 1);
+    if (si_->checkMotion(from, path.getState(i))) {
       certified.append(path.getState(i));
       continue;
     }
+    if (planning != nullptr && !planning->checkMotion(from, path.getState(i))) return Outcome::INVALID;
     if (!detour_) {  // built on first need: most paths need none
       gaussian_ = std::make_unique<LocalGaussianSampler>(si_);
       sampler_ = std::make_unique<CostAwareFreeStateSampler>(si_, *gaussian_, CrmpdRrt::defaultSamplerSettings(si_));
       detour_ = std::make_unique<MidpointDisplacement>(
           si_, *sampler_, MidpointDisplacement::Settings{kDetourWaypoints, kDetourAlternatives});
     }
-    // From `back` states before the motion to `ahead` states after it.
+    // A detour from `widen` certified states back to `widen` path states ahead, widening until one
+    // connects or the span is the whole path.
+    const std::size_t wholePath = std::max(certified.getStateCount() - 1, n - 1 - i);
     bool repaired = false;
-    for (std::size_t widen = 0; !repaired && !ptc; widen = widen == 0 ? kFirstWidening : 2 * widen) {
-      if (widen > 0 && widen / 2 >= std::max(certified.getStateCount(), n - i)) break;  // the whole path was tried
+    for (std::size_t widen = 0; !repaired; widen = widen == 0 ? kFirstWidening : 2 * widen) {
+      if (ptc) return Outcome::STOPPED;
       const std::size_t back = std::min(widen, certified.getStateCount() - 1);
       const std::size_t to = std::min(i + widen, n - 1);
       og::PathGeometric kept(si_);
       for (std::size_t k = 0; k + back < certified.getStateCount(); ++k) kept.append(certified.getState(k));
-      if (detour_->plan(kept.getState(kept.getStateCount() - 1), path.getState(to), ptc) !=
-          MidpointDisplacement::Outcome::CONNECTED)
-        continue;
-      for (std::size_t j = 1; j < detour_->path().size(); ++j) kept.append(detour_->path()[j]);
-      certified = kept;
-      i = to;
-      repaired = true;
+      if (detour_->plan(kept.getState(kept.getStateCount() - 1), path.getState(to), ptc) ==
+          MidpointDisplacement::Outcome::CONNECTED) {
+        for (std::size_t j = 1; j < detour_->path().size(); ++j) kept.append(detour_->path()[j]);
+        certified = kept;
+        i = to;
+        repaired = true;
+      } else if (widen >= wholePath) {
+        return ptc ? Outcome::STOPPED : Outcome::UNPROVED;
+      }
     }
-    if (!repaired) return false;
     ++repairs_;
   }
   path = certified;
-  return true;
+  return Outcome::PROVED;
 }
 
 }  // namespace rmpd

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <ompl/base/MotionValidator.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -30,10 +31,20 @@ class PathCertifier {
   PathCertifier(const PathCertifier&) = delete;
   PathCertifier& operator=(const PathCertifier&) = delete;
 
-  /** True when every motion of `path` is now valid (repaired in place where needed); false when a
-   * motion could be neither proved nor repaired, or `ptc` fired: `path` is then left as it was. The
-   * path's states must be valid (the caller has checked them). */
-  bool certify(ompl::geometric::PathGeometric& path, const ompl::base::PlannerTerminationCondition& ptc);
+  enum class Outcome {
+    PROVED,    ///< every motion of the path is now valid, repaired in place where needed
+    INVALID,   ///< a motion that could not be proved also failed `planning`: not the caller's to repair
+    UNPROVED,  ///< a motion could be neither proved nor repaired
+    STOPPED    ///< `ptc` fired first
+  };
+
+  /** Checks every motion through the SpaceInformation's validator and repairs those that fail; except
+   * PROVED, `path` is left as it was. The path's states must be valid (the caller has checked them).
+   * `planning`, when given, is asked only about a motion that failed: one it rejects too was never a
+   * valid motion of the planner's path, and is reported INVALID rather than planned around (so the
+   * valid motions pay for one check, not two). */
+  Outcome certify(ompl::geometric::PathGeometric& path, const ompl::base::PlannerTerminationCondition& ptc,
+                  const ompl::base::MotionValidator* planning = nullptr);
 
   /// Motions replaced by detours in the last certify().
   unsigned repairs() const { return repairs_; }

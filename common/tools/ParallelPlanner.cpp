@@ -74,15 +74,11 @@ class RaceDeadline {
 
   /** Called by an instance that has its post-processed path: the first one sets the deadline. */
   void finished() {
-    const double elapsed = secondsSince(begin_);
-    const double allowed = std::isfinite(grace_) ? elapsed * (1.0 + grace_) : std::numeric_limits<double>::max();
-    const auto deadline = allowed >= 1e9 ? kNone
-                                         : (begin_ + std::chrono::duration_cast<Clock::duration>(
-                                                         std::chrono::duration<double>(allowed)))
-                                               .time_since_epoch()
-                                               .count();
+    if (!std::isfinite(grace_)) return;  // every instance finishes
+    const auto deadline = begin_ + std::chrono::duration_cast<Clock::duration>(
+                                       std::chrono::duration<double>(secondsSince(begin_) * (1.0 + grace_)));
     Clock::rep expected = kNone;
-    deadline_.compare_exchange_strong(expected, deadline);
+    deadline_.compare_exchange_strong(expected, deadline.time_since_epoch().count());
   }
   bool over() const {
     const Clock::rep deadline = deadline_.load(std::memory_order_relaxed);
@@ -126,9 +122,7 @@ void runInstance(Instance& instance, const Problem& problem, const PlanOptions& 
           out.path.push_back(problem.toValues(instance.si, state));
         race.finished();
       } else {
-        out.message = processed.stage == "unproved"  ? "a motion of the planner's path could not be proved free"
-                      : processed.stage == "stopped" ? "the time ran out while the path was being proved free"
-                                                     : "the planner's path failed the validity check";
+        out.message = processed.message;
       }
     } else if (out.status == ob::PlannerStatus::EXACT_SOLUTION ||
                out.status == ob::PlannerStatus::APPROXIMATE_SOLUTION) {

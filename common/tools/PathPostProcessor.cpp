@@ -74,27 +74,39 @@ PathPostProcessor::Result PathPostProcessor::certifyInScope(const og::PathGeomet
                                                             const ob::PlannerTerminationCondition& ptc) const {
   if (raw.getSpaceInformation() != si_)
     throw std::invalid_argument("PathPostProcessor: the path belongs to another SpaceInformation");
-  Result result{raw, "raw", false, proof.certifying(), 0};
-  // The check at the planning resolution, with the validator the planner used. Nothing to improve
-  // from a path that fails it: shortcutting keeps invalid segments, smoothing may hide them.
-  const ob::MotionValidatorPtr& planning = proof.replaced() ? proof.replaced() : si_->getMotionValidator();
-  bool valid = raw.getStateCount() > 0;
-  for (std::size_t i = 0; i < raw.getStateCount() && valid; ++i)
-    valid = si_->satisfiesBounds(raw.getState(i)) && si_->isValid(raw.getState(i));
-  for (std::size_t i = 0; i + 1 < raw.getStateCount() && valid; ++i)
-    valid = planning->checkMotion(raw.getState(i), raw.getState(i + 1));
-  if (!valid) {
-    result.stage = "invalid";
+  Result result{raw, "raw", {}, false, proof.certifying(), 0};
+  const auto fail = [&](const char* stage, const char* message) {
+    result.stage = stage;
+    result.message = message;
     return result;
-  }
-  // Where the scope installed a proof, the motions that passed at sample points are proved now.
+  };
+  // Nothing to improve from an invalid path: shortcutting keeps invalid segments, smoothing may hide
+  // them.
+  bool statesValid = raw.getStateCount() > 0;
+  for (std::size_t i = 0; i < raw.getStateCount() && statesValid; ++i)
+    statesValid = si_->satisfiesBounds(raw.getState(i)) && si_->isValid(raw.getState(i));
+  if (!statesValid) return fail("invalid", "the planner's path failed the validity check");
   if (proof.replaced()) {
+    // The motions are proved now; one that cannot be is replaced by a detour, unless the planner's
+    // own check at the planning resolution rejects it too (then the path was never valid).
     PathCertifier certifier(si_);
-    if (!certifier.certify(result.path, ptc)) {
-      result.stage = ptc ? "stopped" : "unproved";
-      return result;
+    switch (certifier.certify(result.path, ptc, proof.replaced().get())) {
+      case PathCertifier::Outcome::PROVED:
+        break;
+      case PathCertifier::Outcome::INVALID:
+        result.path = raw;
+        return fail("invalid", "the planner's path failed the validity check");
+      case PathCertifier::Outcome::UNPROVED:
+        return fail("unproved", "a motion of the planner's path could not be proved free");
+      case PathCertifier::Outcome::STOPPED:
+        return fail("stopped", "the time ran out while the path was being proved free");
     }
     result.repairs = certifier.repairs();
+  } else {
+    // Exact (bitmaps) or sampled (scenes without distance queries): the installed validator decides.
+    for (std::size_t i = 0; i + 1 < raw.getStateCount(); ++i)
+      if (!si_->checkMotion(raw.getState(i), raw.getState(i + 1)))
+        return fail("invalid", "the planner's path failed the validity check");
   }
   result.valid = true;
   return result;

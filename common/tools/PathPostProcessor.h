@@ -37,6 +37,7 @@ class PathPostProcessor {
     /// check but could be neither proved free nor repaired, "stopped" when the termination condition
     /// fired before the input was proved.
     std::string stage;
+    std::string message;   ///< when not valid: what is wrong with the input, in words
     bool valid = false;    ///< the path is usable: checked, and proved where the scene allows
     bool proved = false;   ///< every motion proved free (false on scenes that can only be sampled)
     unsigned repairs = 0;  ///< raw motions replaced by detours

@@ -153,7 +153,7 @@ RunRecord BenchmarkRunner::runPlanner(const std::string& name, std::uint64_t see
   if (!processed.valid) {
     // The planner's own path failed the check: not a solution, whatever the planner said.
     record.solved = false;
-    record.status = "invalid path returned";
+    record.status = "invalid path returned: " + processed.message;
     record.length = record.qsmt = kUnknown;
     return record;
   }

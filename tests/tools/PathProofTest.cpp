@@ -119,4 +119,21 @@ TEST(PathPostProcessor, ProvesEveryMotionOfAMeshPath) {
   }
 }
 
+TEST(PathPostProcessor, DoesNotPlanAroundAMotionThePlannerCheckRejects) {
+  // Straight from the start to the goal through wallhole's wall: the proof fails, and so does the
+  // planning-resolution check, so the path is reported invalid, not repaired by a detour.
+  const auto problem = rmpd::buildProblem(rmpd::loadScene("wallhole"));
+  const auto si = problem->makeSpaceInformation(5);
+  const auto& query = *problem->defaultQuery();
+  const og::PathGeometric straight(si, problem->toState(si, query.start).get(), problem->toState(si, query.goal).get());
+  ASSERT_FALSE(si->checkMotion(straight.getState(0), straight.getState(1)));
+  for (const auto& result : {rmpd::PathPostProcessor(si).certify(straight, ob::plannerNonTerminatingCondition()),
+                             rmpd::PathPostProcessor(si).process(straight, ob::plannerNonTerminatingCondition())}) {
+    EXPECT_FALSE(result.valid);
+    EXPECT_EQ(result.stage, "invalid");
+    EXPECT_NE(result.message.find("validity check"), std::string::npos) << result.message;
+    EXPECT_EQ(result.path.getStateCount(), 2u);
+  }
+}
+
 }  // namespace
