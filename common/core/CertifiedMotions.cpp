@@ -32,7 +32,7 @@ ob::MotionValidatorPtr makeCertifyingMotionValidator(ob::SpaceInformation* si) {
     settings.margin = checker->margin();
     settings.contactTolerance = kContactTolerance * scale;
     settings.maxQueryDistance = kMaxQueryDistance * scale;
-    return std::make_shared<ContinuousMotionValidator>(si, *oracle, settings, si->getMotionValidator());
+    return std::make_shared<ContinuousMotionValidator>(si, *oracle, settings);
   }
   auto own = si->getMotionValidator();
   if (std::dynamic_pointer_cast<ExactMotionValidator>(own)) return own;

@@ -2,6 +2,8 @@
 
 #include <ompl/base/State.h>
 
+#include <Eigen/Core>
+
 namespace rmpd {
 
 /** The two exact quantities that prove a motion free without sampling it (ContinuousMotionValidator):
@@ -23,6 +25,11 @@ class ClearanceOracle {
    * `to`, as the state space interpolates it. The bound is linear in the motion: the part between
    * fractions u and v of it travels at most (v - u) times this. */
   virtual double sweepBound(const ompl::base::State* from, const ompl::base::State* to) const = 0;
+
+  /** Where one point of the robot is at `state` (for a rigid body, its frame's origin). It travels no
+   * farther than any point, so no farther than sweepBound(): states whose points lie far apart are
+   * far apart in the bound too, which lets a cache of distances index them by this point. */
+  virtual Eigen::Vector3d robotPoint(const ompl::base::State* state) const = 0;
 
   /** The robot's size (its radius): the unit in which a validator's tolerances are set, so that
    * they mean the same in a scene in metres and in one in centimetres. */

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "common/core/CountingValidityChecker.h"
+#include "common/core/MiddleOutOrder.h"
 
 namespace ob = ompl::base;
 
@@ -27,35 +28,67 @@ struct Stretch {
 
 }  // namespace
 
-ContinuousMotionValidator::ContinuousMotionValidator(ob::SpaceInformation* si, const ClearanceOracle& oracle,
-                                                     Settings settings, ob::MotionValidatorPtr screen)
-    : MotionValidator(si),
-      oracle_(oracle),
-      settings_(settings),
-      screen_(std::move(screen)),
-      counter_(dynamic_cast<const CountingValidityChecker*>(si->getStateValidityChecker().get())) {
-  if (!(settings_.margin >= 0.0) || !std::isfinite(settings_.margin))
+namespace {
+
+const ContinuousMotionValidator::Settings& checked(const ContinuousMotionValidator::Settings& settings) {
+  if (!(settings.margin >= 0.0) || !std::isfinite(settings.margin))
     throw std::invalid_argument("ContinuousMotionValidator: the margin must be finite and at least 0");
-  if (!(settings_.contactTolerance > 0.0) || !std::isfinite(settings_.contactTolerance))
+  if (!(settings.contactTolerance > 0.0) || !std::isfinite(settings.contactTolerance))
     throw std::invalid_argument("ContinuousMotionValidator: the contact tolerance must be positive");
-  if (!(settings_.maxQueryDistance > settings_.contactTolerance) || !std::isfinite(settings_.maxQueryDistance))
+  if (!(settings.maxQueryDistance > settings.contactTolerance) || !std::isfinite(settings.maxQueryDistance))
     throw std::invalid_argument("ContinuousMotionValidator: the query distance must exceed the contact tolerance");
-  if (settings_.maxDepth == 0 || settings_.maxDepth > 60)
+  if (settings.maxDepth == 0 || settings.maxDepth > 60)
     throw std::invalid_argument("ContinuousMotionValidator: the bisection depth must be in 1..60");
+  return settings;
 }
 
+}  // namespace
+
+ContinuousMotionValidator::ContinuousMotionValidator(ob::SpaceInformation* si, const ClearanceOracle& oracle,
+                                                     Settings settings)
+    : MotionValidator(si),
+      oracle_(oracle),
+      settings_(checked(settings)),
+      counter_(dynamic_cast<const CountingValidityChecker*>(si->getStateValidityChecker().get())),
+      // A query never asks for more than maxQueryDistance, so no certificate holds more.
+      certificates_(si, oracle, settings_.maxQueryDistance) {}
+
 double ContinuousMotionValidator::slack(const ob::State* state, double need) const {
-  queries_.fetch_add(1, std::memory_order_relaxed);
-  if (counter_ != nullptr) counter_->countCheck();
   if (!si_->satisfiesBounds(state)) return 0.0;
   // Ask for a little more than is needed, so that a state that has it proves the stretch outright.
   const double cap = std::clamp(need + 2.0 * settings_.contactTolerance, 2.0 * settings_.contactTolerance,
                                 settings_.maxQueryDistance);
-  return oracle_.distanceUpTo(state, settings_.margin + cap) - settings_.margin;
+  const SafetyCertificates::Bound known = certificates_.lowerBound(state);
+  if (known.exact || (known.slack > settings_.contactTolerance && known.slack >= std::min(need, cap)))
+    return known.slack;
+  queries_.fetch_add(1, std::memory_order_relaxed);
+  if (counter_ != nullptr) counter_->countCheck();
+  const double distance = oracle_.distanceUpTo(state, settings_.margin + cap);
+  const double slack = distance - settings_.margin;
+  certificates_.add(state, slack, distance < settings_.margin + cap);
+  return slack;
+}
+
+bool ContinuousMotionValidator::isKnownFreeOrValid(const ob::State* state) const {
+  if (si_->satisfiesBounds(state) && certificates_.lowerBound(state).slack > 0.0) return true;
+  return si_->isValid(state);
+}
+
+bool ContinuousMotionValidator::passesScreen(const ob::State* s1, const ob::State* s2) const {
+  if (!isKnownFreeOrValid(s2)) return false;
+  const auto& space = si_->getStateSpace();
+  const int n = static_cast<int>(space->validSegmentCount(s1, s2));
+  ob::State* work = si_->allocState();
+  const bool free = visitMiddleOut(1, n - 1, [&](int j) {
+    space->interpolate(s1, s2, static_cast<double>(j) / n, work);
+    return isKnownFreeOrValid(work);
+  });
+  si_->freeState(work);
+  return free;
 }
 
 bool ContinuousMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
-  if (screen_ && !screen_->checkMotion(s1, s2)) {
+  if (settings_.screen && !passesScreen(s1, s2)) {
     invalid_++;
     return false;
   }

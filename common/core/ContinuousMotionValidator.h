@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "common/core/ClearanceOracle.h"
+#include "common/core/SafetyCertificates.h"
 
 namespace rmpd {
 
@@ -30,8 +31,14 @@ class CountingValidityChecker;
  * distance within `contactTolerance` of the margin, is not proved: the motion is reported invalid
  * (a motion that grazes an obstacle that closely is not one a robot should execute).
  *
+ * Every distance is kept as a safety certificate (SafetyCertificates): a later state close to one
+ * already measured is given the slack the certificate proves, without a query, when that is as much
+ * as the query was to ask for. The certificates live as long as the validator, so post-processing,
+ * which keeps one validator for all its operators, reuses what each operator proved.
+ *
  * Every distance query counts as one collision check on the SpaceInformation's
- * CountingValidityChecker (the one installed at construction). Thread safe as the oracle is. */
+ * CountingValidityChecker (the one installed at construction); a look-up does not. Thread safe as
+ * the oracle is. */
 class ContinuousMotionValidator : public ompl::base::MotionValidator {
  public:
   struct Settings {
@@ -39,15 +46,18 @@ class ContinuousMotionValidator : public ompl::base::MotionValidator {
     double contactTolerance = 0.0;  ///< slack below which a distance proves nothing; > 0
     double maxQueryDistance = 0.0;  ///< the largest cap asked of the oracle; > 0
     unsigned maxDepth = 20;         ///< bisection depth at most, 2^-maxDepth of a motion
+    /// Screen each motion with the discrete check at the planning resolution before proving it.
+    bool screen = true;
   };
 
-  /** `oracle` must outlive the validator (the Scene that owns it is held by the problem). `screen`, when
-   * given, is asked first and a motion it rejects is invalid without a proof: the discrete check at the
-   * planning resolution finds most blocked motions with a few collision checks, each several times
-   * cheaper than a distance query, and post-processing asks about many blocked shortcuts. Throws
+  /** `oracle` must outlive the validator (the Scene that owns it is held by the problem). With
+   * `screen`, a motion is first checked at the states the planners' middle-out discrete check
+   * visits (MiddleOutMotionValidator), and one that fails there is invalid without a proof: that
+   * finds most blocked motions with a few collision checks, each several times cheaper than a
+   * distance query, and post-processing asks about many blocked shortcuts. A screened state that a
+   * certificate proves free costs a look-up instead of a collision check. Throws
    * std::invalid_argument on settings out of range. */
-  ContinuousMotionValidator(ompl::base::SpaceInformation* si, const ClearanceOracle& oracle, Settings settings,
-                            ompl::base::MotionValidatorPtr screen = nullptr);
+  ContinuousMotionValidator(ompl::base::SpaceInformation* si, const ClearanceOracle& oracle, Settings settings);
 
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
   /** Conservative advancement from s1: the last valid state is the last one proved to be at more than
@@ -55,20 +65,26 @@ class ContinuousMotionValidator : public ompl::base::MotionValidator {
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
                    std::pair<ompl::base::State*, double>& lastValid) const override;
 
-  /** The slack (distance - margin) of `state`, asking the oracle for no more than `need` of it;
-   * counted as a collision check. Out of bounds is a slack of 0. */
+  /** A lower bound on the slack (distance - margin) of `state`, which is at least `need` when the
+   * state has that much (or as much as a query may ask for): a certificate's bound when that is
+   * enough, else the oracle's distance capped near `need`, counted as a collision check. Out of
+   * bounds is a slack of 0. */
   double slack(const ompl::base::State* state, double need) const;
 
   const Settings& settings() const { return settings_; }
   /// Distance queries made so far.
   std::uint64_t queries() const { return queries_.load(std::memory_order_relaxed); }
+  const SafetyCertificates& certificates() const { return certificates_; }
 
  private:
+  bool isKnownFreeOrValid(const ompl::base::State* state) const;
+  bool passesScreen(const ompl::base::State* s1, const ompl::base::State* s2) const;
+
   const ClearanceOracle& oracle_;
   Settings settings_;
-  ompl::base::MotionValidatorPtr screen_;
   const CountingValidityChecker* counter_;  ///< si's checker, counting the queries; nullptr if another
   mutable std::atomic<std::uint64_t> queries_{0};
+  mutable SafetyCertificates certificates_;
 };
 
 }  // namespace rmpd

@@ -116,6 +116,10 @@ double MeshScene::sweepBound(const ompl::base::State* from, const ompl::base::St
   return rigidSweepBound(space_, from, to, space_ == SpaceKind::SE2 ? planarRadius_ : radius_);
 }
 
+Eigen::Vector3d MeshScene::robotPoint(const ompl::base::State* state) const {
+  return poseFromState(space_, state).translation();
+}
+
 double MeshScene::distanceUpTo(const Eigen::Isometry3d& pose, double cap) const {
   if (!pose.matrix().allFinite() || !(cap > 0.0)) return 0.0;
   const fcl::DistanceRequestd request;  // exact: no relative or absolute error allowed

@@ -58,6 +58,7 @@ class MeshScene : public Scene, public ClearanceOracle {
 
   double distanceUpTo(const ompl::base::State* state, double cap) const override;
   double sweepBound(const ompl::base::State* from, const ompl::base::State* to) const override;
+  Eigen::Vector3d robotPoint(const ompl::base::State* state) const override;
   double lengthScale() const override { return radius_; }
 
   /** The same two queries for a pose of the robot frame in the world. A pose that is not finite

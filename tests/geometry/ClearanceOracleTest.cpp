@@ -1,7 +1,9 @@
 // MeshScene as a ClearanceOracle against FCL's exact collision check: the capped distance must never
 // call a colliding state free (at least 100,000 states of every scene, a tenth of them drawn next to
 // contact, where a bound is tested hardest), must equal the exact distance below its cap, and the
-// sweep bound must cover the travel of every robot vertex along interpolated motions.
+// sweep bound must cover the travel of every robot vertex along interpolated motions; and a safety
+// certificate's bound (a measured distance less the sweep to another state) must never exceed the
+// exact distance there.
 #include <gtest/gtest.h>
 #include <ompl/base/StateSampler.h>
 
@@ -12,6 +14,7 @@
 #include <string>
 
 #include "common/core/Problem.h"
+#include "common/core/SafetyCertificates.h"
 #include "common/geometry/MeshScene.h"
 #include "common/geometry/RigidPose.h"
 #include "common/problems/ProblemBuilder.h"
@@ -26,6 +29,8 @@ constexpr int kStates = 100000;
 constexpr int kNearContactEvery = 10;  // every 10th state is drawn next to a contact
 constexpr int kExactComparisons = 1000;
 constexpr int kMotions = 2000;
+constexpr int kCertificates = 500;
+constexpr int kCertifiedQueries = 2000;
 
 std::vector<std::string> scenes() {
   std::vector<std::string> all = {"wallhole", "corridor"};
@@ -135,6 +140,57 @@ TEST_P(ClearanceOracle, SweepBoundCoversEveryVertexAlongInterpolatedMotions) {
   for (auto* s : {from, to, u, v}) si->freeState(s);
   std::printf("[ sweep bound ] %s: largest vertex travel %.4f of the bound over %d motions\n", GetParam().c_str(),
               worst, kMotions);
+}
+
+TEST_P(ClearanceOracle, SafetyCertificatesNeverBoundAboveTheExactDistance) {
+  const auto description = rmpd::loadScene(GetParam());
+  const auto problem = rmpd::buildProblem(description);
+  const auto* scene = dynamic_cast<const rmpd::MeshScene*>(problem->scene().get());
+  ASSERT_NE(scene, nullptr);
+  const auto si = problem->makeSpaceInformation(79);
+  auto sampler = si->allocStateSampler();
+  const double largest = 0.25 * scene->lengthScale();  // what ContinuousMotionValidator asks at most
+  rmpd::SafetyCertificates certificates(si.get(), *scene, largest);
+  std::vector<std::pair<ob::State*, double>> measured;
+  ob::State* a = si->allocState();
+  ob::State* b = si->allocState();
+  ompl::RNG rng(7);
+  for (int i = 0; i < kCertificates; ++i) {
+    ob::State* state = si->allocState();
+    if (i % 2 != 0 || !sampleNearContact(*si, *scene, *sampler, state, a, b)) sampler->sampleUniform(state);
+    const double distance = scene->distanceUpTo(state, largest);
+    certificates.add(state, distance, distance < largest);
+    if (distance > 0.0)
+      measured.push_back({state, distance});
+    else
+      si->freeState(state);
+  }
+  ASSERT_GT(measured.size(), 0u);
+  ob::State* query = si->allocState();
+  ob::State* away = si->allocState();
+  int covered = 0, exactHits = 0, wrong = 0;
+  for (int i = 0; i < kCertifiedQueries; ++i) {
+    const auto& [near, distance] = measured[rng.uniformInt(0, static_cast<int>(measured.size()) - 1)];
+    // A step towards a random state that sweeps up to 1.5 times the measured distance: the bound
+    // runs from the full distance to below zero.
+    sampler->sampleUniform(away);
+    const double step = i % 10 == 0 ? 0.0 : rng.uniformReal(0.0, 1.5) * distance / scene->sweepBound(near, away);
+    si->getStateSpace()->interpolate(near, away, std::min(step, 1.0), query);
+    if (!si->satisfiesBounds(query)) continue;
+    const auto bound = certificates.lowerBound(query);
+    if (!(bound.slack > 0.0)) continue;
+    ++covered;
+    if (bound.exact) ++exactHits;
+    const double exact = scene->distanceUpTo(query, std::numeric_limits<double>::infinity());
+    if (bound.slack > exact + 1e-9 * (1.0 + exact) || !scene->isCollisionFree(query)) ++wrong;
+  }
+  for (auto& m : measured) si->freeState(m.first);
+  for (auto* s : {a, b, query, away}) si->freeState(s);
+  std::printf("[ safety certificates ] %s: %d of %d states near a certificate covered (%d exact), %d above the "
+              "exact distance\n",
+              GetParam().c_str(), covered, kCertifiedQueries, exactHits, wrong);
+  EXPECT_EQ(wrong, 0) << "a certificate bounded the distance from above";
+  EXPECT_GT(covered, kCertifiedQueries / 10) << "too few covered states to say anything";
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, ClearanceOracle, ::testing::ValuesIn(scenes()),
