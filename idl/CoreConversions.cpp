@@ -37,6 +37,7 @@ PlanOptions planOptionsOf(const msg::PlanRequest& request) {
   options.objective = request.objective;
   options.seed = request.seed;
   options.postProcess = request.postProcess;
+  options.clearanceMargin = request.clearanceMargin;
   return options;
 }
 
@@ -67,8 +68,10 @@ msg::PlanResult resultOf(const msg::PlanRequest& request, const PlanOutcome& out
     result.path = outcome.path;
     result.length = outcome.length;
     result.qsmt = outcome.qsmt;
+    result.clearance = outcome.clearance.value_or(-1.0);
   }
   result.collisionChecks = outcome.collisionChecks;
+  result.postProcessingChecks = outcome.postProcessingChecks;
   result.planningTime = outcome.planningTime;
   result.instancesRun = outcome.instancesRun;
   result.instancesSolved = outcome.instancesSolved;

@@ -58,6 +58,9 @@ struct PlanRequest {
   /** The serverId (from ServerStatus) that is to answer. Empty = every server on the domain answers
    * (with several servers, the client then gets several results for one request). */
   std::string server;
+  /** Robot padding: planning and post-processing keep at least this distance from the obstacles.
+   * 0 = none; must be finite and >= 0, and needs a scene with distance queries (not a bitmap). */
+  double clearanceMargin = 0.0;
 };
 
 /** Topic "rmpd_PlanResult", key: (clientId, requestId), partition resultPartition(clientId). */
@@ -77,6 +80,8 @@ struct PlanResult {
   std::string scene;
   std::uint64_t sceneVersion = 0;  ///< the version actually used
   std::string serverId;
+  double clearance = -1.0;  ///< the path's smallest distance to the obstacles (pathClearance); -1 = unknown
+  std::uint64_t postProcessingChecks = 0;  ///< the part of collisionChecks spent post-processing
 };
 
 /** Topic "rmpd_Cancel", key: (clientId, requestId) of the request to stop. */

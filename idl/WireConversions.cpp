@@ -200,6 +200,7 @@ msg::PlanRequest Traits<msg::PlanRequest>::fromWire(const Wire& wire) {
   }
   request.seed = wire.seed;
   request.postProcess = wire.post_process;
+  request.clearanceMargin = wire.clearance_margin;
   return request;
 }
 
@@ -217,6 +218,7 @@ Traits<msg::PlanRequest>::OwnedWire::OwnedWire(const msg::PlanRequest& r) {
   wire_.seed = r.seed;
   wire_.post_process = r.postProcess;
   wire_.server = lend(r.server);
+  wire_.clearance_margin = r.clearanceMargin;
 }
 
 // ---- PlanResult ----
@@ -249,6 +251,8 @@ msg::PlanResult Traits<msg::PlanResult>::fromWire(const Wire& wire) {
   r.scene = text(wire.scene);
   r.sceneVersion = wire.scene_version;
   r.serverId = text(wire.server_id);
+  r.clearance = wire.clearance;
+  r.postProcessingChecks = wire.post_processing_checks;
   return r;
 }
 
@@ -275,6 +279,8 @@ Traits<msg::PlanResult>::OwnedWire::OwnedWire(const msg::PlanResult& r) {
   wire_.scene = lend(r.scene);
   wire_.scene_version = r.sceneVersion;
   wire_.server_id = lend(r.serverId);
+  wire_.clearance = r.clearance;
+  wire_.post_processing_checks = r.postProcessingChecks;
 }
 
 // ---- Cancel ----

@@ -52,6 +52,9 @@ std::string checkRequestFields(const msg::PlanRequest& request, const RequestLim
   if (request.instances > limits.maxInstances)
     throw BadRequest("too many instances: " + std::to_string(request.instances) + " requested, this server allows at most " +
                      std::to_string(limits.maxInstances));
+  if (!std::isfinite(request.clearanceMargin) || request.clearanceMargin < 0.0)
+    throw BadRequest("the clearance margin must be a finite distance of at least 0, got " +
+                     std::to_string(request.clearanceMargin));
   checkFinite(request.start, "start");
   checkFinite(request.goal, "goal");
   const std::string planner = request.planner.empty() ? defaultPlannerName() : request.planner;
@@ -83,6 +86,8 @@ Query checkedQuery(const msg::PlanRequest& request, const Problem& problem) {
       if (norm < 1e-9) throw BadRequest(std::string(what) + " has a zero quaternion (qx qy qz qw all 0)");
     }
   }
+  if (request.clearanceMargin > 0.0 && problem.scene()->clearanceOracle() == nullptr)
+    throw BadRequest("scene '" + problem.name() + "' is a bitmap without distance queries, so it cannot keep a clearance margin");
   checkBounds<InvalidStart>(query.start, problem, "start");
   checkBounds<InvalidGoal>(query.goal, problem, "goal");
   return query;

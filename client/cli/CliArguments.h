@@ -53,6 +53,7 @@ struct CliArguments {
   std::string objective = "length";
   std::uint64_t seed = 0;
   bool postProcess = true;
+  double clearanceMargin = 0.0;  ///< --margin: robot padding kept by planning and post-processing
   std::string outFile;
 };
 

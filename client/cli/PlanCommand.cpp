@@ -33,6 +33,7 @@ msg::PlanRequest toRequest(const CliArguments& args) {
   request.objective = msg::objectiveFromString(args.objective).value_or(Objective::LENGTH);
   request.seed = args.seed;
   request.postProcess = args.postProcess;
+  request.clearanceMargin = args.clearanceMargin;
   return request;
 }
 
@@ -59,8 +60,12 @@ void printText(const msg::PlanResult& r, double roundTrip, std::ostream& out) {
   out << '\n';
   out << "  server " << r.serverId << ", scene " << r.scene << '@' << r.sceneVersion << ", instances "
       << r.instancesSolved << '/' << r.instancesRun << " solved\n";
-  out << std::setprecision(6) << "  length " << r.length << ", qsmt " << r.qsmt << ", collision checks "
-      << r.collisionChecks << '\n';
+  out << std::setprecision(6) << "  length " << r.length << ", qsmt " << r.qsmt << ", clearance ";
+  if (r.clearance >= 0.0)
+    out << r.clearance;
+  else
+    out << "unknown";
+  out << ", collision checks " << r.collisionChecks << " (" << r.postProcessingChecks << " post-processing)\n";
   out << "  planning " << r.planningTime << " s, server " << r.serverTime << " s, round trip " << roundTrip
       << " s\n";
   out << "  path: " << r.path.size() << " states\n";

@@ -2,6 +2,7 @@
 # OMPL-to-spdlog logging.
 add_library(rmpd_tools
   ParallelPlanner.cpp
+  PathClearance.cpp
   PathMetrics.cpp
   PathPostProcessor.cpp
   PathValidityLedger.cpp

@@ -16,6 +16,7 @@
 #include "common/planners/PlannerParameters.h"
 #include "common/planners/PlannerRegistry.h"
 #include "common/planners/SeedablePlanner.h"
+#include "common/tools/PathClearance.h"
 #include "common/tools/PathMetrics.h"
 #include "common/tools/PathPostProcessor.h"
 
@@ -49,6 +50,7 @@ struct Instance {
   ob::ProblemDefinitionPtr pdef;
   ob::PlannerPtr planner;
   InstanceOutcome outcome;
+  std::optional<og::PathGeometric> path;  ///< the post-processed path, when solved
 };
 
 double secondsSince(Clock::time_point begin) {
@@ -120,6 +122,7 @@ void runInstance(Instance& instance, const Problem& problem, const PlanOptions& 
         out.path.reserve(path.getStateCount());
         for (const ob::State* state : path.getStates())
           out.path.push_back(problem.toValues(instance.si, state));
+        instance.path = path;
         race.finished();
       } else {
         out.message = processed.message;
@@ -176,7 +179,7 @@ PlanOutcome planParallel(const Problem& problem, const Query& query, const PlanO
   for (unsigned i = 0; i < options.instances; ++i) {
     Instance& instance = instances[i];
     instance.outcome.seed = SeededSamplerAllocator::deriveSeed(options.seed, i);
-    instance.si = problem.makeSpaceInformation(instance.outcome.seed);
+    instance.si = problem.makeSpaceInformation(instance.outcome.seed, options.clearanceMargin);
     instance.pdef = problem.makeProblemDefinition(instance.si, query);
     instance.planner = allocatePlanner(name, instance.si);
     setPlannerParameters(*instance.planner, name, options.params);
@@ -271,6 +274,9 @@ PlanOutcome planParallel(const Problem& problem, const Query& query, const PlanO
     outcome.path = best.path;
     outcome.length = best.length;
     outcome.qsmt = best.qsmt;
+    // Measured once, for the path returned: the race is over, so it costs no instance its time.
+    if (const auto clearance = pathClearance(*instances[outcome.bestInstance].path))
+      outcome.clearance = clearance->value;
     outcome.message =
         summary + "; best: instance " + std::to_string(outcome.bestInstance) + " (" + best.stage + ")";
     if (cancelled.load()) outcome.message += "; cancelled after a solution was found";

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,8 @@ struct PlanOptions {
   double raceGrace = 0.5;
   std::uint64_t seed = 0;
   bool postProcess = true;
+  /// Robot padding every instance's planning and post-processing keep (CountingValidityChecker).
+  double clearanceMargin = 0.0;
   std::map<std::string, std::string> params;  ///< planner parameters (OMPL ParamSet keys)
 };
 
@@ -52,6 +55,8 @@ struct PlanOutcome {
   std::vector<std::vector<double>> path;  ///< OMPL matrix format, empty unless solved
   double length = 0.0;
   double qsmt = 0.0;
+  /// The path's minimum clearance (pathClearance()); empty when unsolved or the scene has no distances.
+  std::optional<double> clearance;
   std::uint64_t collisionChecks = 0;       ///< all instances, planning and post-processing
   std::uint64_t postProcessingChecks = 0;  ///< the part of collisionChecks spent post-processing
   double planningTime = 0.0;               ///< wall time of the whole call, seconds

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 
@@ -77,6 +78,12 @@ BenchOptions parseBenchOptions(int argc, const char* const* argv) {
       options.timeLimit = parsePositiveSeconds(flag, value());
     } else if (flag == "--seed") {
       options.seed = parseUnsigned(flag, value(), 0);
+    } else if (flag == "--margin") {
+      const std::string text = value();
+      char* end = nullptr;
+      options.margin = std::strtod(text.c_str(), &end);
+      if (end == text.c_str() || *end != '\0' || !std::isfinite(options.margin) || options.margin < 0.0)
+        throw std::invalid_argument("--margin needs a finite distance of at least 0, got '" + text + "'");
     } else if (flag == "--instances") {
       options.instances = static_cast<unsigned>(parseUnsigned(flag, value(), 1));
     } else if (flag == "--optimize-until-limit") {
@@ -121,13 +128,14 @@ usage: rmpd-bench --problem NAME|FILE.cfg --planners LIST [options]
   --time T                seconds per run (default 0.5 for 2D bitmaps, 60 for rigid bodies)
   --seed S                base seed; run i of every planner uses a seed derived from S and i (default 1)
   --instances N           instances of crmpd-par (default 4)
+  --margin M              robot padding every planner and post-processing keep (default 0; not on bitmaps)
   --optimize-until-limit LIST
                           planners that keep improving until the time limit (default rrtstar;
                           "none" for none); all others stop at their first exact solution
   --param PLANNER.KEY=VALUE
                           a planner parameter (its declareParam name), repeatable; for crmpd-par it
                           goes to every instance, e.g. --param crmpd-rrt.k=5
-  --json FILE             summary: medians over solved runs
+  --json FILE             summary: times over every run (unsolved at the limit), path medians over solved runs
   --log FILE              OMPL benchmark log (ompl_benchmark_statistics FILE -d out.db)
   --plot FILE.svg         box plots of time and length; for 2D bitmaps the map with each best path
   --save-paths DIR        every solved post-processed path as DIR/<planner>-<run>.path

@@ -26,6 +26,7 @@ struct BenchOptions {
   std::optional<double> timeLimit;  ///< seconds per run; unset = by space kind (see above)
   std::uint64_t seed = 1;
   unsigned instances = 4;  ///< for crmpd-par
+  double margin = 0.0;     ///< clearance margin (robot padding) of every run
   /// Planners that keep improving until the time limit (asymptotically optimal ones). Every other
   /// planner stops at its first exact solution. Their Time is still the time to the first solution.
   std::vector<std::string> optimizeUntilLimit = {"rrtstar"};

@@ -120,7 +120,7 @@ TEST(BenchOptions, NamesTheBadPlannerParameter) {
             std::string::npos);
 }
 
-TEST(BenchSummary, MediansOverSolvedRunsOnly) {
+TEST(BenchSummary, TimesOverEveryRunAtTheLimitAndPathMetricsOverSolvedRuns) {
   rb::PlannerRuns planner;
   planner.name = "p";
   for (double t : {3.0, 1.0, 2.0, 10.0}) {
@@ -135,8 +135,9 @@ TEST(BenchSummary, MediansOverSolvedRunsOnly) {
   const auto summary = rb::summarize(planner);
   EXPECT_EQ(summary.runs, 4u);
   EXPECT_EQ(summary.solved, 3u);
-  EXPECT_DOUBLE_EQ(*summary.timeMedian, 2.0);
-  EXPECT_DOUBLE_EQ(*summary.timeMean, 2.0);
+  EXPECT_DOUBLE_EQ(*summary.timeMedian, 2.5);  // the unsolved run counts at its time (the limit)
+  EXPECT_DOUBLE_EQ(*summary.timeMean, 4.0);
+  EXPECT_DOUBLE_EQ(*summary.timeSlowest, 10.0);
   EXPECT_DOUBLE_EQ(*summary.lengthMedian, 4.0);
   EXPECT_DOUBLE_EQ(*summary.ccMedian, 200.0);
   EXPECT_DOUBLE_EQ(*rb::median({4.0, 1.0, 3.0, 2.0}), 2.5);

@@ -153,8 +153,8 @@ TEST_P(BenchSmoke, WritesTheReportLogPlotAndValidPaths) {
   const rb::ContinuousRecheck recheck(description, problem);
   unsigned pathsChecked = 0;
   for (const auto& planner : planners) {
-    expectKeys(planner, {"name", "runs", "solved", "time_median_s", "time_mean_s", "length_median", "qsmt_median",
-                         "cc_median"},
+    expectKeys(planner, {"name", "runs", "solved", "time_median_s", "time_mean_s", "time_slowest_s", "length_median",
+                         "qsmt_median", "cc_median", "cc_post_median", "clearance_min_median"},
                "planner entry");
     ASSERT_FALSE(HasFailure());
     ASSERT_EQ(planner.find("name")->type(), Type::STRING);
@@ -165,7 +165,20 @@ TEST_P(BenchSmoke, WritesTheReportLogPlotAndValidPaths) {
     const auto solved = planner.find("solved")->asInteger();
     EXPECT_GE(solved, 0) << name;
     EXPECT_LE(solved, kRuns) << name;
-    for (const char* key : {"time_median_s", "time_mean_s", "length_median", "qsmt_median", "cc_median"}) {
+    // Times count every run (an unsolved one at the limit), so they are there even without a solution.
+    for (const char* key : {"time_median_s", "time_mean_s", "time_slowest_s"}) {
+      ASSERT_EQ(planner.find(key)->type(), Type::REAL) << name << "." << key;
+      EXPECT_GT(planner.find(key)->asNumber(), 0.0) << name << "." << key;
+    }
+    // Bitmaps have no distance queries, so no clearance; the mesh scenes always do.
+    const bool hasDistances = problemName != "narrow2d";
+    if (solved > 0 && hasDistances) {
+      ASSERT_EQ(planner.find("clearance_min_median")->type(), Type::REAL) << name;
+      EXPECT_GT(planner.find("clearance_min_median")->asNumber(), 0.0) << name << ": a proved path keeps off the walls";
+    } else {
+      EXPECT_TRUE(planner.find("clearance_min_median")->isNull()) << name;
+    }
+    for (const char* key : {"length_median", "qsmt_median", "cc_median", "cc_post_median"}) {
       const auto* value = planner.find(key);
       if (solved == 0) {
         EXPECT_TRUE(value->isNull()) << name << "." << key << " must be null without a solved run";
@@ -176,7 +189,6 @@ TEST_P(BenchSmoke, WritesTheReportLogPlotAndValidPaths) {
       }
     }
     if (solved > 0) {
-      EXPECT_GT(planner.find("time_median_s")->asNumber(), 0.0) << name;
       EXPECT_GE(planner.find("cc_median")->asNumber(), 1.0) << name;
     }
 

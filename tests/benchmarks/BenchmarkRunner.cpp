@@ -16,6 +16,7 @@
 #include "common/planners/PlannerRegistry.h"
 #include "common/planners/SeedablePlanner.h"
 #include "common/tools/ParallelPlanner.h"
+#include "common/tools/PathClearance.h"
 #include "common/tools/PathMetrics.h"
 #include "common/tools/PathPostProcessor.h"
 #include "tests/benchmarks/BenchOptions.h"
@@ -100,7 +101,7 @@ RunRecord BenchmarkRunner::run(const std::string& name, unsigned runIndex) const
 
 RunRecord BenchmarkRunner::runPlanner(const std::string& name, std::uint64_t seed) const {
   RunRecord record;
-  auto si = problem_->makeSpaceInformation(seed);
+  auto si = problem_->makeSpaceInformation(seed, settings_.margin);
   auto pdef = problem_->makeProblemDefinition(si, query_);
 
   // Path length for everyone. A threshold nothing beats keeps an optimising planner improving until
@@ -138,29 +139,33 @@ RunRecord BenchmarkRunner::runPlanner(const std::string& name, std::uint64_t see
   record.solved = status == ob::PlannerStatus::EXACT_SOLUTION && pdef->hasExactSolution();
   record.firstSolutionTime = record.solved ? firstSolution.value_or(record.planningTime) : kUnknown;
   if (!record.solved) {
-    record.rawLength = record.length = record.qsmt = record.postProcessingTime = kUnknown;
+    record.rawLength = record.length = record.qsmt = record.postProcessingTime = record.clearance = kUnknown;
     record.collisionChecks = collisionChecks(*si);
     return record;
   }
 
   const og::PathGeometric raw = *pdef->getSolutionPath()->as<og::PathGeometric>();
   record.rawLength = pathLength(raw);
+  const std::uint64_t planningChecks = collisionChecks(*si);
   const auto postStart = Clock::now();
   const PathPostProcessor postProcessor(si, seed);
   auto processed = postProcessor.process(raw, ob::plannerNonTerminatingCondition());
   record.postProcessingTime = secondsSince(postStart);
   record.collisionChecks = collisionChecks(*si);
+  record.postProcessingChecks = record.collisionChecks - planningChecks;
   if (!processed.valid) {
     // The planner's own path failed the check: not a solution, whatever the planner said.
     record.solved = false;
     record.status = "invalid path returned: " + processed.message;
-    record.length = record.qsmt = kUnknown;
+    record.length = record.qsmt = record.clearance = kUnknown;
     return record;
   }
   record.time = record.firstSolutionTime + record.postProcessingTime;
   record.postProcessingStage = processed.stage;
   record.length = pathLength(processed.path);
   record.qsmt = smoothnessQsmt(processed.path);
+  const auto clearance = pathClearance(processed.path);
+  record.clearance = clearance ? clearance->value : kUnknown;
   for (const auto* state : processed.path.getStates()) record.path.push_back(problem_->toValues(si, state));
   return record;
 }
@@ -173,6 +178,7 @@ RunRecord BenchmarkRunner::runParallel(std::uint64_t seed) const {
   options.objective = Objective::LENGTH;
   options.seed = seed;
   options.postProcess = true;
+  options.clearanceMargin = settings_.margin;
   options.params = paramsOf(kParallelPlannerName);
 
   RunRecord record;
@@ -193,14 +199,16 @@ RunRecord BenchmarkRunner::runParallel(std::uint64_t seed) const {
   record.time = outcome.planningTime;
   record.firstSolutionTime = record.postProcessingTime = record.rawLength = kUnknown;
   record.collisionChecks = outcome.collisionChecks;
+  record.postProcessingChecks = outcome.postProcessingChecks;
   if (record.solved) {
     record.length = outcome.length;
     record.qsmt = outcome.qsmt;
+    record.clearance = outcome.clearance.value_or(kUnknown);
     record.postProcessingStage = "best of " + std::to_string(outcome.instancesSolved) + "/" +
                                  std::to_string(outcome.instancesRun);
     record.path = outcome.path;
   } else {
-    record.length = record.qsmt = kUnknown;
+    record.length = record.qsmt = record.clearance = kUnknown;
   }
   return record;
 }

@@ -21,6 +21,7 @@ class BenchmarkRunner {
     double timeLimit = 0.5;
     std::uint64_t seed = 1;
     unsigned instances = 4;
+    double margin = 0.0;  ///< clearance every planner and post-processing keep (CountingValidityChecker)
     std::vector<std::string> optimizeUntilLimit;
     /// Planner parameters by planner name (crmpd-par: its instances'), set on every run's planner.
     std::map<std::string, std::map<std::string, std::string>> plannerParams;

@@ -26,9 +26,12 @@ JsonValue makeJsonReport(const std::string& problem, unsigned runs, double timeL
     entry.set("solved", planner.solved);
     entry.set("time_median_s", orNull(planner.timeMedian));
     entry.set("time_mean_s", orNull(planner.timeMean));
+    entry.set("time_slowest_s", orNull(planner.timeSlowest));
     entry.set("length_median", orNull(planner.lengthMedian));
     entry.set("qsmt_median", orNull(planner.qsmtMedian));
     entry.set("cc_median", orNull(planner.ccMedian));
+    entry.set("cc_post_median", orNull(planner.postCcMedian));
+    entry.set("clearance_min_median", orNull(planner.clearanceMedian));
     entries.push_back(std::move(entry));
   }
   report.set("planners", std::move(entries));

@@ -29,22 +29,28 @@ PlannerSummary summarize(const PlannerRuns& planner) {
   PlannerSummary summary;
   summary.name = planner.name;
   summary.runs = static_cast<unsigned>(planner.runs.size());
-  std::vector<double> times, lengths, qsmts, checks, firstSolutions, postProcessing;
+  std::vector<double> times, lengths, qsmts, checks, postChecks, clearances, firstSolutions, postProcessing;
   for (const auto& run : planner.runs) {
+    // The paper's protocol: an unsolved run counts at the time limit (BenchmarkRunner::run sets it).
+    times.push_back(run.time);
     if (!run.solved) continue;
     ++summary.solved;
     if (std::isfinite(run.firstSolutionTime)) firstSolutions.push_back(run.firstSolutionTime);
     if (std::isfinite(run.postProcessingTime)) postProcessing.push_back(run.postProcessingTime);
-    times.push_back(run.time);
+    if (std::isfinite(run.clearance)) clearances.push_back(run.clearance);
+    postChecks.push_back(static_cast<double>(run.postProcessingChecks));
     lengths.push_back(run.length);
     qsmts.push_back(run.qsmt);
     checks.push_back(static_cast<double>(run.collisionChecks));
   }
   summary.timeMedian = median(times);
   summary.timeMean = mean(times);
+  if (!times.empty()) summary.timeSlowest = *std::max_element(times.begin(), times.end());
   summary.lengthMedian = median(lengths);
   summary.qsmtMedian = median(qsmts);
   summary.ccMedian = median(checks);
+  summary.postCcMedian = median(postChecks);
+  summary.clearanceMedian = median(clearances);
   summary.firstSolutionMedian = median(firstSolutions);
   summary.postProcessingMedian = median(postProcessing);
   return summary;

@@ -8,17 +8,21 @@
 
 namespace rmpd::bench {
 
-/** What the JSON report and the table show of one planner: medians (and the mean time) over its
- * solved runs; empty when no run solved. */
+/** What the JSON report and the table show of one planner. Times are over every run, an unsolved
+ * run counted at the time limit (the paper's protocol); the path's metrics are medians over the
+ * solved runs, empty when no run solved. */
 struct PlannerSummary {
   std::string name;
   unsigned runs = 0;
   unsigned solved = 0;
   std::optional<double> timeMedian;
   std::optional<double> timeMean;
+  std::optional<double> timeSlowest;  ///< the slowest run (the heavy tail of randomised planners)
   std::optional<double> lengthMedian;
   std::optional<double> qsmtMedian;
   std::optional<double> ccMedian;
+  std::optional<double> postCcMedian;     ///< the part of #CC spent post-processing
+  std::optional<double> clearanceMedian;  ///< of each path's minimum clearance (pathClearance())
   /// Where the time goes (not in the JSON): the planner's first solution and the post-processing.
   /// Empty for crmpd-par, whose runner reports only its total.
   std::optional<double> firstSolutionMedian;

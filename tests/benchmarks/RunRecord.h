@@ -20,7 +20,9 @@ struct RunRecord {
   double rawLength = 0.0;           ///< of the planner's own path
   double length = 0.0;              ///< of the post-processed path
   double qsmt = 0.0;                ///< of the post-processed path
+  double clearance = 0.0;           ///< the post-processed path's minimum clearance; NaN where unknown
   std::uint64_t collisionChecks = 0;  ///< planning and post-processing
+  std::uint64_t postProcessingChecks = 0;  ///< the part of collisionChecks spent post-processing
   std::string postProcessingStage;    ///< "raw", "shortcut" or "smoothed"
   std::vector<std::vector<double>> path;  ///< post-processed, OMPL matrix format
 };

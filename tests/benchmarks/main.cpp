@@ -76,6 +76,7 @@ int runBenchmark(const BenchOptions& options) {
   settings.timeLimit = timeLimit;
   settings.seed = options.seed;
   settings.instances = options.instances;
+  settings.margin = options.margin;
   settings.optimizeUntilLimit = options.optimizeUntilLimit;
   settings.plannerParams = options.plannerParams;
   const BenchmarkRunner runner(problem, settings);
@@ -93,6 +94,7 @@ int runBenchmark(const BenchOptions& options) {
   info.seed = options.seed;
   info.startTime = ompl::time::now();
   info.parameters["instances INTEGER"] = std::to_string(options.instances);
+  info.parameters["margin REAL"] = std::to_string(options.margin);
 
   std::cerr << "[rmpd-bench] " << problem->name() << " (" << toString(problem->space()) << "): "
             << options.planners.size() << " planners x " << options.runs << " runs, " << timeLimit
@@ -128,7 +130,7 @@ int runBenchmark(const BenchOptions& options) {
   std::ostringstream title;
   title << "rmpd-bench " << options.problem << " (" << toString(problem->space()) << "): " << options.runs
         << " runs per planner, " << timeLimit << " s per run, seed " << options.seed
-        << "; columns normalised to the best (*), medians over solved runs; wall time " << info.totalDuration << " s";
+        << "; columns normalised to the best (*); times are medians over every run, an unsolved one at the limit, the rest medians over solved runs; wall time " << info.totalDuration << " s";
   printResultTable(std::cout, title.str(), summaries);
   return 0;
 }

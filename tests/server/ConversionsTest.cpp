@@ -88,7 +88,9 @@ TEST(WireConversionTest, RequestsResultsCancelsAndStatusSurviveTheWire) {
   request.seed = 1234567890123ull;
   request.postProcess = false;
   request.server = "rmpd-server@host:1";
+  request.clearanceMargin = 0.125;
   const msg::PlanRequest r = throughWire(request);
+  EXPECT_EQ(r.clearanceMargin, 0.125);
   EXPECT_EQ(r.server, request.server);
   EXPECT_EQ(r.clientId, request.clientId);
   EXPECT_EQ(r.requestId, request.requestId);
@@ -119,7 +121,11 @@ TEST(WireConversionTest, RequestsResultsCancelsAndStatusSurviveTheWire) {
   result.scene = "x";
   result.sceneVersion = 4;
   result.serverId = "srv";
+  result.clearance = 0.0625;
+  result.postProcessingChecks = 1234;
   const msg::PlanResult back = throughWire(result);
+  EXPECT_EQ(back.clearance, 0.0625);
+  EXPECT_EQ(back.postProcessingChecks, 1234u);
   EXPECT_EQ(back.status, result.status);
   EXPECT_EQ(back.message, result.message);
   EXPECT_EQ(back.path, result.path);

@@ -234,6 +234,9 @@ TEST_F(ServerProcessTest, AnswersEveryBadInputWithItsStatusAndKeepsServing) {
       {"zero budget", [](auto& r) { r.timeBudget = 0.0; }, msg::PlanStatus::BAD_REQUEST},
       {"negative budget", [](auto& r) { r.timeBudget = -3.0; }, msg::PlanStatus::BAD_REQUEST},
       {"too many instances", [](auto& r) { r.instances = 100000; }, msg::PlanStatus::BAD_REQUEST},
+      {"negative margin", [](auto& r) { r.clearanceMargin = -0.1; }, msg::PlanStatus::BAD_REQUEST},
+      {"NaN margin", [nan](auto& r) { r.clearanceMargin = nan; }, msg::PlanStatus::BAD_REQUEST},
+      {"margin on a bitmap", [](auto& r) { r.clearanceMargin = 0.01; }, msg::PlanStatus::BAD_REQUEST},
   };
   std::uint64_t id = 10;
   for (const auto& c : cases) {
@@ -262,6 +265,24 @@ TEST_F(ServerProcessTest, AnswersEveryBadInputWithItsStatusAndKeepsServing) {
 
   const msg::PlanResult fine = client.plan(request(99, "narrow2d"));
   EXPECT_EQ(fine.status, msg::PlanStatus::SOLVED) << fine.message;
+}
+
+TEST_F(ServerProcessTest, KeepsTheRequestedMarginAndReportsThePathsClearance) {
+  startServer(207);
+  TestClient client(207, "careful");
+  const auto writer = publishScene(client, msg::Scene{builtinScene("wallhole"), 1});
+  ASSERT_TRUE(client.waitSceneReady("wallhole", 1, 60s));
+  const msg::PlanResult plain = client.plan(request(1, "wallhole", 20.0));
+  ASSERT_EQ(plain.status, msg::PlanStatus::SOLVED) << plain.message;
+  EXPECT_GE(plain.clearance, 0.0) << "a mesh scene's result reports its clearance";
+  EXPECT_GT(plain.postProcessingChecks, 0u);
+  EXPECT_LT(plain.postProcessingChecks, plain.collisionChecks);
+
+  msg::PlanRequest padded = request(2, "wallhole", 20.0);
+  padded.clearanceMargin = 0.03;
+  const msg::PlanResult kept = client.plan(padded);
+  ASSERT_EQ(kept.status, msg::PlanStatus::SOLVED) << kept.message;
+  EXPECT_GT(kept.clearance, 0.03) << "the path comes closer to the walls than the margin asked";
 }
 
 TEST_F(ServerProcessTest, CancelStopsARunningRequestPromptly) {

@@ -2,6 +2,7 @@ add_executable(test_tools
   ParallelPlannerTest.cpp
   PathMetricsTest.cpp
   PathPostProcessorTest.cpp
+  PathClearanceTest.cpp
   PathProofTest.cpp
   PathValidityLedgerTest.cpp
   SpdlogOutputHandlerTest.cpp

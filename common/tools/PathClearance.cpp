@@ -1,0 +1,88 @@
+#include "common/tools/PathClearance.h"
+
+#include <ompl/base/SpaceInformation.h>
+
+#include <algorithm>
+#include <limits>
+#include <queue>
+#include <vector>
+
+#include "common/core/CountingValidityChecker.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace rmpd {
+
+namespace {
+
+constexpr double kAbsoluteTolerance = 1e-4;  // of the robot's radius
+constexpr double kRelativeTolerance = 0.01;  // of the clearance
+
+/** Fractions [a, b] of motion `motion`, with the distances measured at its ends. */
+struct Stretch {
+  std::size_t motion;
+  double a, b;
+  double distanceA, distanceB;
+  double bound;  ///< no state of the stretch is closer than this
+  bool operator>(const Stretch& other) const { return bound > other.bound; }
+};
+
+}  // namespace
+
+std::optional<PathClearance> pathClearance(const og::PathGeometric& path, std::optional<double> tolerance,
+                                           std::uint64_t maxQueries) {
+  const ob::SpaceInformationPtr& si = path.getSpaceInformation();
+  const auto* checker = dynamic_cast<const CountingValidityChecker*>(si->getStateValidityChecker().get());
+  const ClearanceOracle* oracle = checker != nullptr ? checker->scene()->clearanceOracle() : nullptr;
+  if (oracle == nullptr || path.getStateCount() == 0) return std::nullopt;
+
+  PathClearance result;
+  const double infinity = std::numeric_limits<double>::infinity();
+  double smallest = infinity;
+  // Each query is capped at the smallest distance found so far: a state farther away than that
+  // cannot be the closest, and the cap makes FCL skip everything beyond it.
+  const auto measure = [&](const ob::State* state) {
+    ++result.queries;
+    const double d = si->satisfiesBounds(state) ? oracle->distanceUpTo(state, smallest) : 0.0;
+    smallest = std::min(smallest, d);
+    return d;
+  };
+  const auto slack = [&]() {
+    return tolerance.value_or(std::max(kAbsoluteTolerance * oracle->lengthScale(), kRelativeTolerance * smallest));
+  };
+
+  std::vector<double> waypoint(path.getStateCount());
+  for (std::size_t i = 0; i < waypoint.size(); ++i) waypoint[i] = measure(path.getState(i));
+  std::vector<double> sweep(path.getStateCount() - 1);
+  std::priority_queue<Stretch, std::vector<Stretch>, std::greater<>> todo;
+  const auto push = [&](std::size_t motion, double a, double b, double da, double db) {
+    const double travel = (b - a) * sweep[motion];
+    todo.push({motion, a, b, da, db, std::max(0.0, 0.5 * (da + db - travel))});
+  };
+  for (std::size_t i = 0; i < sweep.size(); ++i) {
+    sweep[i] = oracle->sweepBound(path.getState(i), path.getState(i + 1));
+    push(i, 0.0, 1.0, waypoint[i], waypoint[i + 1]);
+  }
+
+  ob::State* work = si->allocState();
+  double lowerBound = smallest;
+  while (!todo.empty()) {
+    const Stretch s = todo.top();
+    if (s.bound >= smallest - slack()) break;  // no stretch left can come closer by more than the tolerance
+    if (result.queries >= maxQueries || smallest == 0.0) break;
+    todo.pop();
+    const double middle = 0.5 * (s.a + s.b);
+    si->getStateSpace()->interpolate(path.getState(s.motion), path.getState(s.motion + 1), middle, work);
+    const double d = measure(work);
+    push(s.motion, s.a, middle, s.distanceA, d);
+    push(s.motion, middle, s.b, d, s.distanceB);
+  }
+  si->freeState(work);
+  if (!todo.empty()) lowerBound = std::min(smallest, todo.top().bound);
+  result.value = smallest;
+  result.lowerBound = smallest == 0.0 ? 0.0 : lowerBound;
+  return result;
+}
+
+}  // namespace rmpd
