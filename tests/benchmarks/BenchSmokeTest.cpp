@@ -154,7 +154,7 @@ TEST_P(BenchSmoke, WritesTheReportLogPlotAndValidPaths) {
   unsigned pathsChecked = 0;
   for (const auto& planner : planners) {
     expectKeys(planner, {"name", "runs", "solved", "time_median_s", "time_mean_s", "time_slowest_s", "length_median",
-                         "qsmt_median", "cc_median", "cc_post_median", "clearance_min_median"},
+                         "qsmt_median", "cc_median", "cc_post_median", "cc_proof_median", "clearance_min_median"},
                "planner entry");
     ASSERT_FALSE(HasFailure());
     ASSERT_EQ(planner.find("name")->type(), Type::STRING);
@@ -178,7 +178,7 @@ TEST_P(BenchSmoke, WritesTheReportLogPlotAndValidPaths) {
     } else {
       EXPECT_TRUE(planner.find("clearance_min_median")->isNull()) << name;
     }
-    for (const char* key : {"length_median", "qsmt_median", "cc_median", "cc_post_median"}) {
+    for (const char* key : {"length_median", "qsmt_median", "cc_median", "cc_post_median", "cc_proof_median"}) {
       const auto* value = planner.find(key);
       if (solved == 0) {
         EXPECT_TRUE(value->isNull()) << name << "." << key << " must be null without a solved run";

@@ -36,6 +36,17 @@ double secondsSince(Clock::time_point start) {
 
 constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
 
+/** The checks that proving `path` (OMPL matrix format) free costs on a fresh SpaceInformation: no
+ * certificates, no remembered motions. */
+std::uint64_t checksToProve(const Problem& problem, double margin, const std::vector<std::vector<double>>& path) {
+  const auto si = problem.makeSpaceInformation(0, margin);
+  og::PathGeometric states(si);
+  for (const auto& values : path) states.append(problem.toState(si, values).get());
+  const PathPostProcessor prover(si, 0);
+  prover.certify(states, ob::plannerNonTerminatingCondition());
+  return collisionChecks(*si);
+}
+
 }  // namespace
 
 BenchmarkRunner::BenchmarkRunner(ProblemPtr problem, Settings settings)
@@ -167,6 +178,7 @@ RunRecord BenchmarkRunner::runPlanner(const std::string& name, std::uint64_t see
   const auto clearance = pathClearance(processed.path);
   record.clearance = clearance ? clearance->value : kUnknown;
   for (const auto* state : processed.path.getStates()) record.path.push_back(problem_->toValues(si, state));
+  record.proofChecks = checksToProve(*problem_, settings_.margin, record.path);
   return record;
 }
 
@@ -207,6 +219,7 @@ RunRecord BenchmarkRunner::runParallel(std::uint64_t seed) const {
     record.postProcessingStage = "best of " + std::to_string(outcome.instancesSolved) + "/" +
                                  std::to_string(outcome.instancesRun);
     record.path = outcome.path;
+    record.proofChecks = checksToProve(*problem_, settings_.margin, record.path);
   } else {
     record.length = record.qsmt = record.clearance = kUnknown;
   }

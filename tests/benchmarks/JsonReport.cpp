@@ -31,6 +31,7 @@ JsonValue makeJsonReport(const std::string& problem, unsigned runs, double timeL
     entry.set("qsmt_median", orNull(planner.qsmtMedian));
     entry.set("cc_median", orNull(planner.ccMedian));
     entry.set("cc_post_median", orNull(planner.postCcMedian));
+    entry.set("cc_proof_median", orNull(planner.proofCcMedian));
     entry.set("clearance_min_median", orNull(planner.clearanceMedian));
     entries.push_back(std::move(entry));
   }

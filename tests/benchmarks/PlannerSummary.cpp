@@ -29,7 +29,7 @@ PlannerSummary summarize(const PlannerRuns& planner) {
   PlannerSummary summary;
   summary.name = planner.name;
   summary.runs = static_cast<unsigned>(planner.runs.size());
-  std::vector<double> times, lengths, qsmts, checks, postChecks, clearances, firstSolutions, postProcessing;
+  std::vector<double> times, lengths, qsmts, checks, postChecks, proofChecks, clearances, firstSolutions, postProcessing;
   for (const auto& run : planner.runs) {
     // The paper's protocol: an unsolved run counts at the time limit (BenchmarkRunner::run sets it).
     times.push_back(run.time);
@@ -39,6 +39,7 @@ PlannerSummary summarize(const PlannerRuns& planner) {
     if (std::isfinite(run.postProcessingTime)) postProcessing.push_back(run.postProcessingTime);
     if (std::isfinite(run.clearance)) clearances.push_back(run.clearance);
     postChecks.push_back(static_cast<double>(run.postProcessingChecks));
+    proofChecks.push_back(static_cast<double>(run.proofChecks));
     lengths.push_back(run.length);
     qsmts.push_back(run.qsmt);
     checks.push_back(static_cast<double>(run.collisionChecks));
@@ -50,6 +51,7 @@ PlannerSummary summarize(const PlannerRuns& planner) {
   summary.qsmtMedian = median(qsmts);
   summary.ccMedian = median(checks);
   summary.postCcMedian = median(postChecks);
+  summary.proofCcMedian = median(proofChecks);
   summary.clearanceMedian = median(clearances);
   summary.firstSolutionMedian = median(firstSolutions);
   summary.postProcessingMedian = median(postProcessing);

@@ -22,6 +22,7 @@ struct PlannerSummary {
   std::optional<double> qsmtMedian;
   std::optional<double> ccMedian;
   std::optional<double> postCcMedian;     ///< the part of #CC spent post-processing
+  std::optional<double> proofCcMedian;    ///< proving the returned path alone, from nothing known
   std::optional<double> clearanceMedian;  ///< of each path's minimum clearance (pathClearance())
   /// Where the time goes (not in the JSON): the planner's first solution and the post-processing.
   /// Empty for crmpd-par, whose runner reports only its total.

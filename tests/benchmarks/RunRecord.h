@@ -23,6 +23,9 @@ struct RunRecord {
   double clearance = 0.0;           ///< the post-processed path's minimum clearance; NaN where unknown
   std::uint64_t collisionChecks = 0;  ///< planning and post-processing
   std::uint64_t postProcessingChecks = 0;  ///< the part of collisionChecks spent post-processing
+  /// What proving the returned path free costs alone, from nothing known (not part of collisionChecks):
+  /// the floor of any certification.
+  std::uint64_t proofChecks = 0;
   std::string postProcessingStage;    ///< "raw", "shortcut" or "smoothed"
   std::vector<std::vector<double>> path;  ///< post-processed, OMPL matrix format
 };
