@@ -103,4 +103,50 @@ SceneDescription makeCorridorScene() {
   return scene;
 }
 
+SceneDescription makeCageScene() {
+  // Metres (see makeWallholeScene() for the scale: here a check's step, 1 % of the space's extent,
+  // moves a robot point at most about 0.16 * (1 + 2 * 0.46) = 0.31 m, less than a wall and the robot
+  // are thick together, 0.5 m). Bounds 14 x 8 x 3. The cage is a closed box x in [4, 9], y in [2, 6],
+  // z in [0.5, 2.5] with walls 0.2 thick (thinner than the robot: FCL only sees surfaces that touch).
+  // Its only opening is a 1 x 1 hole in the wall at x = 4, facing away from the goal, and a neck, a
+  // square tube 1 m long, leads from the hole into the cage, as the lips of a bug trap do: inside, a
+  // planner drawn towards the goal keeps hitting the wall at x = 9.
+  constexpr double t = 0.2;
+  constexpr double x0 = 4.0, x1 = 9.0, y0 = 2.0, y1 = 6.0, z0 = 0.5, z1 = 2.5;
+  constexpr double holeY0 = 3.5, holeY1 = 4.5, holeZ0 = 1.0, holeZ1 = 2.0;
+  constexpr double neckEnd = x0 + t + 1.0;
+  SceneDescription scene;
+  scene.name = "cage";
+  scene.space = SpaceKind::SE3;
+  TriangleMesh& env = scene.environment;
+  addBox(env, x0, y0, z0, x1, y1, z0 + t);                                 // floor
+  addBox(env, x0, y0, z1 - t, x1, y1, z1);                                 // roof
+  addBox(env, x0, y0, z0 + t - kOverlap, x1, y0 + t, z1 - t + kOverlap);   // side wall, y = 2
+  addBox(env, x0, y1 - t, z0 + t - kOverlap, x1, y1, z1 - t + kOverlap);   // side wall, y = 6
+  addBox(env, x1 - t, y0 + t - kOverlap, z0 + t - kOverlap, x1, y1 - t + kOverlap, z1 - t + kOverlap);  // back, x = 9
+  // The front wall, x = 4, around the hole.
+  const double fy0 = y0 + t - kOverlap, fy1 = y1 - t + kOverlap, fz0 = z0 + t - kOverlap, fz1 = z1 - t + kOverlap;
+  addBox(env, x0, fy0, fz0, x0 + t, holeY0 + kOverlap, fz1);  // beside the hole, y < 3.5
+  addBox(env, x0, holeY1 - kOverlap, fz0, x0 + t, fy1, fz1);  // beside it, y > 4.5
+  addBox(env, x0, holeY0, fz0, x0 + t, holeY1, holeZ0 + kOverlap);  // under it
+  addBox(env, x0, holeY0, holeZ1 - kOverlap, x0 + t, holeY1, fz1);  // over it
+  // The neck: four walls round the hole's edges, from the front wall 1 m into the cage.
+  addBox(env, x0 + t - kOverlap, holeY0 - t, holeZ0 - t, neckEnd, holeY0, holeZ1 + t);  // y = 3.5 side
+  addBox(env, x0 + t - kOverlap, holeY1, holeZ0 - t, neckEnd, holeY1 + t, holeZ1 + t);  // y = 4.5 side
+  addBox(env, x0 + t - kOverlap, holeY0 - kOverlap, holeZ0 - t, neckEnd, holeY1 + kOverlap, holeZ0);  // below
+  addBox(env, x0 + t - kOverlap, holeY0 - kOverlap, holeZ1, neckEnd, holeY1 + kOverlap, holeZ1 + t);  // above
+
+  // The robot: a box 0.8 x 0.3 x 0.3, its frame at its centre; through the 1 m neck it fits in most
+  // orientations, so the trap is in where the way out is, not in how to turn.
+  TriangleMesh robot;
+  addBox(robot, -0.4, -0.15, -0.15, 0.4, 0.15, 0.15);
+  scene.robot.push_back(std::move(robot));
+
+  scene.lowerBounds = {0.0, 0.0, 0.0};
+  scene.upperBounds = {14.0, 8.0, 3.0};
+  const Eigen::Quaterniond identity = Eigen::Quaterniond::Identity();
+  scene.defaultQuery = Query{pose(7.5, 4.0, 1.5, identity), pose(12.0, 4.0, 1.5, identity)};
+  return scene;
+}
+
 }  // namespace rmpd

@@ -56,13 +56,14 @@ SceneDescription loadBitmapScene(const std::string& path) {
 }  // namespace
 
 std::vector<std::string> builtinSceneNames() {
-  return {"narrow2d", "wallhole", "corridor"};
+  return {"narrow2d", "wallhole", "corridor", "cage"};
 }
 
 SceneDescription builtinScene(const std::string& name) {
   if (name == "narrow2d") return makeNarrow2dScene();
   if (name == "wallhole") return makeWallholeScene();
   if (name == "corridor") return makeCorridorScene();
+  if (name == "cage") return makeCageScene();
   std::string known;
   for (const auto& n : builtinSceneNames()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown built-in scene '" + name + "' (known: " + known + ")");

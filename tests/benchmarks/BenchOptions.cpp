@@ -99,6 +99,8 @@ BenchOptions parseBenchOptions(int argc, const char* const* argv) {
       options.plotFile = value();
     } else if (flag == "--save-paths") {
       options.savePathsDir = value();
+    } else if (flag == "--no-recheck") {
+      options.recheck = false;
     } else if (flag == "--quiet") {
       options.quiet = true;
     } else if (flag == "--verbose") {
@@ -123,7 +125,8 @@ usage: rmpd-bench --problem NAME|FILE.cfg --planners LIST [options]
 
   --problem NAME|FILE     built-in narrow2d, wallhole, corridor, or an OMPL.app rigid-body .cfg
   --planners LIST         comma-separated, e.g. crmpd-rrt,crmpd-par,crmpd,rmpd,rrtconnect,rrt,rrtstar,prm
-                          (any registered planner; crmpd-par = best-of-N over the default planner)
+                          (any registered planner; crmpd-par = best-of-N over the default planner;
+                          ompl-rrtconnect = OMPL's RRT-Connect as OMPL.app runs it, the user's baseline)
   --runs R                runs per planner (default 30)
   --time T                seconds per run (default 0.5 for 2D bitmaps, 60 for rigid bodies)
   --seed S                base seed; run i of every planner uses a seed derived from S and i (default 1)
@@ -139,6 +142,8 @@ usage: rmpd-bench --problem NAME|FILE.cfg --planners LIST [options]
   --log FILE              OMPL benchmark log (ompl_benchmark_statistics FILE -d out.db)
   --plot FILE.svg         box plots of time and length; for 2D bitmaps the map with each best path
   --save-paths DIR        every solved post-processed path as DIR/<planner>-<run>.path
+  --no-recheck            skip the independent continuous re-check of every solved path (column
+                          "clipped": paths with a motion it cannot prove free / paths re-checked)
   --quiet                 no progress line on stderr
   --verbose               OMPL's informational messages too
 )";

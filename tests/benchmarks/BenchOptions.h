@@ -11,6 +11,11 @@ namespace rmpd::bench {
 /** The parallel best-of-N runner's name on the command line. It is not an OMPL planner: the bench
  * runs it through planParallel() over instances of defaultPlannerName(). */
 inline constexpr const char* kParallelPlannerName = "crmpd-par";
+/** OMPL's RRT-Connect as OMPL.app runs it, the baseline a user of OMPL.app would pick instead: OMPL's
+ * own DiscreteMotionValidator at the problem's resolution over the same FCL collision check,
+ * SimpleSetup::solve() and SimpleSetup::simplifySolution(), nothing of this project's. Its paths are
+ * sampled, not proved, and may clip obstacles between samples: the bench's re-check counts them. */
+inline constexpr const char* kOmplAppRrtConnectName = "ompl-rrtconnect";
 
 /** Time limit per run when --time is not given. The paper's 2D bitmap protocol is 0.5 s; for rigid
  * bodies (SE2/SE3) the paper only says "long enough for RRT* to converge", so 60 s — enough for
@@ -37,6 +42,7 @@ struct BenchOptions {
   std::string logFile;
   std::string plotFile;
   std::string savePathsDir;
+  bool recheck = true;   ///< re-check every solved path continuously (--no-recheck: not)
   bool quiet = false;    ///< no progress line
   bool verbose = false;  ///< OMPL's informational messages too
   bool help = false;

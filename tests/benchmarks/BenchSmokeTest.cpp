@@ -154,7 +154,8 @@ TEST_P(BenchSmoke, WritesTheReportLogPlotAndValidPaths) {
   unsigned pathsChecked = 0;
   for (const auto& planner : planners) {
     expectKeys(planner, {"name", "runs", "solved", "time_median_s", "time_mean_s", "time_slowest_s", "length_median",
-                         "qsmt_median", "cc_median", "cc_post_median", "cc_proof_median", "clearance_min_median"},
+                         "qsmt_median", "cc_median", "cc_post_median", "cc_proof_median", "clearance_min_median", "paths_rechecked",
+                         "paths_failing_recheck"},
                "planner entry");
     ASSERT_FALSE(HasFailure());
     ASSERT_EQ(planner.find("name")->type(), Type::STRING);
@@ -188,6 +189,12 @@ TEST_P(BenchSmoke, WritesTheReportLogPlotAndValidPaths) {
         EXPECT_GE(value->asNumber(), 0.0) << name << "." << key;
       }
     }
+    // The bench re-checks every solved mesh path itself; only OMPL.app's sampled paths may fail it.
+    const bool sampledBaseline = name == "ompl-rrtconnect";
+    EXPECT_EQ(planner.find("paths_rechecked")->asInteger(), hasDistances ? solved : 0) << name;
+    if (!sampledBaseline) {
+      EXPECT_EQ(planner.find("paths_failing_recheck")->asInteger(), 0) << name;
+    }
     if (solved > 0) {
       EXPECT_GE(planner.find("cc_median")->asNumber(), 1.0) << name;
     }
@@ -198,6 +205,7 @@ TEST_P(BenchSmoke, WritesTheReportLogPlotAndValidPaths) {
       const fs::path file = dir_ / "paths" / (name + "-" + std::to_string(run) + ".path");
       if (!fs::exists(file)) continue;
       ++saved;
+      if (sampledBaseline) continue;
       validatePath(*problem, recheck, rb::readPathFile(file.string()), file.filename().string());
       ++pathsChecked;
     }
@@ -232,10 +240,11 @@ TEST_P(BenchSmoke, WritesTheReportLogPlotAndValidPaths) {
 
 // Every planner on narrow2d at the paper's 0.5 s and on wallhole (SE3) with a short limit: failures
 // are allowed, only the outputs' form and the paths' validity are asserted. corridor with two
-// planners that solve it within seconds, so that SE(3) paths are re-validated too.
+// planners that solve it within seconds, so that SE(3) paths are re-validated too, and OMPL.app's
+// RRT-Connect, whose sampled paths are counted by the bench's re-check but may fail it.
 INSTANTIATE_TEST_SUITE_P(Problems, BenchSmoke,
                          ::testing::Values(SmokeCase{"narrow2d", 0.5, ""}, SmokeCase{"wallhole", 1.0, ""},
-                                           SmokeCase{"corridor", 5.0, "rrtconnect,crmpd-rrt"}),
+                                           SmokeCase{"corridor", 5.0, "rrtconnect,crmpd-rrt,ompl-rrtconnect"}),
                          [](const auto& info) { return info.param.problem; });
 
 TEST(BenchRunner, SetsPlannerParametersAndNamesABadOne) {

@@ -1,7 +1,10 @@
 #include "tests/benchmarks/BenchmarkRunner.h"
 
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
 
 #include <algorithm>
 #include <chrono>
@@ -60,15 +63,18 @@ BenchmarkRunner::BenchmarkRunner(ProblemPtr problem, Settings settings)
 }
 
 void BenchmarkRunner::checkPlannerName(const std::string& name) const {
-  if (name == kParallelPlannerName || isKnownPlanner(name)) return;
+  if (name == kParallelPlannerName || name == kOmplAppRrtConnectName || isKnownPlanner(name)) return;
   std::string known;
   for (const auto& planner : plannerNames()) known += planner + ", ";
-  throw std::invalid_argument("unknown planner '" + name + "' (known: " + known + kParallelPlannerName + ")");
+  throw std::invalid_argument("unknown planner '" + name + "' (known: " + known + kParallelPlannerName + ", " +
+                              kOmplAppRrtConnectName + ")");
 }
 
 void BenchmarkRunner::checkPlannerParameters(const std::string& name) const {
   checkPlannerName(name);
   if (paramsOf(name).empty()) return;
+  if (name == kOmplAppRrtConnectName)
+    throw std::invalid_argument(std::string(kOmplAppRrtConnectName) + " runs as OMPL.app does and takes no parameters");
   const std::string instanceName = name == kParallelPlannerName ? defaultPlannerName() : name;
   auto planner = allocatePlanner(instanceName, problem_->makeSpaceInformation(settings_.seed));
   setPlannerParameters(*planner, name, paramsOf(name));
@@ -87,6 +93,13 @@ bool BenchmarkRunner::optimizesUntilLimit(const std::string& name) const {
 
 std::map<std::string, std::string> BenchmarkRunner::plannerSettings(const std::string& name) const {
   std::map<std::string, std::string> settings;
+  if (name == kOmplAppRrtConnectName) {
+    og::RRTConnect planner(problem_->makeSpaceInformation(settings_.seed));
+    planner.params().getParams(settings);
+    settings["motion_validator"] = "ompl::base::DiscreteMotionValidator";
+    settings["post_processing"] = "ompl::geometric::SimpleSetup::simplifySolution()";
+    return settings;
+  }
   if (name == kParallelPlannerName) {
     settings["planner"] = defaultPlannerName();
     settings["instances"] = std::to_string(settings_.instances);
@@ -104,7 +117,9 @@ std::map<std::string, std::string> BenchmarkRunner::plannerSettings(const std::s
 RunRecord BenchmarkRunner::run(const std::string& name, unsigned runIndex) const {
   checkPlannerName(name);
   const std::uint64_t seed = SeededSamplerAllocator::deriveSeed(settings_.seed, runIndex);
-  RunRecord record = name == kParallelPlannerName ? runParallel(seed) : runPlanner(name, seed);
+  RunRecord record = name == kParallelPlannerName     ? runParallel(seed)
+                     : name == kOmplAppRrtConnectName ? runOmplApp(seed)
+                                                      : runPlanner(name, seed);
   // The paper's protocol: an unsolved run is a failure at the time limit.
   if (!record.solved) record.time = settings_.timeLimit;
   return record;
@@ -178,6 +193,57 @@ RunRecord BenchmarkRunner::runPlanner(const std::string& name, std::uint64_t see
   const auto clearance = pathClearance(processed.path);
   record.clearance = clearance ? clearance->value : kUnknown;
   for (const auto* state : processed.path.getStates()) record.path.push_back(problem_->toValues(si, state));
+  record.proofChecks = checksToProve(*problem_, settings_.margin, record.path);
+  return record;
+}
+
+RunRecord BenchmarkRunner::runOmplApp(std::uint64_t seed) const {
+  RunRecord record;
+  auto si = problem_->makeSpaceInformation(seed, settings_.margin);
+  si->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(si));
+  si->setup();
+  og::SimpleSetup setup(si);
+  setup.setStartAndGoalStates(problem_->toState(si, query_.start, "start"), problem_->toState(si, query_.goal, "goal"));
+  auto planner = std::make_shared<og::RRTConnect>(si);
+  // Its samplers are the SpaceInformation's, seeded from `seed`; the simplifier draws from OMPL's
+  // global RNG, as in OMPL.app.
+  setup.setPlanner(planner);
+
+  const auto start = Clock::now();
+  ob::PlannerStatus status;
+  try {
+    status = setup.solve(ob::timedPlannerTerminationCondition(settings_.timeLimit));
+  } catch (const std::exception& e) {
+    status = ob::PlannerStatus::CRASH;
+    record.status = std::string("crash: ") + e.what();
+  }
+  record.planningTime = record.firstSolutionTime = secondsSince(start);
+  record.statusCode = static_cast<int>(ob::PlannerStatus::StatusType(status));
+  if (record.status.empty()) record.status = status.asString();
+  record.solved = status == ob::PlannerStatus::EXACT_SOLUTION && setup.haveExactSolutionPath();
+  const std::uint64_t planningChecks = collisionChecks(*si);
+  if (!record.solved) {
+    record.firstSolutionTime = record.rawLength = record.length = record.qsmt = record.postProcessingTime =
+        record.clearance = kUnknown;
+    record.collisionChecks = planningChecks;
+    return record;
+  }
+  record.rawLength = pathLength(setup.getSolutionPath());
+  const auto postStart = Clock::now();
+  setup.simplifySolution();
+  record.postProcessingTime = secondsSince(postStart);
+  record.collisionChecks = collisionChecks(*si);
+  record.postProcessingChecks = record.collisionChecks - planningChecks;
+  // As an OMPL.app user receives it: solved, whether or not its motions clip an obstacle between
+  // samples (the bench's independent re-check says which do).
+  const og::PathGeometric& path = setup.getSolutionPath();
+  record.time = record.firstSolutionTime + record.postProcessingTime;
+  record.postProcessingStage = "simplifySolution";
+  record.length = pathLength(path);
+  record.qsmt = smoothnessQsmt(path);
+  const auto clearance = pathClearance(path);
+  record.clearance = clearance ? clearance->value : kUnknown;
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) record.path.push_back(problem_->toValues(si, path.getState(i)));
   record.proofChecks = checksToProve(*problem_, settings_.margin, record.path);
   return record;
 }

@@ -53,6 +53,7 @@ class BenchmarkRunner {
  private:
   RunRecord runPlanner(const std::string& name, std::uint64_t seed) const;
   RunRecord runParallel(std::uint64_t seed) const;
+  RunRecord runOmplApp(std::uint64_t seed) const;
   bool optimizesUntilLimit(const std::string& name) const;
   const std::map<std::string, std::string>& paramsOf(const std::string& name) const;
 

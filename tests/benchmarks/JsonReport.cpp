@@ -33,6 +33,8 @@ JsonValue makeJsonReport(const std::string& problem, unsigned runs, double timeL
     entry.set("cc_post_median", orNull(planner.postCcMedian));
     entry.set("cc_proof_median", orNull(planner.proofCcMedian));
     entry.set("clearance_min_median", orNull(planner.clearanceMedian));
+    entry.set("paths_rechecked", planner.rechecked);
+    entry.set("paths_failing_recheck", planner.recheckFailures);
     entries.push_back(std::move(entry));
   }
   report.set("planners", std::move(entries));

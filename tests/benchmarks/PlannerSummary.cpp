@@ -39,6 +39,10 @@ PlannerSummary summarize(const PlannerRuns& planner) {
     if (std::isfinite(run.postProcessingTime)) postProcessing.push_back(run.postProcessingTime);
     if (std::isfinite(run.clearance)) clearances.push_back(run.clearance);
     postChecks.push_back(static_cast<double>(run.postProcessingChecks));
+    if (run.rechecked) {
+      ++summary.rechecked;
+      if (!run.recheckFailure.empty()) ++summary.recheckFailures;
+    }
     proofChecks.push_back(static_cast<double>(run.proofChecks));
     lengths.push_back(run.length);
     qsmts.push_back(run.qsmt);

@@ -24,6 +24,8 @@ struct PlannerSummary {
   std::optional<double> postCcMedian;     ///< the part of #CC spent post-processing
   std::optional<double> proofCcMedian;    ///< proving the returned path alone, from nothing known
   std::optional<double> clearanceMedian;  ///< of each path's minimum clearance (pathClearance())
+  unsigned rechecked = 0;        ///< solved paths the independent continuous re-check ran on
+  unsigned recheckFailures = 0;  ///< of them, paths with a motion it could not prove free
   /// Where the time goes (not in the JSON): the planner's first solution and the post-processing.
   /// Empty for crmpd-par, whose runner reports only its total.
   std::optional<double> firstSolutionMedian;

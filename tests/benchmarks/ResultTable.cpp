@@ -63,7 +63,8 @@ void printResultTable(std::ostream& out, const std::string& title, const std::ve
   header << pad("planner", nameWidth, true) << pad("Time ", 10) << pad("Length ", 9) << pad("q_smt ", 9)
       << pad("#CC ", 10) << pad("SR(%)", 8) << "  |" << pad("time(s)", 11) << pad("length", 11)
       << pad("q_smt", 11) << pad("#CC", 12) << pad("solved", 9) << pad("1st sol(s)", 12) << pad("post(s)", 10)
-         << pad("slowest(s)", 12) << pad("#CC post", 10) << pad("#CC proof", 11) << pad("clearance", 11);
+         << pad("slowest(s)", 12) << pad("#CC post", 10) << pad("#CC proof", 11) << pad("clearance", 11)
+         << pad("clipped", 9);
   const std::string headerText = header.str();
   const std::size_t bar = headerText.find('|');
   out << headerText << "\n" << std::string(bar, '-') << "+" << std::string(headerText.size() - bar - 1, '-') << "\n";
@@ -76,7 +77,11 @@ void printResultTable(std::ostream& out, const std::string& title, const std::ve
         << pad(std::to_string(planner.solved) + "/" + std::to_string(planner.runs), 9)
         << pad(raw(planner.firstSolutionMedian, "%.4g"), 12) << pad(raw(planner.postProcessingMedian, "%.4g"), 10)
         << pad(raw(planner.timeSlowest, "%.4g"), 12) << pad(raw(planner.postCcMedian, "%.0f"), 10) << pad(raw(planner.proofCcMedian, "%.0f"), 11)
-        << pad(raw(planner.clearanceMedian, "%.3g"), 11) << "\n";
+        << pad(raw(planner.clearanceMedian, "%.3g"), 11)
+        << pad(planner.rechecked == 0 ? std::string("-")
+                                      : std::to_string(planner.recheckFailures) + "/" + std::to_string(planner.rechecked),
+               9)
+        << "\n";
   }
   out.flush();
 }

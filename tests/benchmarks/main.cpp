@@ -9,6 +9,7 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -20,6 +21,7 @@
 #include "common/tools/SpdlogOutputHandler.h"
 #include "tests/benchmarks/BenchOptions.h"
 #include "tests/benchmarks/BenchmarkRunner.h"
+#include "tests/benchmarks/ContinuousRecheck.h"
 #include "tests/benchmarks/JsonReport.h"
 #include "tests/benchmarks/OmplBenchmarkLog.h"
 #include "tests/benchmarks/PathFile.h"
@@ -100,6 +102,10 @@ int runBenchmark(const BenchOptions& options) {
             << options.planners.size() << " planners x " << options.runs << " runs, " << timeLimit
             << " s per run, seed " << options.seed << "\n";
 
+  // Every solved path is re-checked independently (outside the timings): a table reports how many
+  // of each planner's paths clip an obstacle between the samples its validator looked at.
+  std::optional<ContinuousRecheck> recheck;
+  if (options.recheck) recheck.emplace(scene, problem);
   std::vector<PlannerRuns> results;
   ProgressLine progress(!options.quiet);
   for (const auto& name : options.planners) {
@@ -110,6 +116,13 @@ int runBenchmark(const BenchOptions& options) {
     for (unsigned i = 0; i < options.runs; ++i) {
       progress.beginRun(i);
       RunRecord record = runner.run(name, i);
+      if (record.solved && recheck) {
+        const ContinuousRecheck::Outcome outcome = recheck->check(record.path);
+        record.rechecked = outcome.checked;
+        if (outcome.failure)
+          record.recheckFailure = outcome.failure->what + " in motion " + std::to_string(outcome.failure->motion) +
+                                  " at " + std::to_string(outcome.failure->fraction);
+      }
       progress.endRun(record.solved);
       if (record.solved && !options.savePathsDir.empty())
         writePathFile((std::filesystem::path(options.savePathsDir) / (name + "-" + std::to_string(i) + ".path")).string(),

@@ -33,7 +33,7 @@ constexpr int kCertificates = 500;
 constexpr int kCertifiedQueries = 2000;
 
 std::vector<std::string> scenes() {
-  std::vector<std::string> all = {"wallhole", "corridor"};
+  std::vector<std::string> all = {"wallhole", "corridor", "cage"};
   const fs::path shared = fs::path(RMPD_SHARED_DIR) / "omplapp" / "3D";
   for (const char* name : {"Apartment", "Easy", "Twistycool", "Twistycooler"})
     if (fs::exists(shared / (std::string(name) + ".cfg"))) all.push_back((shared / (std::string(name) + ".cfg")).string());

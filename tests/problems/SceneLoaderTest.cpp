@@ -14,7 +14,7 @@ namespace fs = std::filesystem;
 namespace {
 
 TEST(SceneLoaderTest, BuiltinNames) {
-  EXPECT_EQ(rmpd::builtinSceneNames(), (std::vector<std::string>{"narrow2d", "wallhole", "corridor"}));
+  EXPECT_EQ(rmpd::builtinSceneNames(), (std::vector<std::string>{"narrow2d", "wallhole", "corridor", "cage"}));
 }
 
 TEST(SceneLoaderTest, UnknownBuiltinListsTheKnownOnes) {
