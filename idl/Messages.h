@@ -107,6 +107,7 @@ struct SceneRejection {
 struct ServerStatus {
   std::string serverId;
   unsigned threads = 0;
+  unsigned cores = 0;  ///< the cores requests plan with, one a planner instance
   unsigned queueDepth = 0;
   unsigned queueCapacity = 0;
   unsigned activeRequests = 0;

@@ -303,6 +303,7 @@ msg::ServerStatus Traits<msg::ServerStatus>::keyOf(const Wire& wire) {
 msg::ServerStatus Traits<msg::ServerStatus>::fromWire(const Wire& wire) {
   msg::ServerStatus s = keyOf(wire);
   s.threads = wire.threads;
+  s.cores = wire.cores;
   s.queueDepth = wire.queue_depth;
   s.queueCapacity = wire.queue_capacity;
   s.activeRequests = wire.active_requests;
@@ -321,6 +322,7 @@ msg::ServerStatus Traits<msg::ServerStatus>::fromWire(const Wire& wire) {
 Traits<msg::ServerStatus>::OwnedWire::OwnedWire(const msg::ServerStatus& s) {
   wire_.server_id = lend(s.serverId);
   wire_.threads = s.threads;
+  wire_.cores = s.cores;
   wire_.queue_depth = s.queueDepth;
   wire_.queue_capacity = s.queueCapacity;
   wire_.active_requests = s.activeRequests;

@@ -2,9 +2,11 @@
 #   SceneStore       scenes by name and version: validate, build once, persist, replace
 #   RequestQueue     bounded, round-robin across clients; RequestTracker: in-flight requests, cancels
 #   PendingRequest   one request's exactly-one-answer guarantee; PlanService: the request path
-#   WorkerPool       the threads that plan; ResultPublisher / StatusPublisher: the writers
+#   WorkerPool       the threads that plan; CoreBudget: the cores their instances share
+#   ResultPublisher / StatusPublisher: the writers
 #   Server           the DDS participant and receive loop; ServerMain: rmpd-server's main()
 add_library(rmpd_server
+  CoreBudget.cpp
   PendingRequest.cpp
   PlanService.cpp
   RequestQueue.cpp

@@ -22,7 +22,8 @@ std::string stopMessage(const PendingRequest& pending) {
 
 }  // namespace
 
-PlanService::PlanService(const SceneStore& scenes, RequestLimits limits) : scenes_(scenes), limits_(limits) {}
+PlanService::PlanService(const SceneStore& scenes, RequestLimits limits)
+    : scenes_(scenes), limits_(limits), cores_(limits.cores) {}
 
 msg::PlanResult PlanService::execute(PendingRequest& pending) const {
   std::uint64_t sceneVersion = 0;
@@ -62,13 +63,19 @@ msg::PlanResult PlanService::plan(PendingRequest& pending, std::uint64_t& sceneV
                           std::to_string(seconds(Clock::now() - pending.received())) + " s after receipt)");
   PlanOptions options = planOptionsOf(request);
   options.planner = planner;
-  options.instances = instances;
+  const CoreBudget::Grant grant = cores_.acquire(instances);
+  options.instances = grant.cores();
   options.timeLimit = seconds(remaining);
 
   // Read from every planner thread: RequestControl's flags are atomics.
   const ompl::base::PlannerTerminationCondition stop([&control] { return control.stopRequested(); });
   const PlanOutcome outcome = planParallel(*snapshot.problem, query, options, stop);
-  return resultOf(request, outcome);
+  msg::PlanResult result = resultOf(request, outcome);
+  if (grant.cores() < instances)
+    result.message += "; " + std::to_string(instances) + " instances asked, " + std::to_string(grant.cores()) +
+                      " run: this server plans with " + std::to_string(cores_.cores()) + " cores, " +
+                      std::to_string(grant.freeBefore()) + " of them free";
+  return result;
 }
 
 }  // namespace rmpd

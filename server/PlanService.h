@@ -1,6 +1,7 @@
 #pragma once
 
 #include "idl/Messages.h"
+#include "server/CoreBudget.h"
 #include "server/PendingRequest.h"
 #include "server/RequestValidator.h"
 #include "server/SceneStore.h"
@@ -9,7 +10,8 @@ namespace rmpd {
 
 /** The request path, for one request on one worker thread: check the request, take its scene's
  * snapshot (waiting for a build within the budget), check start and goal against it, run the
- * parallel best-of-N planner within what is left of the end-to-end budget, and turn the outcome —
+ * parallel best-of-N planner within what is left of the end-to-end budget (one instance per core
+ * the CoreBudget grants: as many as asked and free, at least one), and turn the outcome —
  * or whatever failed — into the PlanResult. A Cancel (or shutdown) stops the planners through their
  * termination condition. */
 class PlanService {
@@ -27,6 +29,7 @@ class PlanService {
 
   const SceneStore& scenes_;
   RequestLimits limits_;
+  mutable CoreBudget cores_;
 };
 
 }  // namespace rmpd

@@ -13,6 +13,7 @@ struct RequestLimits {
   unsigned defaultInstances = 1;  ///< for instances == 0
   unsigned maxInstances = 64;
   double maxBudget = 3600.0;  ///< seconds
+  unsigned cores = 1;         ///< the cores the server plans with (CoreBudget), shared by its requests
 };
 
 /** The request's fields that need no scene: client id, time budget, instances, planner, finite

@@ -71,7 +71,7 @@ Server::Server(const ServerOptions& options)
       status_(participant_, [this] { return status(); }),
       store_(usableStateDir(options.stateDir), buildProblem,
              SceneStore::Listeners{[this](const msg::Scene& scene) { republish(scene); }, [this] { status_.poke(); }}),
-      service_(store_, RequestLimits{options.defaultInstances, options.maxInstances, options.maxBudget}),
+      service_(store_, requestLimits(options)),
       pool_(options.threads, queue_, service_),
       waitSet_(participant_),
       scenesReady_(sceneReader_),
@@ -82,8 +82,8 @@ Server::Server(const ServerOptions& options)
   waitSet_.attach(cancelsReady_.handle(), kCancels);
   const std::size_t stored = store_.loadPersisted();
   status_.start();
-  spdlog::info("{} serving on domain {}: {} worker threads, queue capacity {}, state dir '{}' ({} stored scenes), {}",
-               serverId_, options.domain, options.threads, options.queueCapacity, options.stateDir, stored,
+  spdlog::info("{} serving on domain {}: {} worker threads planning on {} cores, queue capacity {}, state dir '{}' ({} stored scenes), {}",
+               serverId_, options.domain, options.threads, options.cores, options.queueCapacity, options.stateDir, stored,
                options.configFile.empty() ? "Cyclone config from CYCLONEDDS_URI" : "Cyclone config " + options.configFile);
 }
 
@@ -152,8 +152,7 @@ void Server::takeRequests() {
     }
     // Requests that are wrong whatever the scene are answered now, without taking a queue slot.
     try {
-      checkRequestFields(pending.request(),
-                         RequestLimits{options_.defaultInstances, options_.maxInstances, options_.maxBudget});
+      checkRequestFields(pending.request(), requestLimits(options_));
     } catch (...) {
       pending.answer(resultOf(pending.request(), statusOf(std::current_exception())));
       continue;
@@ -191,6 +190,7 @@ msg::ServerStatus Server::status() const {
   msg::ServerStatus s;
   s.serverId = serverId_;
   s.threads = options_.threads;
+  s.cores = options_.cores;
   s.queueDepth = static_cast<unsigned>(queue_.size());
   s.queueCapacity = static_cast<unsigned>(queue_.capacity());
   s.activeRequests = pool_.active();

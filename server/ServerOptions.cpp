@@ -1,13 +1,19 @@
 #include "server/ServerOptions.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
 #include <string_view>
+#include <thread>
 
 namespace rmpd {
 
 namespace {
+
+unsigned machineCores() {
+  return std::max(1u, std::thread::hardware_concurrency());
+}
 
 template <class T>
 T parseNumber(std::string_view option, std::string_view text, T min, T max) {
@@ -31,6 +37,10 @@ std::string serverUsage() {
          "  --config FILE       Cyclone DDS XML (deploy/cyclonedds-loopback.xml, -lan.xml); default CYCLONEDDS_URI\n"
          "  --server-id ID      name in ServerStatus and results (default rmpd-server@HOST:PID)\n"
          "  --queue-capacity Q  waiting requests beyond Q are answered OVERLOADED (default 64)\n"
+         "  --cores C           cores to plan with, one a planner instance, shared by the requests planned\n"
+         "                      at once: a request gets as many instances as it asks and cores are free,\n"
+         "                      and at least one (default: the machine's, here " +
+         std::to_string(machineCores()) + ")\n"
          "  --no-republish      do not re-publish held scenes for late-joining servers\n";
 }
 
@@ -60,6 +70,8 @@ ServerOptions parseServerOptions(int argc, const char* const* argv) {
       options.queueCapacity = parseNumber<unsigned>(option, value(), 1, 1'000'000);
     } else if (option == "--default-instances") {
       options.defaultInstances = parseNumber<unsigned>(option, value(), 1, 1024);
+    } else if (option == "--cores") {
+      options.cores = parseNumber<unsigned>(option, value(), 1, 1024);
     } else if (option == "--max-instances") {
       options.maxInstances = parseNumber<unsigned>(option, value(), 1, 1024);
     } else if (option == "--max-budget") {
@@ -87,7 +99,12 @@ ServerOptions parseServerOptions(int argc, const char* const* argv) {
   if (options.stateDir.empty()) throw std::invalid_argument("--state-dir is required");
   if (options.defaultInstances > options.maxInstances)
     throw std::invalid_argument("--default-instances exceeds --max-instances");
+  if (options.cores == 0) options.cores = machineCores();
   return options;
+}
+
+RequestLimits requestLimits(const ServerOptions& options) {
+  return RequestLimits{options.defaultInstances, options.maxInstances, options.maxBudget, options.cores};
 }
 
 }  // namespace rmpd

@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "server/RequestValidator.h"
+
 namespace rmpd {
 
 /** rmpd-server's command line. */
@@ -14,11 +16,16 @@ struct ServerOptions {
   unsigned queueCapacity = 64;  ///< requests waiting beyond this are answered OVERLOADED
   unsigned defaultInstances = 1;
   unsigned maxInstances = 64;   ///< more in one request is BAD_REQUEST
+  /// The cores requests plan with, one a planner instance (CoreBudget); default: the machine's.
+  unsigned cores = 0;
   double maxBudget = 3600.0;    ///< seconds; a longer time budget is BAD_REQUEST
   bool republishScenes = true;  ///< offer the scenes held to late joiners on the Scene topic
   std::string logLevel = "info";
   bool help = false;
 };
+
+/** What a request may ask of this server. */
+RequestLimits requestLimits(const ServerOptions& options);
 
 /** Parses argv. Throws std::invalid_argument naming the bad or missing option. */
 ServerOptions parseServerOptions(int argc, const char* const* argv);

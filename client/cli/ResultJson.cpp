@@ -52,6 +52,7 @@ std::string serversJson(const std::vector<msg::ServerStatus>& servers) {
     json.beginObject();
     json.key("server_id").value(server.serverId);
     json.key("threads").value(server.threads);
+    json.key("cores").value(server.cores);
     json.key("queue_depth").value(server.queueDepth);
     json.key("queue_capacity").value(server.queueCapacity);
     json.key("active_requests").value(server.activeRequests);

@@ -31,7 +31,8 @@ int runStatus(const CliArguments& args, std::ostream& out, std::ostream& err) {
     out << "no server alive on domain " << args.domain << '\n';
   } else {
     for (const auto& s : servers) {
-      out << "server " << s.serverId << ": " << s.threads << " threads, queue " << s.queueDepth << '/'
+      out << "server " << s.serverId << ": " << s.threads << " threads planning on " << s.cores << " cores, queue "
+          << s.queueDepth << '/'
           << s.queueCapacity << ", active " << s.activeRequests << ", served " << s.requestsServed << '\n';
       if (s.scenes.empty()) out << "  no scenes\n";
       for (const auto& scene : s.scenes)

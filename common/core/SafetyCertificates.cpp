@@ -49,7 +49,6 @@ SafetyCertificates::Bound SafetyCertificates::lowerBound(const ob::State* state)
           best.slack = std::max(best.slack, c.slack - oracle_.sweepBound(c.state, state));
         }
       }
-  if (std::isfinite(best.slack)) ++hits_;
   return best;
 }
 
@@ -70,11 +69,6 @@ void SafetyCertificates::add(const ob::State* state, double slack, bool exact) {
 std::size_t SafetyCertificates::size() const {
   const std::lock_guard<std::mutex> lock(mutex_);
   return certificates_.size();
-}
-
-std::uint64_t SafetyCertificates::hits() const {
-  const std::lock_guard<std::mutex> lock(mutex_);
-  return hits_;
 }
 
 }  // namespace rmpd

@@ -53,8 +53,6 @@ class SafetyCertificates {
   void add(const ompl::base::State* state, double slack, bool exact);
 
   std::size_t size() const;
-  /// lowerBound() calls answered with a finite bound.
-  std::uint64_t hits() const;
 
  private:
   struct Certificate {
@@ -73,7 +71,6 @@ class SafetyCertificates {
   mutable std::mutex mutex_;
   std::vector<Certificate> certificates_;
   std::unordered_map<CellKey, std::vector<std::size_t>> cells_;
-  mutable std::uint64_t hits_ = 0;
 };
 
 }  // namespace rmpd

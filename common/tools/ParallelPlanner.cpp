@@ -274,9 +274,6 @@ PlanOutcome planParallel(const Problem& problem, const Query& query, const PlanO
     outcome.path = best.path;
     outcome.length = best.length;
     outcome.qsmt = best.qsmt;
-    // Measured once, for the path returned: the race is over, so it costs no instance its time.
-    if (const auto clearance = pathClearance(*instances[outcome.bestInstance].path))
-      outcome.clearance = clearance->value;
     outcome.message =
         summary + "; best: instance " + std::to_string(outcome.bestInstance) + " (" + best.stage + ")";
     if (cancelled.load()) outcome.message += "; cancelled after a solution was found";
@@ -294,8 +291,12 @@ PlanOutcome planParallel(const Problem& problem, const Query& query, const PlanO
         why = &instance.outcome;
     if (why) outcome.message += "; " + why->message;
   }
-  for (auto& instance : instances) outcome.instanceOutcomes.push_back(std::move(instance.outcome));
   outcome.planningTime = secondsSince(begin);
+  // Measured once, for the path returned, after the planning time: the race is over, so it costs no
+  // instance its time.
+  if (outcome.bestInstance >= 0)
+    if (const auto clearance = pathClearance(*instances[outcome.bestInstance].path)) outcome.clearance = clearance->value;
+  for (auto& instance : instances) outcome.instanceOutcomes.push_back(std::move(instance.outcome));
   return outcome;
 }
 

@@ -59,7 +59,7 @@ struct PlanOutcome {
   std::optional<double> clearance;
   std::uint64_t collisionChecks = 0;       ///< all instances, planning and post-processing
   std::uint64_t postProcessingChecks = 0;  ///< the part of collisionChecks spent post-processing
-  double planningTime = 0.0;               ///< wall time of the whole call, seconds
+  double planningTime = 0.0;  ///< wall time of the planners: the call but for measuring the clearance
   unsigned instancesRun = 0;
   unsigned instancesSolved = 0;
   int bestInstance = -1;  ///< index into instanceOutcomes of the path returned, -1 if none

@@ -40,11 +40,13 @@ std::optional<PathClearance> pathClearance(const og::PathGeometric& path, std::o
   PathClearance result;
   const double infinity = std::numeric_limits<double>::infinity();
   double smallest = infinity;
-  // Each query is capped at the smallest distance found so far: a state farther away than that
-  // cannot be the closest, and the cap makes FCL skip everything beyond it.
-  const auto measure = [&](const ob::State* state) {
+  // A query need not look farther than the smallest distance found so far plus half its stretch:
+  // a state at least that far proves both halves of its stretch no closer than the smallest, and
+  // the cap makes FCL skip everything beyond it. (Capped at the smallest alone, every stretch would
+  // have to shrink to the tolerance before its ends could prove it.)
+  const auto measure = [&](const ob::State* state, double reach) {
     ++result.queries;
-    const double d = si->satisfiesBounds(state) ? oracle->distanceUpTo(state, smallest) : 0.0;
+    const double d = si->satisfiesBounds(state) ? oracle->distanceUpTo(state, smallest + reach) : 0.0;
     smallest = std::min(smallest, d);
     return d;
   };
@@ -52,18 +54,17 @@ std::optional<PathClearance> pathClearance(const og::PathGeometric& path, std::o
     return tolerance.value_or(std::max(kAbsoluteTolerance * oracle->lengthScale(), kRelativeTolerance * smallest));
   };
 
-  std::vector<double> waypoint(path.getStateCount());
-  for (std::size_t i = 0; i < waypoint.size(); ++i) waypoint[i] = measure(path.getState(i));
   std::vector<double> sweep(path.getStateCount() - 1);
+  for (std::size_t i = 0; i < sweep.size(); ++i) sweep[i] = oracle->sweepBound(path.getState(i), path.getState(i + 1));
+  std::vector<double> waypoint(path.getStateCount());
+  for (std::size_t i = 0; i < waypoint.size(); ++i)
+    waypoint[i] = measure(path.getState(i), infinity);
   std::priority_queue<Stretch, std::vector<Stretch>, std::greater<>> todo;
   const auto push = [&](std::size_t motion, double a, double b, double da, double db) {
     const double travel = (b - a) * sweep[motion];
     todo.push({motion, a, b, da, db, std::max(0.0, 0.5 * (da + db - travel))});
   };
-  for (std::size_t i = 0; i < sweep.size(); ++i) {
-    sweep[i] = oracle->sweepBound(path.getState(i), path.getState(i + 1));
-    push(i, 0.0, 1.0, waypoint[i], waypoint[i + 1]);
-  }
+  for (std::size_t i = 0; i < sweep.size(); ++i) push(i, 0.0, 1.0, waypoint[i], waypoint[i + 1]);
 
   ob::State* work = si->allocState();
   double lowerBound = smallest;
@@ -74,7 +75,7 @@ std::optional<PathClearance> pathClearance(const og::PathGeometric& path, std::o
     todo.pop();
     const double middle = 0.5 * (s.a + s.b);
     si->getStateSpace()->interpolate(path.getState(s.motion), path.getState(s.motion + 1), middle, work);
-    const double d = measure(work);
+    const double d = measure(work, 0.5 * (s.b - s.a) * sweep[s.motion]);
     push(s.motion, s.a, middle, s.distanceA, d);
     push(s.motion, middle, s.b, d, s.distanceB);
   }

@@ -116,6 +116,7 @@ int runBenchmark(const BenchOptions& options) {
     for (unsigned i = 0; i < options.runs; ++i) {
       progress.beginRun(i);
       RunRecord record = runner.run(name, i);
+      progress.endRun(record.solved);
       if (record.solved && recheck) {
         const ContinuousRecheck::Outcome outcome = recheck->check(record.path);
         record.rechecked = outcome.checked;
@@ -123,7 +124,6 @@ int runBenchmark(const BenchOptions& options) {
           record.recheckFailure = outcome.failure->what + " in motion " + std::to_string(outcome.failure->motion) +
                                   " at " + std::to_string(outcome.failure->fraction);
       }
-      progress.endRun(record.solved);
       if (record.solved && !options.savePathsDir.empty())
         writePathFile((std::filesystem::path(options.savePathsDir) / (name + "-" + std::to_string(i) + ".path")).string(),
                       record.path);

@@ -2,6 +2,7 @@
 # server process on loopback driven by a minimal client on rmpd::idl.
 add_executable(test_server
   ConversionsTest.cpp
+  CoreBudgetTest.cpp
   RequestQueueTest.cpp
   RequestValidatorTest.cpp
   SceneManifestTest.cpp

@@ -141,6 +141,7 @@ TEST(WireConversionTest, RequestsResultsCancelsAndStatusSurviveTheWire) {
   msg::ServerStatus status;
   status.serverId = "srv";
   status.threads = 4;
+  status.cores = 3;
   status.queueDepth = 2;
   status.queueCapacity = 64;
   status.activeRequests = 1;
@@ -150,6 +151,7 @@ TEST(WireConversionTest, RequestsResultsCancelsAndStatusSurviveTheWire) {
   const msg::ServerStatus s = throughWire(status);
   EXPECT_EQ(s.serverId, "srv");
   EXPECT_EQ(s.queueCapacity, 64u);
+  EXPECT_EQ(s.cores, 3u);
   ASSERT_EQ(s.scenes.size(), 2u);
   EXPECT_EQ(s.scenes[1].version, 2u);
   EXPECT_FALSE(s.scenes[1].ready);

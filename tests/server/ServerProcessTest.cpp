@@ -285,6 +285,23 @@ TEST_F(ServerProcessTest, KeepsTheRequestedMarginAndReportsThePathsClearance) {
   EXPECT_GT(kept.clearance, 0.03) << "the path comes closer to the walls than the margin asked";
 }
 
+TEST_F(ServerProcessTest, RunsNoMoreInstancesThanItHasCoresAndSaysSo) {
+  startServer(208, {"--cores", "1"});
+  TestClient client(208, "greedy");
+  const auto status = client.waitStatus([](const msg::ServerStatus& s) { return s.cores > 0; }, 10s);
+  ASSERT_TRUE(status);
+  EXPECT_EQ(status->cores, 1u) << "rmpd status shows the cores the server plans with";
+  const auto writer = publishScene(client, msg::Scene{builtinScene("narrow2d"), 1});
+  ASSERT_TRUE(client.waitSceneReady("narrow2d", 1, 60s));
+  msg::PlanRequest r = request(1, "narrow2d");
+  r.instances = 3;
+  const msg::PlanResult result = client.plan(r);
+  ASSERT_EQ(result.status, msg::PlanStatus::SOLVED) << result.message;
+  EXPECT_EQ(result.instancesRun, 1u);
+  EXPECT_NE(result.message.find("3 instances asked, 1 run: this server plans with 1 cores"), std::string::npos)
+      << result.message;
+}
+
 TEST_F(ServerProcessTest, CancelStopsARunningRequestPromptly) {
   startServer(202);
   TestClient client(202, "impatient");
