@@ -67,7 +67,6 @@ std::optional<PathClearance> pathClearance(const og::PathGeometric& path, std::o
   for (std::size_t i = 0; i < sweep.size(); ++i) push(i, 0.0, 1.0, waypoint[i], waypoint[i + 1]);
 
   ob::State* work = si->allocState();
-  double lowerBound = smallest;
   while (!todo.empty()) {
     const Stretch s = todo.top();
     if (s.bound >= smallest - slack()) break;  // no stretch left can come closer by more than the tolerance
@@ -80,9 +79,10 @@ std::optional<PathClearance> pathClearance(const og::PathGeometric& path, std::o
     push(s.motion, middle, s.b, d, s.distanceB);
   }
   si->freeState(work);
-  if (!todo.empty()) lowerBound = std::min(smallest, todo.top().bound);
   result.value = smallest;
-  result.lowerBound = smallest == 0.0 ? 0.0 : lowerBound;
+  // Every state not yet looked at lies in a stretch still to do, none of which comes closer than the
+  // top's bound.
+  result.lowerBound = todo.empty() ? smallest : std::min(smallest, todo.top().bound);
   return result;
 }
 
