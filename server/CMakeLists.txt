@@ -15,6 +15,7 @@ add_library(rmpd_server
   ResultPublisher.cpp
   SceneStore.cpp
   Server.cpp
+  ServerIdentity.cpp
   ServerOptions.cpp
   StatusPublisher.cpp
   WorkerPool.cpp

@@ -1,15 +1,14 @@
 #include "server/Server.h"
 
 #include <spdlog/spdlog.h>
-#include <unistd.h>
 
-#include <array>
 #include <filesystem>
 #include <fstream>
 
 #include "common/problems/ProblemBuilder.h"
 #include "idl/CoreConversions.h"
 #include "idl/RequestFailure.h"
+#include "server/ServerIdentity.h"
 
 namespace rmpd {
 
@@ -26,12 +25,6 @@ const std::string& usableStateDir(const std::string& dir) {
   if (!std::ofstream(probe).put('x')) throw std::runtime_error("state directory '" + dir + "' is not writable");
   std::filesystem::remove(probe, ec);
   return dir;
-}
-
-std::string defaultServerId() {
-  std::array<char, 256> host{};
-  if (gethostname(host.data(), host.size() - 1) != 0) host = {'l', 'o', 'c', 'a', 'l', 'h', 'o', 's', 't'};
-  return "rmpd-server@" + std::string(host.data()) + ":" + std::to_string(getpid());
 }
 
 dds::ReaderOptions ignoringLocal() {
@@ -54,7 +47,7 @@ std::size_t triangles(const SceneDescription& d) {
 
 Server::Server(const ServerOptions& options)
     : options_(options),
-      serverId_(options.serverId.empty() ? defaultServerId() : options.serverId),
+      serverId_(options.serverId.empty() ? persistentServerId(options.stateDir) : options.serverId),
       participant_(options.domain, options.configFile),
       sceneTopic_(participant_),
       requestTopic_(participant_),

@@ -3,6 +3,7 @@
 add_executable(test_server
   ConversionsTest.cpp
   CoreBudgetTest.cpp
+  ServerIdentityTest.cpp
   RequestQueueTest.cpp
   RequestValidatorTest.cpp
   SceneManifestTest.cpp
