@@ -5,6 +5,7 @@
 #include <ompl/tools/config/SelfConfig.h>
 
 #include <algorithm>
+#include <chrono>
 #include <stdexcept>
 
 #include "common/planners/SingleQueryEndpoints.h"
@@ -25,6 +26,7 @@ CrmpdRrt::CrmpdRrt(const ob::SpaceInformationPtr& si) : ob::Planner(si, "crmpd-r
   declareParam<double>("tree_attempts", this, &CrmpdRrt::setTreeAttempts, &CrmpdRrt::getTreeAttempts, "0.:0.05:1.");
   declareParam<unsigned>("rrt_iterations", this, &CrmpdRrt::setRrtIterations, &CrmpdRrt::getRrtIterations,
                          "0:10:100000");
+  declareParam<double>("rrt_time_share", this, &CrmpdRrt::setRrtTimeShare, &CrmpdRrt::getRrtTimeShare, "0.:0.25:10.");
   declareParam<unsigned>("alternatives", this, &CrmpdRrt::setAlternatives, &CrmpdRrt::getAlternatives, "1:1:100");
   declareParam<unsigned>("k", this, &CrmpdRrt::setK, &CrmpdRrt::getK, "1:1:1000");
   declareParam<double>("lambda", this, &CrmpdRrt::setLambda, &CrmpdRrt::getLambda, "0.:0.1:100.");
@@ -250,6 +252,7 @@ ob::PlannerStatus CrmpdRrt::solve(const ob::PlannerTerminationCondition& ptc) {
   bool growStart = true;
   for (std::uint64_t round = 0; !ptc(); ++round) {
     ++rounds_;
+    const auto attemptStart = std::chrono::steady_clock::now();
     // 1. A cRMPD attempt: the first is the paper's direct one, start to goal.
     const bool fromStart = round % 2 == 0;
     Tree& fromTree = fromStart ? startTree_ : goalTree_;
@@ -285,7 +288,10 @@ ob::PlannerStatus CrmpdRrt::solve(const ob::PlannerTerminationCondition& ptc) {
       }
     }
     // 2. RRT-Connect on the same trees: the probabilistically complete layer.
-    for (unsigned i = 0; i < rrtIterations_ && !ptc(); ++i) {
+    const auto rrtStart = std::chrono::steady_clock::now();
+    const auto rrtShare = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        rrtTimeShare_ * (rrtStart - attemptStart));
+    for (unsigned i = 0; !ptc() && (i < rrtIterations_ || std::chrono::steady_clock::now() - rrtStart < rrtShare); ++i) {
       if (rrtConnectIteration(growStart)) return ob::PlannerStatus::EXACT_SOLUTION;
       growStart = !growStart;
     }

@@ -66,6 +66,9 @@ namespace rmpd {
  *   root_attempts 0.1, tree_attempts 0.2 (extend attempts the remaining 0.7), extend_range 0 (none)
  *   rrt_iterations    100   RRT-Connect iterations per round; range 0 = OMPL's default (0.2 of the
  *                           maximum extent)
+ *   rrt_time_share    0.25  and beyond them, RRT-Connect iterations until the layer has had this
+ *                           fraction of the round's attempt time: where attempts keep failing (a
+ *                           trap), the complete layer still gets a fixed share of the time
  *
  * Status as Rmpd: EXACT_SOLUTION, INVALID_START, INVALID_GOAL, UNRECOGNIZED_GOAL_TYPE, TIMEOUT. */
 class CrmpdRrt : public ompl::base::Planner, public SeedablePlanner {
@@ -94,6 +97,11 @@ class CrmpdRrt : public ompl::base::Planner, public SeedablePlanner {
   void setExtendRange(double v) { extendRange_ = v; }
   double getExtendRange() const { return extendRange_; }
   void setRrtIterations(unsigned v) { rrtIterations_ = v; }
+  /** After its rrt_iterations, the RRT-Connect layer of a round goes on until it has had this
+   * fraction of the time the round's cRMPD attempt took (0: iterations only), so that where the
+   * attempts keep failing, as in a trap, the complete layer still gets a share of the time. */
+  void setRrtTimeShare(double v) { rrtTimeShare_ = v; }
+  double getRrtTimeShare() const { return rrtTimeShare_; }
   unsigned getRrtIterations() const { return rrtIterations_; }
   void setAlternatives(unsigned v) { alternatives_ = v; }
   unsigned getAlternatives() const { return alternatives_; }
@@ -148,6 +156,7 @@ class CrmpdRrt : public ompl::base::Planner, public SeedablePlanner {
   double treeAttempts_ = 0.2;
   double extendRange_ = 0.0;
   unsigned rrtIterations_ = 100;
+  double rrtTimeShare_ = 0.25;
   unsigned alternatives_ = 4;
   unsigned k_ = 10;
   double lambda_ = 0.5;
