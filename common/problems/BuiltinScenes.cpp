@@ -17,6 +17,16 @@ void addBox(TriangleMesh& mesh, double x0, double y0, double z0, double x1, doub
   mesh.append(makeBox(Eigen::Vector3d(x0, y0, z0), Eigen::Vector3d(x1, y1, z1)));
 }
 
+/** A slab x in [x0, x1] over y in [y0, y1], z in [z0, z1], with the rectangular hole
+ * [holeY0, holeY1] x [holeZ0, holeZ1] through it: four boxes round the hole. */
+void addWallWithHole(TriangleMesh& mesh, double x0, double x1, double y0, double y1, double z0, double z1,
+                     double holeY0, double holeY1, double holeZ0, double holeZ1) {
+  addBox(mesh, x0, y0, z0, x1, holeY0 + kOverlap, z1);              // beside the hole, below holeY0
+  addBox(mesh, x0, holeY1 - kOverlap, z0, x1, y1, z1);              // beside it, above holeY1
+  addBox(mesh, x0, holeY0, z0, x1, holeY1, holeZ0 + kOverlap);      // under it
+  addBox(mesh, x0, holeY0, holeZ1 - kOverlap, x1, holeY1, z1);      // over it
+}
+
 std::vector<double> pose(double x, double y, double z, const Eigen::Quaterniond& q) {
   return {x, y, z, q.x(), q.y(), q.z(), q.w()};
 }
@@ -37,11 +47,7 @@ SceneDescription makeWallholeScene() {
   SceneDescription scene;
   scene.name = "wallhole";
   scene.space = SpaceKind::SE3;
-  TriangleMesh& env = scene.environment;
-  addBox(env, wallX0, lo, lo, wallX1, holeLo + kOverlap, hi);          // the wall beside the hole, y < 2.25
-  addBox(env, wallX0, holeHi - kOverlap, lo, wallX1, hi, hi);          // beside it, y > 3.75
-  addBox(env, wallX0, holeLo, lo, wallX1, holeHi, holeLo + kOverlap);  // under the hole
-  addBox(env, wallX0, holeLo, holeHi - kOverlap, wallX1, holeHi, hi);  // over it
+  addWallWithHole(scene.environment, wallX0, wallX1, lo, hi, lo, hi, holeLo, holeHi, holeLo, holeHi);
 
   // The robot, a crank in its x-y plane of three links 0.25 x 0.25 in section: 1.2 along -x, 1.6
   // along y, 1.2 along +x; the frame's origin at the middle of the short link. Unturned, its shadow
@@ -124,12 +130,9 @@ SceneDescription makeCageScene() {
   addBox(env, x0, y0, z0 + t - kOverlap, x1, y0 + t, z1 - t + kOverlap);   // side wall, y = 2
   addBox(env, x0, y1 - t, z0 + t - kOverlap, x1, y1, z1 - t + kOverlap);   // side wall, y = 6
   addBox(env, x1 - t, y0 + t - kOverlap, z0 + t - kOverlap, x1, y1 - t + kOverlap, z1 - t + kOverlap);  // back, x = 9
-  // The front wall, x = 4, around the hole.
-  const double fy0 = y0 + t - kOverlap, fy1 = y1 - t + kOverlap, fz0 = z0 + t - kOverlap, fz1 = z1 - t + kOverlap;
-  addBox(env, x0, fy0, fz0, x0 + t, holeY0 + kOverlap, fz1);  // beside the hole, y < 3.5
-  addBox(env, x0, holeY1 - kOverlap, fz0, x0 + t, fy1, fz1);  // beside it, y > 4.5
-  addBox(env, x0, holeY0, fz0, x0 + t, holeY1, holeZ0 + kOverlap);  // under it
-  addBox(env, x0, holeY0, holeZ1 - kOverlap, x0 + t, holeY1, fz1);  // over it
+  // The front wall, x = 4, with the hole.
+  addWallWithHole(env, x0, x0 + t, y0 + t - kOverlap, y1 - t + kOverlap, z0 + t - kOverlap, z1 - t + kOverlap,
+                  holeY0, holeY1, holeZ0, holeZ1);
   // The neck: four walls round the hole's edges, from the front wall 1 m into the cage.
   addBox(env, x0 + t - kOverlap, holeY0 - t, holeZ0 - t, neckEnd, holeY0, holeZ1 + t);  // y = 3.5 side
   addBox(env, x0 + t - kOverlap, holeY1, holeZ0 - t, neckEnd, holeY1 + t, holeZ1 + t);  // y = 4.5 side

@@ -188,13 +188,18 @@ RunRecord BenchmarkRunner::runPlanner(const std::string& name, std::uint64_t see
   }
   record.time = record.firstSolutionTime + record.postProcessingTime;
   record.postProcessingStage = processed.stage;
-  record.length = pathLength(processed.path);
-  record.qsmt = smoothnessQsmt(processed.path);
-  const auto clearance = pathClearance(processed.path);
-  record.clearance = clearance ? clearance->value : kUnknown;
-  for (const auto* state : processed.path.getStates()) record.path.push_back(problem_->toValues(si, state));
-  record.proofChecks = checksToProve(*problem_, settings_.margin, record.path);
+  recordPath(record, processed.path);
   return record;
+}
+
+void BenchmarkRunner::recordPath(RunRecord& record, const og::PathGeometric& path) const {
+  record.length = pathLength(path);
+  record.qsmt = smoothnessQsmt(path);
+  const auto clearance = pathClearance(path);
+  record.clearance = clearance ? clearance->value : kUnknown;
+  const auto& si = path.getSpaceInformation();
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) record.path.push_back(problem_->toValues(si, path.getState(i)));
+  record.proofChecks = checksToProve(*problem_, settings_.margin, record.path);
 }
 
 RunRecord BenchmarkRunner::runOmplApp(std::uint64_t seed) const {
@@ -239,12 +244,7 @@ RunRecord BenchmarkRunner::runOmplApp(std::uint64_t seed) const {
   const og::PathGeometric& path = setup.getSolutionPath();
   record.time = record.firstSolutionTime + record.postProcessingTime;
   record.postProcessingStage = "simplifySolution";
-  record.length = pathLength(path);
-  record.qsmt = smoothnessQsmt(path);
-  const auto clearance = pathClearance(path);
-  record.clearance = clearance ? clearance->value : kUnknown;
-  for (std::size_t i = 0; i < path.getStateCount(); ++i) record.path.push_back(problem_->toValues(si, path.getState(i)));
-  record.proofChecks = checksToProve(*problem_, settings_.margin, record.path);
+  recordPath(record, path);
   return record;
 }
 

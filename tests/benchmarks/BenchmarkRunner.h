@@ -1,5 +1,7 @@
 #pragma once
 
+#include <ompl/geometric/PathGeometric.h>
+
 #include <cstdint>
 #include <map>
 #include <string>
@@ -54,6 +56,8 @@ class BenchmarkRunner {
   RunRecord runPlanner(const std::string& name, std::uint64_t seed) const;
   RunRecord runParallel(std::uint64_t seed) const;
   RunRecord runOmplApp(std::uint64_t seed) const;
+  /** A solved run's post-processed path: its length, q_smt, clearance, states and proof cost. */
+  void recordPath(RunRecord& record, const ompl::geometric::PathGeometric& path) const;
   bool optimizesUntilLimit(const std::string& name) const;
   const std::map<std::string, std::string>& paramsOf(const std::string& name) const;
 
