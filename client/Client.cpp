@@ -31,6 +31,8 @@ constexpr dds_duration_t kPollPeriod = DDS_MSECS(100);  // the event loop's wake
 constexpr auto kStaleStatus = std::chrono::nanoseconds(3 * dds::kStatusLease);
 // With every server gone, pending requests fail after this: a restart within it keeps them alive.
 constexpr auto kServerLossGrace = std::chrono::nanoseconds(dds::kStatusLease);
+// How long a client waits for every live server's request reader to match before it sends anyway.
+constexpr auto kAllServersMatchWait = std::chrono::seconds(2);
 // Budgets beyond this are the server's BAD_REQUEST; the client just must not overflow its deadline.
 constexpr double kMaxReplyWait = 24.0 * 3600.0;
 
@@ -49,6 +51,12 @@ std::string describeServers(const std::map<std::string, msg::ServerStatus>& serv
     if (!any) text << "no scene '" << scene << "'";
   }
   return text.str();
+}
+
+const std::string& checkedClientId(const std::string& id) {
+  if (dds::hasPartitionWildcard(id))
+    throw std::invalid_argument("client id '" + id + "' holds a partition wildcard ('*' or '?'); give a literal id");
+  return id;
 }
 
 }  // namespace
@@ -70,7 +78,7 @@ class Client::Impl {
  public:
   explicit Impl(Options options)
       : options_(std::move(options)),
-        clientId_(options_.clientId.empty() ? makeClientId() : options_.clientId),
+        clientId_(checkedClientId(options_.clientId.empty() ? makeClientId() : options_.clientId)),
         participant_(options_.domain, options_.configFile),
         sceneTopic_(participant_),
         requestTopic_(participant_),
@@ -119,12 +127,18 @@ class Client::Impl {
   }
 
   std::vector<msg::ServerStatus> waitForServers(std::chrono::duration<double> timeout) const {
-    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(timeout);
+    const auto start = Clock::now();
+    const auto deadline = start + std::chrono::duration_cast<Clock::duration>(timeout);
     std::unique_lock lock(mutex_);
     while (true) {
       // Matching is polled: Cyclone reports it as a status on the writers, not to our loop. A server
       // seen alive whose readers are not yet matched would make the first write vanish (VOLATILE).
-      if (!servers_.empty() && requestWriter_.matchedReaders() > 0 && cancelWriter_.matchedReaders() > 0 &&
+      // Every live server must read the request, not only the one that plans it: the others plan it
+      // again if that one dies. A server whose reader stays unmatched (another configuration) is not
+      // waited for beyond kAllServersMatchWait.
+      const auto matched = static_cast<std::size_t>(std::max(requestWriter_.matchedReaders(), 0));
+      const bool allMatched = matched >= servers_.size() || Clock::now() - start > kAllServersMatchWait;
+      if (!servers_.empty() && matched > 0 && allMatched && cancelWriter_.matchedReaders() > 0 &&
           sceneWriter_.matchedReaders() > 0) {
         std::vector<msg::ServerStatus> out;
         for (const auto& [id, entry] : servers_) out.push_back(entry.status);
@@ -187,6 +201,7 @@ class Client::Impl {
     waitForServers(std::chrono::duration<double>(options_.discoveryTimeout));
     request.clientId = clientId_;
     request.requestId = nextRequestId_.fetch_add(1);
+    if (request.server.empty() && options_.spreadLoad) request.server = pickServer(request);
     double wait = std::isfinite(request.timeBudget) && request.timeBudget > 0.0 ? request.timeBudget : 0.0;
     wait = std::min(wait + options_.replyGrace, kMaxReplyWait);
 
@@ -239,7 +254,34 @@ class Client::Impl {
   struct ServerEntry {
     msg::ServerStatus status;
     Clock::time_point lastSeen;
+    unsigned sentSinceStatus = 0;  ///< requests this client sent the server since `status`
   };
+
+  /** "Power of two choices" (Mitzenmacher 2001): of two servers drawn at random among those holding
+   * the request's scene ready, the one with fewer requests per worker thread, counting those this
+   * client sent it since its last status. Empty when no server holds the scene: the servers then
+   * assign the request among themselves (and answer UNKNOWN_SCENE). */
+  std::string pickServer(const msg::PlanRequest& request) {
+    std::lock_guard lock(mutex_);
+    std::vector<const ServerEntry*> holding;
+    for (const auto& [id, entry] : servers_)
+      for (const auto& info : entry.status.scenes)
+        if (info.name == request.scene && info.ready && info.version >= request.sceneVersion) {
+          holding.push_back(&entry);
+          break;
+        }
+    if (holding.empty()) return {};
+    const auto load = [](const ServerEntry* entry) {
+      const auto& s = entry->status;
+      return static_cast<double>(s.queueDepth + s.activeRequests + entry->sentSinceStatus) / std::max(s.threads, 1u);
+    };
+    std::uniform_int_distribution<std::size_t> draw(0, holding.size() - 1);
+    const ServerEntry* first = holding[draw(random_)];
+    const ServerEntry* second = holding[draw(random_)];
+    ServerEntry* chosen = const_cast<ServerEntry*>(load(second) < load(first) ? second : first);
+    ++chosen->sentSinceStatus;
+    return chosen->status.serverId;
+  }
 
   std::map<std::string, msg::ServerStatus> currentServers() const {
     std::map<std::string, msg::ServerStatus> out;
@@ -374,6 +416,7 @@ class Client::Impl {
   std::unordered_map<std::uint64_t, Pending> pending_;
   std::set<std::uint64_t> failed_;
   std::atomic<std::uint64_t> nextRequestId_{1};
+  std::mt19937_64 random_{std::random_device{}()};
   Statistics stats_;
   std::atomic<bool> stop_{false};
   std::thread loop_;  // last: started once every member above exists

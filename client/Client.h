@@ -48,6 +48,9 @@ class Client {
     std::string configFile;          ///< a Cyclone XML file; empty = CYCLONEDDS_URI as usual
     double discoveryTimeout = 10.0;  ///< seconds to wait for a server before sending
     double replyGrace = 10.0;        ///< seconds beyond a request's budget before giving up on it
+    /// A request without `server` goes to the less loaded of two servers drawn among those holding
+    /// its scene (by their ServerStatus); false leaves `server` empty and the servers assign it.
+    bool spreadLoad = true;
   };
 
   struct Statistics {

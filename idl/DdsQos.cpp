@@ -73,6 +73,12 @@ Qos& Qos::ignoreLocalParticipant() {
   return *this;
 }
 
+Qos& Qos::xcdr2() {
+  const dds_data_representation_id_t representation[] = {DDS_DATA_REPRESENTATION_XCDR2};
+  dds_qset_data_representation(qos_.get(), 1, representation);
+  return *this;
+}
+
 Qos& Qos::noAutoDispose() {
   dds_qset_writer_data_lifecycle(qos_.get(), false);
   return *this;

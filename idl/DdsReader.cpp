@@ -80,6 +80,7 @@ template class Reader<msg::Scene>;
 template class Reader<msg::PlanRequest>;
 template class Reader<msg::PlanResult>;
 template class Reader<msg::Cancel>;
+template class Reader<msg::Claim>;
 template class Reader<msg::ServerStatus>;
 
 }  // namespace rmpd::dds

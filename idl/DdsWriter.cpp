@@ -68,6 +68,7 @@ template class Writer<msg::Scene>;
 template class Writer<msg::PlanRequest>;
 template class Writer<msg::PlanResult>;
 template class Writer<msg::Cancel>;
+template class Writer<msg::Claim>;
 template class Writer<msg::ServerStatus>;
 
 }  // namespace rmpd::dds

@@ -7,7 +7,7 @@ namespace rmpd::msg {
 
 namespace {
 
-constexpr std::array<std::pair<PlanStatus, const char*>, 11> kStatusNames{{
+constexpr std::array<std::pair<PlanStatus, const char*>, 12> kStatusNames{{
     {PlanStatus::SOLVED, "SOLVED"},
     {PlanStatus::TIMEOUT, "TIMEOUT"},
     {PlanStatus::NO_SOLUTION, "NO_SOLUTION"},
@@ -19,6 +19,7 @@ constexpr std::array<std::pair<PlanStatus, const char*>, 11> kStatusNames{{
     {PlanStatus::CANCELLED, "CANCELLED"},
     {PlanStatus::OVERLOADED, "OVERLOADED"},
     {PlanStatus::SERVER_ERROR, "SERVER_ERROR"},
+    {PlanStatus::SERVER_LOST, "SERVER_LOST"},
 }};
 
 }  // namespace

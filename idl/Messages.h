@@ -9,7 +9,7 @@
 #include "common/core/SceneDescription.h"
 #include "common/tools/ParallelPlanner.h"
 
-/** The C++ view of the five rmpd topics (idl/rmpd.idl): plain value types that server and client use
+/** The C++ view of the six rmpd topics (idl/rmpd.idl): plain value types that server and client use
  * instead of the generated C structs. The Dds*<M> readers and writers convert on the way in and out;
  * field meanings are documented once, in rmpd.idl. */
 namespace rmpd::msg {
@@ -25,7 +25,8 @@ enum class PlanStatus {
   BAD_REQUEST,
   CANCELLED,
   OVERLOADED,
-  SERVER_ERROR
+  SERVER_ERROR,
+  SERVER_LOST
 };
 
 /** "SOLVED", "TIMEOUT", ...: the names the CLI prints and its --json "status" carries. */
@@ -55,8 +56,8 @@ struct PlanRequest {
   Objective objective = Objective::LENGTH;
   std::uint64_t seed = 0;
   bool postProcess = true;
-  /** The serverId (from ServerStatus) that is to answer. Empty = every server on the domain answers
-   * (with several servers, the client then gets several results for one request). */
+  /** The serverId (from ServerStatus) that is to plan it; empty = the servers assign it (rmpd.idl,
+   * "Fleet"). */
   std::string server;
   /** Robot padding: planning and post-processing keep at least this distance from the obstacles.
    * 0 = none; must be finite and >= 0, and needs a scene with distance queries (not a bitmap). */
@@ -90,6 +91,15 @@ struct Cancel {
   std::uint64_t requestId = 0;
 };
 
+/** Topic "rmpd_Claim", key: (clientId, requestId) of the request; server to server. */
+struct Claim {
+  enum class State { PLANNING, ANSWERED };
+  std::string clientId;
+  std::uint64_t requestId = 0;
+  std::string serverId;
+  State state = State::PLANNING;
+};
+
 struct SceneInfo {
   std::string name;
   std::uint64_t version = 0;
@@ -114,6 +124,7 @@ struct ServerStatus {
   std::uint64_t requestsServed = 0;
   std::vector<SceneInfo> scenes;
   std::vector<SceneRejection> rejectedScenes;  ///< latest per scene name, newest first
+  std::uint64_t incarnation = 0;  ///< random, new at every start of the server
 };
 
 }  // namespace rmpd::msg

@@ -1,10 +1,20 @@
 #include "idl/Topics.h"
 
+#include <algorithm>
+
 #include "idl/WireConversions.h"
 
 namespace rmpd::dds {
 
-std::string resultPartition(const std::string& clientId) { return "rmpd.client." + clientId; }
+std::string resultPartition(const std::string& clientId) {
+  std::string partition = "rmpd.client." + clientId;
+  std::replace_if(partition.begin(), partition.end(), [](char c) { return c == '*' || c == '?'; }, '_');
+  return partition;
+}
+
+bool hasPartitionWildcard(const std::string& clientId) {
+  return clientId.find_first_of("*?") != std::string::npos;
+}
 
 template <>
 const char* topicName<msg::Scene>() {
@@ -23,6 +33,10 @@ const char* topicName<msg::Cancel>() {
   return "rmpd_Cancel";
 }
 template <>
+const char* topicName<msg::Claim>() {
+  return "rmpd_Claim";
+}
+template <>
 const char* topicName<msg::ServerStatus>() {
   return "rmpd_ServerStatus";
 }
@@ -30,23 +44,27 @@ const char* topicName<msg::ServerStatus>() {
 // A scene can be several MB: a writer may block while earlier fragments are acknowledged.
 template <>
 Qos topicQos<msg::Scene>() {
-  return std::move(Qos().reliable(DDS_SECS(10)).transientLocal().keepLast(1));
+  return std::move(Qos().xcdr2().reliable(DDS_SECS(10)).transientLocal().keepLast(1));
 }
 template <>
 Qos topicQos<msg::PlanRequest>() {
-  return std::move(Qos().reliable(DDS_SECS(1)).volatileDurability().keepAll());
+  return std::move(Qos().xcdr2().reliable(DDS_SECS(1)).volatileDurability().keepAll());
 }
 template <>
 Qos topicQos<msg::PlanResult>() {
-  return std::move(Qos().reliable(DDS_SECS(1)).volatileDurability().keepAll());
+  return std::move(Qos().xcdr2().reliable(DDS_SECS(1)).volatileDurability().keepAll());
 }
 template <>
 Qos topicQos<msg::Cancel>() {
-  return std::move(Qos().reliable(DDS_SECS(1)).volatileDurability().keepAll());
+  return std::move(Qos().xcdr2().reliable(DDS_SECS(1)).volatileDurability().keepAll());
+}
+template <>
+Qos topicQos<msg::Claim>() {
+  return std::move(Qos().xcdr2().reliable(DDS_SECS(1)).volatileDurability().keepAll());
 }
 template <>
 Qos topicQos<msg::ServerStatus>() {
-  return std::move(Qos().reliable(DDS_SECS(1)).transientLocal().keepLast(1).manualByTopicLiveliness(kStatusLease));
+  return std::move(Qos().xcdr2().reliable(DDS_SECS(1)).transientLocal().keepLast(1).manualByTopicLiveliness(kStatusLease));
 }
 
 template <class M>
@@ -59,6 +77,7 @@ template class Topic<msg::Scene>;
 template class Topic<msg::PlanRequest>;
 template class Topic<msg::PlanResult>;
 template class Topic<msg::Cancel>;
+template class Topic<msg::Claim>;
 template class Topic<msg::ServerStatus>;
 
 }  // namespace rmpd::dds

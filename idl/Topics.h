@@ -30,18 +30,19 @@
  * CoreConversions.h; the scene store's file format in SceneStoreFile.h; .pbtxt manifests in
  * SceneManifest.h. Nothing outside idl/ sees the generated C types.
  *
- * Topics and their deliberate QoS (set on the topic, so readers and writers inherit the same;
- * everything else — transport, fragment sizes, buffers — is in deploy/cyclonedds-*.xml):
+ * Topics and their deliberate QoS (set on the topic, so readers and writers inherit the same; every
+ * topic XCDR2 only; everything else — transport, fragment sizes, buffers — is in
+ * deploy/cyclonedds-*.xml):
  *   rmpd_Scene         RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 per scene name. Late-joining servers
  *                      get every scene already published by a live writer (a client's, or another
  *                      server's: servers re-publish the scenes they hold).
  *   rmpd_PlanRequest   RELIABLE, VOLATILE, KEEP_ALL. A client must create its result reader first and
- *                      wait for a matched request reader (waitForReaders) before its first write.
- *                      With several servers on a domain, address one (PlanRequest::server = its
- *                      ServerStatus::serverId): a request with an empty `server` is answered by all.
+ *                      wait until its request writer matched every live server's reader before
+ *                      its first write. Exactly one server plans each request (rmpd.idl, "Fleet").
  *   rmpd_PlanResult    RELIABLE, VOLATILE, KEEP_ALL, in partition resultPartition(clientId) only:
  *                      a client's subscriber joins its own partition and so never receives others'.
  *   rmpd_Cancel        RELIABLE, VOLATILE, KEEP_ALL.
+ *   rmpd_Claim         RELIABLE, VOLATILE, KEEP_ALL: which server plans a request (server to server).
  *   rmpd_ServerStatus  RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1, liveliness MANUAL_BY_TOPIC with a
  *                      lease of kStatusLease (the server writes every kStatusPeriod). A server that
  *                      exits cleanly disposes its instance (DISPOSED); one that dies loses liveliness
@@ -51,8 +52,12 @@ namespace rmpd::dds {
 inline constexpr dds_duration_t kStatusPeriod = DDS_MSECS(1000);
 inline constexpr dds_duration_t kStatusLease = DDS_MSECS(3000);
 
-/** "rmpd.client.<clientId>": the partition a client's results are published in. */
+/** "rmpd.client.<clientId>": the partition a client's results are published in. A client id may
+ * not hold the partition wildcards '*' and '?' (a reader of "rmpd.client.*" would receive every
+ * client's results): servers answer such a request BAD_REQUEST, and that answer goes to the
+ * partition with each wildcard replaced by '_', never to a wildcard partition. */
 std::string resultPartition(const std::string& clientId);
+bool hasPartitionWildcard(const std::string& clientId);
 
 template <class M>
 const char* topicName();
@@ -61,7 +66,7 @@ template <class M>
 Qos topicQos();
 
 /** One topic of the participant, typed by its message. M is one of msg::Scene, msg::PlanRequest,
- * msg::PlanResult, msg::Cancel, msg::ServerStatus. */
+ * msg::PlanResult, msg::Cancel, msg::Claim, msg::ServerStatus. */
 template <class M>
 class Topic {
  public:

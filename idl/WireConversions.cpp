@@ -232,7 +232,7 @@ msg::PlanResult Traits<msg::PlanResult>::keyOf(const Wire& wire) {
 
 msg::PlanResult Traits<msg::PlanResult>::fromWire(const Wire& wire) {
   msg::PlanResult r = keyOf(wire);
-  if (wire.status < rmpd_wire_STATUS_SOLVED || wire.status > rmpd_wire_STATUS_SERVER_ERROR)
+  if (wire.status < rmpd_wire_STATUS_SOLVED || wire.status > rmpd_wire_STATUS_SERVER_LOST)
     throw std::invalid_argument("unknown plan status " + std::to_string(static_cast<int>(wire.status)));
   // The wire enum and msg::PlanStatus list the same values in the same order (static_asserts below).
   r.status = static_cast<msg::PlanStatus>(wire.status);
@@ -260,6 +260,7 @@ static_assert(static_cast<int>(msg::PlanStatus::SOLVED) == rmpd_wire_STATUS_SOLV
 static_assert(static_cast<int>(msg::PlanStatus::INVALID_GOAL) == rmpd_wire_STATUS_INVALID_GOAL);
 static_assert(static_cast<int>(msg::PlanStatus::CANCELLED) == rmpd_wire_STATUS_CANCELLED);
 static_assert(static_cast<int>(msg::PlanStatus::SERVER_ERROR) == rmpd_wire_STATUS_SERVER_ERROR);
+static_assert(static_cast<int>(msg::PlanStatus::SERVER_LOST) == rmpd_wire_STATUS_SERVER_LOST);
 
 Traits<msg::PlanResult>::OwnedWire::OwnedWire(const msg::PlanResult& r) {
   wire_.client_id = lend(r.clientId);
@@ -292,6 +293,31 @@ Traits<msg::Cancel>::OwnedWire::OwnedWire(const msg::Cancel& cancel) {
   wire_.request_id = cancel.requestId;
 }
 
+// ---- Claim ----
+
+msg::Claim Traits<msg::Claim>::keyOf(const Wire& wire) {
+  msg::Claim claim;
+  claim.clientId = text(wire.client_id);
+  claim.requestId = wire.request_id;
+  return claim;
+}
+
+msg::Claim Traits<msg::Claim>::fromWire(const Wire& wire) {
+  msg::Claim claim = keyOf(wire);
+  if (wire.state != rmpd_wire_CLAIM_PLANNING && wire.state != rmpd_wire_CLAIM_ANSWERED)
+    throw std::invalid_argument("unknown claim state " + std::to_string(static_cast<int>(wire.state)));
+  claim.serverId = text(wire.server_id);
+  claim.state = wire.state == rmpd_wire_CLAIM_ANSWERED ? msg::Claim::State::ANSWERED : msg::Claim::State::PLANNING;
+  return claim;
+}
+
+Traits<msg::Claim>::OwnedWire::OwnedWire(const msg::Claim& claim) {
+  wire_.client_id = lend(claim.clientId);
+  wire_.request_id = claim.requestId;
+  wire_.server_id = lend(claim.serverId);
+  wire_.state = claim.state == msg::Claim::State::ANSWERED ? rmpd_wire_CLAIM_ANSWERED : rmpd_wire_CLAIM_PLANNING;
+}
+
 // ---- ServerStatus ----
 
 msg::ServerStatus Traits<msg::ServerStatus>::keyOf(const Wire& wire) {
@@ -308,6 +334,7 @@ msg::ServerStatus Traits<msg::ServerStatus>::fromWire(const Wire& wire) {
   s.queueCapacity = wire.queue_capacity;
   s.activeRequests = wire.active_requests;
   s.requestsServed = wire.requests_served;
+  s.incarnation = wire.incarnation;
   for (std::uint32_t i = 0; i < wire.scenes._length; ++i) {
     const auto& info = wire.scenes._buffer[i];
     s.scenes.push_back(msg::SceneInfo{text(info.name), info.version, info.ready});
@@ -327,6 +354,7 @@ Traits<msg::ServerStatus>::OwnedWire::OwnedWire(const msg::ServerStatus& s) {
   wire_.queue_capacity = s.queueCapacity;
   wire_.active_requests = s.activeRequests;
   wire_.requests_served = s.requestsServed;
+  wire_.incarnation = s.incarnation;
   scenes_.resize(s.scenes.size());
   for (std::size_t i = 0; i < s.scenes.size(); ++i) {
     scenes_[i].name = lend(s.scenes[i].name);

@@ -110,6 +110,24 @@ struct Traits<msg::Cancel> {
 };
 
 template <>
+struct Traits<msg::Claim> {
+  using Wire = rmpd_wire_Claim;
+  static const dds_topic_descriptor_t* descriptor() { return &rmpd_wire_Claim_desc; }
+  static msg::Claim fromWire(const Wire& wire);
+  static msg::Claim keyOf(const Wire& wire);
+  class OwnedWire {
+   public:
+    explicit OwnedWire(const msg::Claim& claim);
+    OwnedWire(const OwnedWire&) = delete;
+    OwnedWire& operator=(const OwnedWire&) = delete;
+    const Wire* get() const { return &wire_; }
+
+   private:
+    Wire wire_{};
+  };
+};
+
+template <>
 struct Traits<msg::ServerStatus> {
   using Wire = rmpd_wire_ServerStatus;
   static const dds_topic_descriptor_t* descriptor() { return &rmpd_wire_ServerStatus_desc; }

@@ -4,13 +4,18 @@
 #   PendingRequest   one request's exactly-one-answer guarantee; PlanService: the request path
 #   WorkerPool       the threads that plan; CoreBudget: the cores their instances share
 #   ResultPublisher / StatusPublisher: the writers
+#   FleetView, Rendezvous, ClaimBook, ClaimPublisher: one planner per request across servers, failover
 #   Server           the DDS participant and receive loop; ServerMain: rmpd-server's main()
 add_library(rmpd_server
+  ClaimBook.cpp
+  ClaimPublisher.cpp
   CoreBudget.cpp
+  FleetView.cpp
   PendingRequest.cpp
   PlanService.cpp
   RequestQueue.cpp
   RequestTracker.cpp
+  Rendezvous.cpp
   RequestValidator.cpp
   ResultPublisher.cpp
   SceneStore.cpp

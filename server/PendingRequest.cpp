@@ -36,7 +36,8 @@ PendingRequest::PendingRequest(PendingRequest&& other) noexcept
       control_(std::move(other.control_)),
       context_(std::exchange(other.context_, nullptr)),
       planner_(std::move(other.planner_)),
-      instances_(other.instances_) {}
+      instances_(other.instances_),
+      note_(std::move(other.note_)) {}
 
 PendingRequest& PendingRequest::operator=(PendingRequest&& other) noexcept {
   if (this != &other) {
@@ -47,6 +48,7 @@ PendingRequest& PendingRequest::operator=(PendingRequest&& other) noexcept {
     context_ = std::exchange(other.context_, nullptr);
     planner_ = std::move(other.planner_);
     instances_ = other.instances_;
+    note_ = std::move(other.note_);
   }
   return *this;
 }
@@ -69,6 +71,7 @@ void PendingRequest::answer(msg::PlanResult result) {
   result.requestId = request_.requestId;
   if (result.scene.empty()) result.scene = request_.scene;
   result.serverId = context->serverId;
+  if (!note_.empty()) result.message = result.message.empty() ? note_ : note_ + "; " + result.message;
   result.serverTime = std::chrono::duration<double>(Clock::now() - received_).count();
   context->sink.publish(result);
   context->tracker.release(key());
@@ -78,6 +81,13 @@ void PendingRequest::answer(msg::PlanResult result) {
                result.sceneVersion, planner_.empty() ? "(default)" : planner_, instances_, msg::toString(result.status),
                result.serverTime, result.status == msg::PlanStatus::SOLVED ? "" : ": ",
                result.status == msg::PlanStatus::SOLVED ? "" : result.message);
+}
+
+void PendingRequest::withdraw() {
+  ReplyContext* context = std::exchange(context_, nullptr);
+  if (context == nullptr) return;
+  context->tracker.release(key());
+  spdlog::info("request {} withdrawn: another server plans it", key().str());
 }
 
 }  // namespace rmpd

@@ -55,6 +55,12 @@ class PendingRequest {
   void answer(msg::PlanResult result);
   bool answered() const { return context_ == nullptr; }
 
+  /** Releases the request without an answer: another server answers it (it claimed the request
+   * too and wins the tie, see Server::takeClaims). */
+  void withdraw();
+  /** Prefixed to the result's message, e.g. "planned again by S: server T was lost". */
+  void setNote(std::string note) { note_ = std::move(note); }
+
  private:
   void answerIfDropped() noexcept;
 
@@ -64,6 +70,7 @@ class PendingRequest {
   ReplyContext* context_;  // not owned; null once answered or moved from
   std::string planner_;
   unsigned instances_ = 0;
+  std::string note_;
 };
 
 }  // namespace rmpd

@@ -38,13 +38,18 @@ std::optional<PendingRequest> RequestQueue::pop() {
 }
 
 std::optional<PendingRequest> RequestQueue::remove(const RequestKey& key) {
+  return remove(key, [](const PendingRequest&) { return true; });
+}
+
+std::optional<PendingRequest> RequestQueue::remove(const RequestKey& key,
+                                                   const std::function<bool(const PendingRequest&)>& only) {
   const std::lock_guard lock(mutex_);
   const auto it = perClient_.find(key.clientId);
   if (it == perClient_.end()) return std::nullopt;
   auto& fifo = it->second;
   const auto found = std::find_if(fifo.begin(), fifo.end(),
                                   [&key](const PendingRequest& r) { return r.request().requestId == key.requestId; });
-  if (found == fifo.end()) return std::nullopt;
+  if (found == fifo.end() || !only(*found)) return std::nullopt;
   PendingRequest request = std::move(*found);
   fifo.erase(found);
   --size_;

@@ -3,6 +3,7 @@
 #include <condition_variable>
 #include <cstddef>
 #include <deque>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -30,6 +31,8 @@ class RequestQueue {
 
   /** Takes the queued request with `key` out of the queue (e.g. cancelled); nullopt if not queued. */
   std::optional<PendingRequest> remove(const RequestKey& key);
+  /** The same, only when `only` accepts the queued request (called under the queue's lock). */
+  std::optional<PendingRequest> remove(const RequestKey& key, const std::function<bool(const PendingRequest&)>& only);
 
   /** Wakes every pop() (they return nullopt from now on) and returns what was still queued. */
   std::vector<PendingRequest> close();

@@ -6,6 +6,7 @@
 #include "common/planners/PlannerRegistry.h"
 #include "idl/CoreConversions.h"
 #include "idl/RequestFailure.h"
+#include "idl/Topics.h"
 
 namespace rmpd {
 
@@ -43,6 +44,9 @@ void checkBounds(const std::vector<double>& state, const Problem& problem, const
 
 std::string checkRequestFields(const msg::PlanRequest& request, const RequestLimits& limits) {
   if (request.clientId.empty()) throw BadRequest("the request has an empty client id");
+  if (dds::hasPartitionWildcard(request.clientId))
+    throw BadRequest("the client id '" + request.clientId +
+                     "' holds a partition wildcard ('*' or '?'); a client id must be literal");
   if (request.scene.empty()) throw BadRequest("the request names no scene");
   if (!std::isfinite(request.timeBudget) || request.timeBudget <= 0.0)
     throw BadRequest("the time budget must be a positive number of seconds, got " + std::to_string(request.timeBudget));

@@ -4,10 +4,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <random>
 
 #include "common/problems/ProblemBuilder.h"
 #include "idl/CoreConversions.h"
 #include "idl/RequestFailure.h"
+#include "server/Rendezvous.h"
 #include "server/ServerIdentity.h"
 
 namespace rmpd {
@@ -36,6 +38,30 @@ dds::ReaderOptions ignoringLocal() {
 constexpr dds_attach_t kScenes = 1;
 constexpr dds_attach_t kRequests = 2;
 constexpr dds_attach_t kCancels = 3;
+constexpr dds_attach_t kClaims = 4;
+constexpr dds_attach_t kStatuses = 5;
+
+// Below this much of its budget left, a request taken over from a lost server is answered
+// SERVER_LOST rather than planned: no planner finds and post-processes a path in less.
+constexpr double kMinReplanSeconds = 0.25;
+
+std::uint64_t randomIncarnation() {
+  std::random_device entropy;
+  return (static_cast<std::uint64_t>(entropy()) << 32) ^ entropy();
+}
+
+FleetView::Timing fleetTiming() {
+  FleetView::Timing timing;
+  // Quiet for three leases: gone even if no liveliness event came (the client uses the same).
+  timing.staleAfter = std::chrono::nanoseconds(3 * dds::kStatusLease);
+  return timing;
+}
+
+std::string joined(const std::vector<std::string>& ids) {
+  std::string out;
+  for (const auto& id : ids) out += (out.empty() ? "" : ", ") + id;
+  return out;
+}
 
 std::size_t triangles(const SceneDescription& d) {
   std::size_t n = d.environment.triangles.size();
@@ -48,18 +74,26 @@ std::size_t triangles(const SceneDescription& d) {
 Server::Server(const ServerOptions& options)
     : options_(options),
       serverId_(options.serverId.empty() ? persistentServerId(options.stateDir) : options.serverId),
+      incarnation_(randomIncarnation()),
       participant_(options.domain, options.configFile),
       sceneTopic_(participant_),
       requestTopic_(participant_),
       cancelTopic_(participant_),
+      claimTopic_(participant_),
+      statusTopic_(participant_),
       // A server's own re-published scenes must not come back to it as new offers.
       sceneReader_(participant_, sceneTopic_, ignoringLocal()),
       requestReader_(participant_, requestTopic_),
       cancelReader_(participant_, cancelTopic_),
+      claimReader_(participant_, claimTopic_, ignoringLocal()),
+      statusReader_(participant_, statusTopic_, ignoringLocal()),
       sceneWriter_(options.republishScenes ? std::make_unique<dds::Writer<msg::Scene>>(participant_, sceneTopic_)
                                            : nullptr),
       results_(participant_),
-      context_{serverId_, results_, tracker_},
+      claimPublisher_(participant_, serverId_, results_),
+      fleet_(fleetTiming()),
+      claims_(serverId_, ClaimBook::Timing{}),
+      context_{serverId_, claimPublisher_, tracker_},
       queue_(options.queueCapacity),
       status_(participant_, [this] { return status(); }),
       store_(usableStateDir(options.stateDir), buildProblem,
@@ -69,10 +103,14 @@ Server::Server(const ServerOptions& options)
       waitSet_(participant_),
       scenesReady_(sceneReader_),
       requestsReady_(requestReader_),
-      cancelsReady_(cancelReader_) {
+      cancelsReady_(cancelReader_),
+      claimsReady_(claimReader_),
+      statusesReady_(statusReader_) {
   waitSet_.attach(scenesReady_.handle(), kScenes);
   waitSet_.attach(requestsReady_.handle(), kRequests);
   waitSet_.attach(cancelsReady_.handle(), kCancels);
+  waitSet_.attach(claimsReady_.handle(), kClaims);
+  waitSet_.attach(statusesReady_.handle(), kStatuses);
   const std::size_t stored = store_.loadPersisted();
   status_.start();
   spdlog::info("{} serving on domain {}: {} worker threads planning on {} cores, queue capacity {}, state dir '{}' ({} stored scenes), {}",
@@ -88,8 +126,11 @@ void Server::run(const std::atomic<bool>& stop) {
     // where no Cyclone call is allowed.
     waitSet_.wait(DDS_MSECS(100));
     takeScenes();
+    takeStatuses();
+    takeClaims();
     takeRequests();
     takeCancels();
+    takeOverLostRequests();
   }
   spdlog::info("{} stopping", serverId_);
   shutdown();
@@ -121,41 +162,127 @@ void Server::takeScenes() {
   }
 }
 
+void Server::takeStatuses() {
+  const auto now = FleetView::Clock::now();
+  for (const auto& sample : statusReader_.take(64)) {
+    // Its own status comes from status() below; another process under the same id (a configuration
+    // error) cannot be told apart on the wire.
+    if (sample.message.serverId == serverId_) continue;
+    if (sample.instanceState != dds::InstanceState::ALIVE) {
+      fleet_.lost(sample.message.serverId, now);
+      spdlog::info("server {} left the fleet ({})", sample.message.serverId,
+                   sample.instanceState == dds::InstanceState::DISPOSED ? "stopped" : "lost");
+    } else if (sample.validData && sample.error.empty()) {
+      if (!fleet_.isLive(sample.message.serverId, now)) spdlog::info("server {} joined the fleet", sample.message.serverId);
+      fleet_.seen(sample.message, now);
+    }
+  }
+  // This server is always live to itself, with the scenes it holds right now.
+  fleet_.seen(status(), now);
+}
+
+void Server::takeClaims() {
+  const auto now = FleetView::Clock::now();
+  for (const auto& sample : claimReader_.take(256)) {
+    if (!sample.validData || !sample.error.empty()) continue;
+    const msg::Claim& claim = sample.message;
+    if (claim.serverId == serverId_) continue;
+    const RequestKey key{claim.clientId, claim.requestId};
+    // Two servers took the same request (they saw the fleet differently for a moment): the one the
+    // request names, else the higher rendezvous weight keeps it; the other withdraws it while it is
+    // still queued (once running, both answer and the client keeps the first).
+    if (claim.state == msg::Claim::State::PLANNING) {
+      const auto yields = [&](const PendingRequest& mine) {
+        const std::string& named = mine.request().server;
+        return named == claim.serverId ||
+               (named != serverId_ && rendezvousWeight(key, claim.serverId) > rendezvousWeight(key, serverId_));
+      };
+      if (auto queued = queue_.remove(key, yields)) {
+        claims_.watch(queued->request(), queued->received(), claim.serverId);
+        queued->withdraw();
+      }
+    }
+    claims_.claimed(claim, now);
+  }
+}
+
+std::string Server::plannerOf(const msg::PlanRequest& request, FleetView::Clock::time_point now) const {
+  if (!request.server.empty()) return request.server;
+  return rendezvousOwner({request.clientId, request.requestId}, fleet_.candidates(request.scene, now));
+}
+
 void Server::takeRequests() {
   for (auto& sample : requestReader_.take(64)) {
     if (!sample.validData) continue;  // instance-state changes carry no request
-    // Addressed to another server: that one answers.
-    if (!sample.message.server.empty() && sample.message.server != serverId_) continue;
     const auto received = PendingRequest::Clock::now();
+    // Another server plans it: watched, so that it is planned again if that server is lost. A
+    // malformed request is answered BAD_REQUEST at once by its planner; there is nothing to re-plan.
+    if (const std::string planner = plannerOf(sample.message, received); planner != serverId_) {
+      if (sample.error.empty()) claims_.watch(std::move(sample.message), received, planner);
+      continue;
+    }
     const RequestKey key{sample.message.clientId, sample.message.requestId};
+    claims_.forget(key);
     auto control = std::make_shared<RequestControl>();
     if (!tracker_.admit(key, control)) {
       spdlog::warn("request {} ignored: a request with this key is still in flight", key.str());
       continue;
     }
+    claimPublisher_.planning(key);
     results_.prepare(key.clientId);
     PendingRequest pending(std::move(sample.message), received, std::move(control), context_);
     if (!sample.error.empty()) {
       pending.answer(resultOf(pending.request(), {msg::PlanStatus::BAD_REQUEST, "malformed request: " + sample.error}));
       continue;
     }
-    if (tracker_.takeEarlyCancel(key)) {
-      pending.answer(resultOf(pending.request(), {msg::PlanStatus::CANCELLED, "cancelled before the request arrived"}));
+    enqueue(std::move(pending));
+  }
+}
+
+void Server::enqueue(PendingRequest pending) {
+  if (tracker_.takeEarlyCancel(pending.key())) {
+    pending.answer(resultOf(pending.request(), {msg::PlanStatus::CANCELLED, "cancelled before the request arrived"}));
+    return;
+  }
+  // Requests that are wrong whatever the scene are answered now, without taking a queue slot.
+  try {
+    checkRequestFields(pending.request(), requestLimits(options_));
+  } catch (...) {
+    pending.answer(resultOf(pending.request(), statusOf(std::current_exception())));
+    return;
+  }
+  if (auto refused = queue_.push(std::move(pending))) {
+    refused->answer(resultOf(refused->request(),
+                             {msg::PlanStatus::OVERLOADED, "the request queue is full (" +
+                                                               std::to_string(queue_.capacity()) +
+                                                               " requests waiting); retry later"}));
+  }
+}
+
+void Server::takeOverLostRequests() {
+  const auto now = PendingRequest::Clock::now();
+  for (auto& takeOver : claims_.takeOvers(fleet_, now)) {
+    const RequestKey key{takeOver.request.clientId, takeOver.request.requestId};
+    auto control = std::make_shared<RequestControl>();
+    if (!tracker_.admit(key, control)) continue;  // it reached this server again meanwhile
+    claimPublisher_.planning(key);
+    results_.prepare(key.clientId);
+    const std::string& named = takeOver.request.server;
+    const bool neverSeen = !named.empty() && takeOver.lost.front() == named && !fleet_.lostFor(named, now) &&
+                           !fleet_.isLive(named, now);
+    const std::string why = neverSeen ? "the server it names, " + named + ", is not on the domain"
+                                      : "server " + joined(takeOver.lost) + " was lost before answering";
+    PendingRequest pending(std::move(takeOver.request), takeOver.received, std::move(control), context_);
+    const double left = std::chrono::duration<double>(pending.deadline() - now).count();
+    spdlog::warn("request {} taken over: {}; {:.2f} s of its budget left", key.str(), why, left);
+    if (left < kMinReplanSeconds) {
+      pending.answer(resultOf(pending.request(), {msg::PlanStatus::SERVER_LOST,
+                                                  why + ", with " + std::to_string(std::max(left, 0.0)) +
+                                                      " s of the time budget left: too little to plan it again"}));
       continue;
     }
-    // Requests that are wrong whatever the scene are answered now, without taking a queue slot.
-    try {
-      checkRequestFields(pending.request(), requestLimits(options_));
-    } catch (...) {
-      pending.answer(resultOf(pending.request(), statusOf(std::current_exception())));
-      continue;
-    }
-    if (auto refused = queue_.push(std::move(pending))) {
-      refused->answer(resultOf(refused->request(),
-                               {msg::PlanStatus::OVERLOADED, "the request queue is full (" +
-                                                                 std::to_string(queue_.capacity()) +
-                                                                 " requests waiting); retry later"}));
-    }
+    pending.setNote("planned by " + serverId_ + ": " + why);
+    enqueue(std::move(pending));
   }
 }
 
@@ -182,6 +309,7 @@ void Server::republish(const msg::Scene& scene) {
 msg::ServerStatus Server::status() const {
   msg::ServerStatus s;
   s.serverId = serverId_;
+  s.incarnation = incarnation_;
   s.threads = options_.threads;
   s.cores = options_.cores;
   s.queueDepth = static_cast<unsigned>(queue_.size());

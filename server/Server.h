@@ -1,6 +1,7 @@
 #pragma once
 
 #include <atomic>
+#include <cstdint>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -8,6 +9,9 @@
 #include "idl/DdsReader.h"
 #include "idl/DdsWaitSet.h"
 #include "idl/DdsWriter.h"
+#include "server/ClaimBook.h"
+#include "server/ClaimPublisher.h"
+#include "server/FleetView.h"
 #include "server/PlanService.h"
 #include "server/RequestQueue.h"
 #include "server/RequestTracker.h"
@@ -22,6 +26,11 @@ namespace rmpd {
 /** rmpd-server: one DDS participant; its receive loop takes scenes (to the SceneStore), requests (to
  * the RequestQueue, or answered at once when malformed or over capacity) and cancels (to the
  * RequestTracker and the queue); the WorkerPool plans; ResultPublisher and StatusPublisher write.
+ *
+ * In a fleet (several servers on the domain) every server reads every request and exactly one plans
+ * it: the one named in `server`, else the rendezvous-hash owner among the live servers holding the
+ * scene ready (FleetView). The others keep it in their ClaimBook until its planner announces the
+ * answer, and the successor plans it again when the planner dies or never claims it.
  * Members are declared in construction order; the destructor shuts down in the right order first. */
 class Server {
  public:
@@ -38,24 +47,39 @@ class Server {
 
  private:
   void takeScenes();
+  void takeStatuses();
+  void takeClaims();
   void takeRequests();
   void takeCancels();
+  void takeOverLostRequests();
+  /** The server that is to plan `request` as this server sees the fleet now. */
+  std::string plannerOf(const msg::PlanRequest& request, FleetView::Clock::time_point now) const;
+  /** Checks, queues or answers an admitted request (the receive path and the take-over path). */
+  void enqueue(PendingRequest pending);
   void republish(const msg::Scene& scene);
   msg::ServerStatus status() const;
   void shutdown();
 
   ServerOptions options_;
   std::string serverId_;
+  std::uint64_t incarnation_;
   dds::Participant participant_;
   dds::Topic<msg::Scene> sceneTopic_;
   dds::Topic<msg::PlanRequest> requestTopic_;
   dds::Topic<msg::Cancel> cancelTopic_;
+  dds::Topic<msg::Claim> claimTopic_;
+  dds::Topic<msg::ServerStatus> statusTopic_;
   dds::Reader<msg::Scene> sceneReader_;
   dds::Reader<msg::PlanRequest> requestReader_;
   dds::Reader<msg::Cancel> cancelReader_;
+  dds::Reader<msg::Claim> claimReader_;
+  dds::Reader<msg::ServerStatus> statusReader_;
   std::mutex sceneWriterMutex_;
   std::unique_ptr<dds::Writer<msg::Scene>> sceneWriter_;  // only with options.republishScenes
   ResultPublisher results_;
+  ClaimPublisher claimPublisher_;
+  FleetView fleet_;
+  ClaimBook claims_;
   RequestTracker tracker_;
   ReplyContext context_;
   RequestQueue queue_;
@@ -67,6 +91,8 @@ class Server {
   dds::ReadCondition scenesReady_;
   dds::ReadCondition requestsReady_;
   dds::ReadCondition cancelsReady_;
+  dds::ReadCondition claimsReady_;
+  dds::ReadCondition statusesReady_;
   bool shutDown_ = false;
 };
 

@@ -3,6 +3,7 @@
 add_executable(test_server
   ConversionsTest.cpp
   CoreBudgetTest.cpp
+  FleetAssignmentTest.cpp
   ServerIdentityTest.cpp
   RequestQueueTest.cpp
   RequestValidatorTest.cpp

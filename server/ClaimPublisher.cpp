@@ -1,0 +1,42 @@
+#include "server/ClaimPublisher.h"
+
+#include <spdlog/spdlog.h>
+
+namespace rmpd {
+
+namespace {
+
+// A server that dies leaves its claims registered: readers then see the instances lose their
+// writer, which tells nothing the lost liveliness of its ServerStatus does not tell sooner.
+dds::WriterOptions claimWriterOptions() {
+  dds::WriterOptions options;
+  options.autoDispose = false;
+  return options;
+}
+
+}  // namespace
+
+ClaimPublisher::ClaimPublisher(const dds::Participant& participant, std::string serverId, ResultSink& results)
+    : serverId_(std::move(serverId)),
+      results_(results),
+      topic_(participant),
+      writer_(participant, topic_, claimWriterOptions()) {}
+
+void ClaimPublisher::planning(const RequestKey& key) { write(key, msg::Claim::State::PLANNING); }
+
+void ClaimPublisher::publish(const msg::PlanResult& result) {
+  results_.publish(result);
+  write({result.clientId, result.requestId}, msg::Claim::State::ANSWERED);
+}
+
+void ClaimPublisher::write(const RequestKey& key, msg::Claim::State state) {
+  const msg::Claim claim{key.clientId, key.requestId, serverId_, state};
+  try {
+    writer_.write(claim);
+    if (state == msg::Claim::State::ANSWERED) writer_.unregisterInstance(claim);
+  } catch (const std::exception& e) {
+    spdlog::warn("claim of request {} could not be published: {}", key.str(), e.what());
+  }
+}
+
+}  // namespace rmpd
