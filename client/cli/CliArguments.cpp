@@ -120,6 +120,9 @@ void parsePlan(ArgumentCursor& cursor, CliArguments& out) {
       out.postProcess = false;
     } else if (arg == "--margin") {
       out.clearanceMargin = parseDouble(cursor.value(arg), arg);
+    } else if (arg == "--server") {
+      out.server = cursor.value(arg);
+      if (out.server.empty()) throw UsageError("--server needs a server id (see rmpd status)");
     } else if (arg == "--json") {
       out.json = true;
     } else if (arg == "--out") {
@@ -200,7 +203,7 @@ std::string cliUsage() {
   rmpd --domain N scene put (FILE.cfg | FILE.pbtxt | builtin:NAME) [--name NAME] [--version V]
   rmpd --domain N plan --scene NAME [--start "v1 v2 ..."] [--goal "..."] [--planner NAME]
        [--instances K] [--time T] [--objective length|smoothness] [--seed S] [--json]
-       [--out FILE.path] [--scene-version V] [--no-post-process] [--margin M]
+       [--out FILE.path] [--scene-version V] [--no-post-process] [--margin M] [--server ID]
   rmpd --domain N status [--json]
 common options: --domain N (DDS domain, default 0), --wait S (seconds to wait for a server, default 10),
                 --config FILE (a Cyclone XML, e.g. deploy/cyclonedds-lan.xml; default: CYCLONEDDS_URI)

@@ -54,6 +54,7 @@ struct CliArguments {
   std::uint64_t seed = 0;
   bool postProcess = true;
   double clearanceMargin = 0.0;  ///< --margin: robot padding kept by planning and post-processing
+  std::string server;            ///< --server: the server that is to plan it; empty = the less loaded
   std::string outFile;
 };
 

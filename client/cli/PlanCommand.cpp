@@ -34,6 +34,7 @@ msg::PlanRequest toRequest(const CliArguments& args) {
   request.seed = args.seed;
   request.postProcess = args.postProcess;
   request.clearanceMargin = args.clearanceMargin;
+  request.server = args.server;
   return request;
 }
 

@@ -1,5 +1,7 @@
 #include "client/loadgen/LoadGenerator.h"
 
+#include <signal.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -9,6 +11,8 @@
 #include <mutex>
 #include <thread>
 
+#include "common/problems/SceneLoader.h"
+
 namespace rmpd {
 
 namespace {
@@ -16,7 +20,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr const char* kSceneName = "loadgen-open";
-constexpr double kRequestBudget = 2.0;  // seconds; a straight line takes microseconds
 constexpr std::chrono::seconds kUploadTimeout{120};
 
 double millisecondsSince(Clock::time_point start) {
@@ -69,7 +72,7 @@ msg::PlanRequest LoadGenerator::trivialRequest(std::uint64_t seed) const {
   request.start = {2.0 + offset, 2.0};
   request.goal = {4.0 + offset, 3.0};
   request.instances = 1;
-  request.timeBudget = kRequestBudget;
+  request.timeBudget = options_.requestBudget;
   request.seed = seed;
   request.postProcess = false;
   return request;
@@ -117,23 +120,39 @@ OverheadFigures LoadGenerator::measureOverhead() {
 }
 
 ThroughputFigures LoadGenerator::measureThroughput(unsigned clients) {
+  return closedLoop(clients, options_.throughputSeconds, [this](std::uint64_t i) { return trivialRequest(i); });
+}
+
+ThroughputFigures LoadGenerator::measureCpuBound() {
+  measureUpload(builtinScene(options_.cpuScene));
+  return closedLoop(options_.cpuClients, options_.cpuSeconds, [this](std::uint64_t i) {
+    msg::PlanRequest request;
+    request.scene = options_.cpuScene;
+    request.instances = 1;
+    request.timeBudget = 30.0;
+    request.seed = i;
+    return request;
+  });
+}
+
+ThroughputFigures LoadGenerator::closedLoop(unsigned clients, double seconds,
+                                            const std::function<msg::PlanRequest(std::uint64_t)>& make) {
   std::vector<std::unique_ptr<Client>> pool;
   for (unsigned c = 0; c < clients; ++c) {
     pool.push_back(std::make_unique<Client>(clientOptions()));
     pool.back()->waitForServers(std::chrono::duration<double>(options_.client.discoveryTimeout));
-    pool.back()->plan(trivialRequest(c)).get();  // warm-up, as above
+    pool.back()->plan(trivialRequest(c)).get();  // warm-up: writers and matching
   }
   std::atomic<std::uint64_t> answered{0};
   std::atomic<unsigned> notSolved{0};
   const auto start = Clock::now();
-  const auto end = start + std::chrono::duration_cast<Clock::duration>(
-                               std::chrono::duration<double>(options_.throughputSeconds));
+  const auto end = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
   std::vector<std::thread> threads;
   for (unsigned c = 0; c < clients; ++c) {
     threads.emplace_back([&, c] {
       // Closed loop: one request in flight per client, as a robot waiting for its plan.
       for (std::uint64_t i = 0; Clock::now() < end; ++i) {
-        const auto result = pool[c]->plan(trivialRequest(i)).get();
+        const auto result = pool[c]->plan(make(c * 1000000 + i)).get();
         if (result.status != msg::PlanStatus::SOLVED) ++notSolved;
         ++answered;
       }
@@ -157,8 +176,26 @@ IntegrityFigures LoadGenerator::checkIntegrity() {
     pool.back()->waitForServers(std::chrono::duration<double>(options_.client.discoveryTimeout));
   }
   IntegrityFigures figures;
+  const auto servedNow = [&] {
+    // A status period and a half: every live server has written a status since the last answer.
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    std::map<std::string, std::uint64_t> served;
+    for (const auto& status : pool.front()->servers()) served[status.serverId] = status.requestsServed;
+    return served;
+  };
+  figures.servedBefore = servedNow();
   std::mutex mutex;
   const auto start = Clock::now();
+  std::atomic<std::uint64_t> sentSoFar{0};
+  std::atomic<bool> killDone{false};
+  std::atomic<std::int64_t> killedAtNs{0};
+  std::atomic<std::int64_t> firstReplannedNs{-1};
+  const auto killThreshold = static_cast<std::uint64_t>(options_.killAt * options_.integrityRequests);
+  const auto maybeKill = [&] {
+    if (options_.killPid <= 0 || sentSoFar.fetch_add(1) + 1 < killThreshold || killDone.exchange(true)) return;
+    killedAtNs = (Clock::now() - start).count();
+    if (::kill(options_.killPid, SIGKILL) != 0) std::perror("rmpd-loadgen: kill");
+  };
   std::vector<std::thread> threads;
   for (unsigned c = 0; c < clients; ++c) {
     const unsigned share =
@@ -177,6 +214,11 @@ IntegrityFigures LoadGenerator::checkIntegrity() {
           ++local.answeredOnce;
           ++local.statuses[msg::toString(result.status)];
           ++local.servers[result.serverId];
+          if (result.message.find("was lost before answering") != std::string::npos) {
+            ++local.replanned;
+            std::int64_t expected = -1;
+            firstReplannedNs.compare_exchange_strong(expected, (Clock::now() - start).count());
+          }
         } catch (const ServiceUnavailable&) {
           ++local.lost;
         }
@@ -185,6 +227,7 @@ IntegrityFigures LoadGenerator::checkIntegrity() {
         if (inFlight.size() >= options_.integrityWindow) settle();
         inFlight.push_back(client.submit(trivialRequest(i)));
         ++local.sent;
+        maybeKill();
       }
       while (!inFlight.empty()) settle();
       std::lock_guard lock(mutex);
@@ -192,14 +235,23 @@ IntegrityFigures LoadGenerator::checkIntegrity() {
       figures.answeredOnce += local.answeredOnce;
       figures.lost += local.lost;
       figures.mismatched += local.mismatched;
+      figures.replanned += local.replanned;
       for (const auto& [status, n] : local.statuses) figures.statuses[status] += n;
       for (const auto& [server, n] : local.servers) figures.servers[server] += n;
     });
   }
   for (auto& t : threads) t.join();
   figures.seconds = millisecondsSince(start) / 1000.0;
-  // Duplicates arrive after their request's first answer: give stragglers a moment before counting.
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  if (killDone) {
+    figures.killed = true;
+    figures.killSecond = std::chrono::duration<double>(Clock::duration(killedAtNs.load())).count();
+    if (firstReplannedNs >= 0)
+      figures.firstReplannedAfter =
+          std::chrono::duration<double>(Clock::duration(firstReplannedNs.load() - killedAtNs.load())).count();
+  }
+  // Duplicates arrive after their request's first answer: the wait for fresh statuses gives
+  // stragglers time before they are counted.
+  figures.servedAfter = servedNow();
   for (const auto& client : pool) {
     const auto stats = client->statistics();
     figures.duplicates += stats.duplicates + stats.late;

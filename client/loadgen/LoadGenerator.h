@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@ namespace rmpd {
 struct LoadOptions {
   Client::Options client;
   std::string planner = "rrtconnect";  ///< for the trivial requests: a straight line solves them at once
+  double requestBudget = 2.0;          ///< seconds, for the trivial requests
   unsigned overheadRequests = 2000;
   std::vector<unsigned> throughputClients = {1, 4, 16};
   double throughputSeconds = 5.0;
@@ -20,6 +22,15 @@ struct LoadOptions {
   unsigned integrityClients = 4;
   unsigned integrityWindow = 8;  ///< requests in flight per client
   std::string apartment;         ///< an OMPL.app .cfg to time upload-until-ready with; empty = skip
+  /// Failover: a server process (on this host) killed with SIGKILL once this fraction of the
+  /// integrity requests is sent; 0 = none.
+  int killPid = 0;
+  double killAt = 1.0 / 3.0;
+  /// CPU-bound throughput: closed-loop clients planning on this built-in scene (default planner,
+  /// one instance, post-processed); empty = skip.
+  std::string cpuScene;
+  unsigned cpuClients = 4;
+  double cpuSeconds = 20.0;
 };
 
 /** Latency percentiles in milliseconds (nearest rank). */
@@ -55,8 +66,17 @@ struct IntegrityFigures {
   std::uint64_t strays = 0;      ///< results for requests a client never sent
   std::uint64_t mismatched = 0;  ///< results whose key differs from their request's
   std::map<std::string, std::uint64_t> statuses;
-  std::map<std::string, std::uint64_t> servers;  ///< answers per server id: more than one means shared load
+  std::map<std::string, std::uint64_t> servers;  ///< answers per server id
+  /// Each server's requests_served before and after (from ServerStatus; a killed server's "after"
+  /// is missing): what the servers planned, against what the clients received.
+  std::map<std::string, std::uint64_t> servedBefore;
+  std::map<std::string, std::uint64_t> servedAfter;
   double seconds = 0.0;
+  // With LoadOptions::killPid:
+  bool killed = false;
+  double killSecond = 0.0;           ///< since the start of the phase
+  std::uint64_t replanned = 0;       ///< answers planned again by a survivor (their message says so)
+  double firstReplannedAfter = -1.0; ///< seconds from the kill to the first such answer
 };
 
 /** Runs each measurement against the servers of options.client.domain. Uploads its own scene
@@ -69,11 +89,16 @@ class LoadGenerator {
   OverheadFigures measureOverhead();
   ThroughputFigures measureThroughput(unsigned clients);
   IntegrityFigures checkIntegrity();
+  /** Closed-loop requests on options.cpuScene (uploaded first) for options.cpuSeconds. */
+  ThroughputFigures measureCpuBound();
   /** Seconds from publishing the scene to a server reporting it ready. */
   double measureUpload(const SceneDescription& scene);
 
  private:
   msg::PlanRequest trivialRequest(std::uint64_t seed) const;
+  /** Runs closed-loop `clients` for `seconds`, each sending `make(i)` and waiting for its answer. */
+  ThroughputFigures closedLoop(unsigned clients, double seconds,
+                               const std::function<msg::PlanRequest(std::uint64_t)>& make);
   Client::Options clientOptions() const;
 
   LoadOptions options_;

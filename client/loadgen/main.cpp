@@ -3,11 +3,15 @@
 //   export CYCLONEDDS_URI=file://$PWD/deploy/cyclonedds-loopback.xml
 //   build/bin/rmpd-server --domain 97 --threads 2 --state-dir /tmp/rmpd-load --log-level warn &
 //   build/bin/rmpd-loadgen --domain 97 [--apartment ../shared/omplapp/3D/Apartment.cfg]
-// Use a domain no one else uses: a second server on it would answer the same requests.
+// Use a domain no one else uses: every server on it is part of the measured fleet.
 //
 // Reports: service overhead (client round trip minus the server's own planning time) for trivial
 // straight-line requests, p50/p99; throughput with 1, 4 and 16 concurrent closed-loop clients;
-// lost and duplicated results over 10,000 pipelined requests; Apartment upload-until-ready time.
+// lost and duplicated results over 10,000 pipelined requests, the answers per server and what each
+// server's requests_served rose by; Apartment upload-until-ready time. Scale-out: --kill-pid kills a
+// server (SIGKILL) a third of the way into the integrity phase and reports the requests planned
+// again and the time from the kill to the first of them; --cpu-scene measures CPU-bound
+// throughput (deploy/fleet-bench.sh runs the whole scale-out measurement).
 #include <algorithm>
 #include <charconv>
 #include <cstdio>
@@ -15,6 +19,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "client/loadgen/LoadGenerator.h"
@@ -22,10 +27,12 @@
 
 namespace {
 
-constexpr const char* kUsage = R"(usage: rmpd-loadgen [--domain N] [--config FILE.xml] [--planner NAME]
+constexpr const char* kUsage = R"(usage: rmpd-loadgen [--domain N] [--config FILE.xml] [--planner NAME] [--budget S]
                     [--overhead-requests N] [--throughput-clients 1,4,16] [--throughput-seconds S]
                     [--integrity-requests N] [--integrity-clients C] [--window W]
                     [--apartment FILE.cfg] [--skip overhead,throughput,integrity]
+                    [--kill-pid PID [--kill-at FRACTION]]
+                    [--cpu-scene BUILTIN [--cpu-clients K] [--cpu-seconds S]]
 )";
 
 unsigned toUnsigned(const std::string& text, const std::string& option) {
@@ -86,6 +93,18 @@ int main(int argc, char** argv) {
         options.integrityWindow = std::max(1u, toUnsigned(value(), a));
       else if (a == "--apartment")
         options.apartment = value();
+      else if (a == "--budget")
+        options.requestBudget = std::stod(value());
+      else if (a == "--kill-pid")
+        options.killPid = static_cast<int>(toUnsigned(value(), a));
+      else if (a == "--kill-at")
+        options.killAt = std::stod(value());
+      else if (a == "--cpu-scene")
+        options.cpuScene = value();
+      else if (a == "--cpu-clients")
+        options.cpuClients = std::max(1u, toUnsigned(value(), a));
+      else if (a == "--cpu-seconds")
+        options.cpuSeconds = std::stod(value());
       else if (a == "--skip")
         skip = split(value());
       else if (a == "--throughput-clients") {
@@ -109,10 +128,16 @@ int main(int argc, char** argv) {
   try {
     rmpd::LoadGenerator generator(options);
     rmpd::Client probe(options.client);
-    const auto servers = probe.waitForServers(std::chrono::duration<double>(options.client.discoveryTimeout));
-    std::printf("rmpd-loadgen on domain %d: %zu server(s); %s: %u threads, queue capacity %u; planner %s\n",
-                options.client.domain, servers.size(), servers.front().serverId.c_str(),
-                servers.front().threads, servers.front().queueCapacity, options.planner.c_str());
+    probe.waitForServers(std::chrono::duration<double>(options.client.discoveryTimeout));
+    // The first server seen is not the fleet: every other live one has written its status within a
+    // status period.
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    const auto servers = probe.servers();
+    std::printf("rmpd-loadgen on domain %d: %zu server(s); planner %s\n", options.client.domain, servers.size(),
+                options.planner.c_str());
+    for (const auto& server : servers)
+      std::printf("  %s: %u threads, %u cores, queue capacity %u\n", server.serverId.c_str(), server.threads,
+                  server.cores, server.queueCapacity);
     generator.uploadTrivialScene();
 
     if (!skipped("overhead")) {
@@ -145,10 +170,26 @@ int main(int argc, char** argv) {
                   static_cast<unsigned long long>(f.mismatched));
       printCounts("statuses", f.statuses);
       printCounts("answered by", f.servers);
-      if (f.servers.size() > 1)
-        std::printf(
-            "  warning: more than one server answered: give this run a domain (or Cyclone Tag) of its own\n");
+      std::uint64_t planned = 0;
+      std::map<std::string, std::uint64_t> rose;
+      for (const auto& [id, after] : f.servedAfter) {
+        const auto before = f.servedBefore.count(id) ? f.servedBefore.at(id) : 0;
+        rose[id] = after - before;
+        planned += after - before;
+      }
+      printCounts("requests_served rose by", rose);
+      std::printf("  the live servers' requests_served rose by %llu in all\n", static_cast<unsigned long long>(planned));
+      if (f.killed) {
+        std::printf("  server pid %d killed at %.2f s; %llu answers planned again by a survivor; first of them %.2f s after the kill\n",
+                    options.killPid, f.killSecond, static_cast<unsigned long long>(f.replanned), f.firstReplannedAfter);
+      }
       if (f.lost + f.duplicates + f.strays + f.mismatched > 0) exitStatus = 1;
+    }
+    if (!options.cpuScene.empty()) {
+      const auto f = generator.measureCpuBound();
+      std::printf("CPU-bound throughput, %u closed-loop clients on %s, %.1f s: %.2f requests/s (%llu answered, %u not SOLVED)\n",
+                  f.clients, options.cpuScene.c_str(), f.seconds, f.requestsPerSecond,
+                  static_cast<unsigned long long>(f.answered), f.notSolved);
     }
     if (!options.apartment.empty()) {
       const rmpd::SceneDescription scene = rmpd::loadScene(options.apartment);

@@ -14,6 +14,7 @@ add_executable(test_integration
   Service.cpp
   ServiceBadInputTest.cpp
   ServiceConcurrencyTest.cpp
+  ServiceFleetTest.cpp
   ServiceLifecycleTest.cpp
   ServiceScenesTest.cpp
   Subprocess.cpp

@@ -31,6 +31,7 @@ Service::Service(int domain, const std::string& testName) : domain_(domain) {
 
 Service::~Service() {
   server_.reset();
+  fleet_.clear();
   std::error_code ignored;
   if (std::getenv("RMPD_KEEP_TEST_DIRS") == nullptr) fs::remove_all(workDir_, ignored);
 }
@@ -73,6 +74,44 @@ void Service::killServer() {
 
 bool Service::serverRunning() {
   return server_ && server_->running();
+}
+
+void Service::startFleetServer(const std::string& id, int threads, const std::vector<std::string>& extraArgs) {
+  const std::string stateDir = workDir_ + "/state-" + id;
+  fs::create_directories(stateDir);
+  std::vector<std::string> argv{binary("rmpd-server"), "--domain",  std::to_string(domain_), "--threads",
+                                std::to_string(threads), "--state-dir", stateDir, "--server-id", id};
+  argv.insert(argv.end(), extraArgs.begin(), extraArgs.end());
+  fleet_[id] = std::make_unique<ChildProcess>(argv, env_, workDir_ + "/" + id + ".log");
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (std::chrono::steady_clock::now() < deadline && fleet_[id]->running()) {
+    const CommandResult status = cli({"status", "--json", "--wait", "10"}, 20.0);
+    if (status.exitCode == 0 && status.out.find("\"server_id\": \"" + id + "\"") != std::string::npos) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  throw std::runtime_error("rmpd-server " + id + " did not come up on domain " + std::to_string(domain_) +
+                           "; its log:\n" + fleetServerLog(id));
+}
+
+void Service::stopFleetServer(const std::string& id) {
+  if (const auto it = fleet_.find(id); it != fleet_.end()) it->second->stop();
+}
+
+void Service::killFleetServer(const std::string& id) {
+  if (const auto it = fleet_.find(id); it != fleet_.end()) it->second->kill9();
+}
+
+std::string Service::fleetServerLog(const std::string& id) const {
+  std::ifstream in(workDir_ + "/" + id + ".log");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string Service::fleetLogs() const {
+  std::string out;
+  for (const auto& [id, process] : fleet_) out += "---- " + id + " ----\n" + fleetServerLog(id);
+  return out;
 }
 
 CommandResult Service::cli(const std::vector<std::string>& args, double timeoutSeconds) const {

@@ -36,6 +36,15 @@ class Service {
   void killServer();
   bool serverRunning();
 
+  /** A fleet member: rmpd-server with --server-id `id`, its own state dir and log, on this domain;
+   * waits until `rmpd status` lists it. */
+  void startFleetServer(const std::string& id, int threads = 1, const std::vector<std::string>& extraArgs = {});
+  void stopFleetServer(const std::string& id);
+  void killFleetServer(const std::string& id);
+  std::string fleetServerLog(const std::string& id) const;
+  /** Every fleet member's log, each under its id (for failure messages). */
+  std::string fleetLogs() const;
+
   /** `rmpd --domain <domain> ARGS...`, killed after `timeoutSeconds`. */
   CommandResult cli(const std::vector<std::string>& args, double timeoutSeconds = 60.0) const;
 
@@ -53,6 +62,7 @@ class Service {
   std::string logFile_;
   std::map<std::string, std::string> env_;
   std::unique_ptr<ChildProcess> server_;
+  std::map<std::string, std::unique_ptr<ChildProcess>> fleet_;
 };
 
 }  // namespace rmpd::test
