@@ -32,9 +32,13 @@ class SceneRejected : public std::runtime_error {
  * - Results: the client subscribes to PlanResult in its own partition "rmpd.client.<clientId>", so it
  *   receives only its own results. Request ids are unique per client and increase monotonically.
  * - Discovery: nothing is sent before a server is known (its ServerStatus seen alive and the
- *   request reader matched); that wait is bounded by Options::discoveryTimeout and ends with
+ *   request reader matched, and every live server's request reader within 2 s more, so that each
+ *   can take the request over); that wait is bounded by Options::discoveryTimeout and ends with
  *   ServiceUnavailable.
- * - Every submitted request's future becomes ready exactly once: with the server's PlanResult, or
+ * - Fleet: a request without `server` goes to the less loaded of two servers holding its scene
+ *   (Options::spreadLoad). When its server dies, another plans it (rmpd.idl, "Fleet"): the future
+ *   just completes later, with that server's result.
+ * - Every submitted request's future becomes ready exactly once: with a server's PlanResult, or
  *   with ServiceUnavailable when no result came within the request's budget plus Options::replyGrace
  *   or when every server died meanwhile. A result that arrives twice is dropped and counted
  *   (statistics().duplicates) — the load generator checks that it stays 0.

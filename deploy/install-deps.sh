@@ -11,6 +11,7 @@ packages=(
   libprotobuf-dev protobuf-compiler
   libspdlog-dev libgtest-dev
   ompl-demos
+  iproute2
 )
 
 missing=()

@@ -1,6 +1,8 @@
 #include "idl/DdsParticipant.h"
 
 #include <filesystem>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 
 #include "idl/DdsError.h"
@@ -15,10 +17,25 @@ Participant::Participant(dds_domainid_t domain, const std::string& configFile) :
     const auto path = std::filesystem::absolute(configFile, ec);
     if (ec || !std::filesystem::is_regular_file(path))
       throw std::invalid_argument("Cyclone DDS configuration file '" + configFile + "' does not exist");
-    const std::string uri = "file://" + path.string();
-    domain_ = DdsEntity(dds_create_domain(domain, uri.c_str()), ("dds_create_domain from " + configFile).c_str());
+    domain_ = explicitDomain(domain, "file://" + path.string());
   }
   participant_ = DdsEntity(dds_create_participant(domain, nullptr, nullptr), "dds_create_participant");
+}
+
+std::shared_ptr<Participant::ExplicitDomain> Participant::explicitDomain(dds_domainid_t domain, const std::string& uri) {
+  static std::mutex mutex;
+  static std::map<dds_domainid_t, std::weak_ptr<ExplicitDomain>> domains;
+  const std::lock_guard lock(mutex);
+  if (auto existing = domains[domain].lock()) {
+    if (existing->uri != uri)
+      throw std::invalid_argument("DDS domain " + std::to_string(domain) + " is already configured in this process from " +
+                                  existing->uri + ", not " + uri);
+    return existing;
+  }
+  auto created = std::make_shared<ExplicitDomain>(
+      ExplicitDomain{DdsEntity(dds_create_domain(domain, uri.c_str()), ("dds_create_domain from " + uri).c_str()), uri});
+  domains[domain] = created;
+  return created;
 }
 
 }  // namespace rmpd::dds

@@ -2,6 +2,7 @@
 
 #include <dds/dds.h>
 
+#include <memory>
 #include <string>
 
 #include "idl/DdsEntity.h"
@@ -12,7 +13,10 @@ namespace rmpd::dds {
  *
  * Configuration: with `configFile` empty, Cyclone reads CYCLONEDDS_URI as usual; otherwise the domain
  * is created explicitly from that Cyclone XML file (deploy/cyclonedds-*.xml), whatever CYCLONEDDS_URI
- * says. Throws DdsError (and std::invalid_argument for a missing file) naming the problem. */
+ * says. Several participants of one process on one domain share that domain (Cyclone has one per
+ * id and process): the first creates it, the last one deleted deletes it; asking for the same
+ * domain from another file is std::invalid_argument. Throws DdsError (and std::invalid_argument for
+ * a missing file) naming the problem. */
 class Participant {
  public:
   explicit Participant(dds_domainid_t domain, const std::string& configFile = "");
@@ -21,8 +25,14 @@ class Participant {
   dds_domainid_t domainId() const { return domainId_; }
 
  private:
+  struct ExplicitDomain {
+    DdsEntity entity;
+    std::string uri;
+  };
+  static std::shared_ptr<ExplicitDomain> explicitDomain(dds_domainid_t domain, const std::string& uri);
+
   dds_domainid_t domainId_;
-  DdsEntity domain_;       // only when created explicitly from a file; deleted after the participant
+  std::shared_ptr<ExplicitDomain> domain_;  // only when created from a file; outlives the participant
   DdsEntity participant_;
 };
 

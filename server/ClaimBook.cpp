@@ -15,13 +15,15 @@ ClaimBook::ClaimBook(std::string selfId, Timing timing, std::size_t capacity)
 void ClaimBook::watch(msg::PlanRequest request, Clock::time_point received, const std::string& expected) {
   const RequestKey key{request.clientId, request.requestId};
   std::string claimedBy;
+  Clock::time_point claimedAt = received;
   if (const auto it = early_.find(key); it != early_.end()) {
     const EarlyClaim early = it->second;
     early_.erase(it);
     if (early.answered) return;  // answered before it reached this server: nothing to watch
     claimedBy = early.serverId;
+    claimedAt = early.at;
   }
-  Watched entry{std::move(request), received, expected, claimedBy, received + timing_.claimTimeout, {}};
+  Watched entry{std::move(request), received, expected, claimedBy, claimedAt, received + timing_.claimTimeout, {}};
   if (!watched_.insert_or_assign(key, std::move(entry)).second) return;  // a re-sent key: the latest counts
   arrivalOrder_.push_back(key);
   while (watched_.size() > capacity_ && !arrivalOrder_.empty()) {
@@ -43,8 +45,10 @@ void ClaimBook::claimed(const msg::Claim& claim, Clock::time_point now) {
   if (const auto it = watched_.find(key); it != watched_.end()) {
     if (answered)
       watched_.erase(it);
-    else
+    else {
       it->second.claimedBy = claim.serverId;
+      it->second.claimedAt = now;
+    }
     return;
   }
   expireEarlyClaims(now);
@@ -61,8 +65,9 @@ void ClaimBook::forget(const RequestKey& key) { watched_.erase(key); }
 
 bool ClaimBook::plannerLost(const Watched& entry, const FleetView& fleet, Clock::time_point now) const {
   if (entry.claimedBy.empty()) return now >= entry.claimDeadline;
-  const auto lostFor = fleet.lostFor(entry.claimedBy, now);
-  return lostFor && *lostFor >= timing_.lossSettle;
+  if (const auto lostFor = fleet.lostFor(entry.claimedBy, now)) return *lostFor >= timing_.lossSettle;
+  const auto incarnation = fleet.incarnationStart(entry.claimedBy);
+  return incarnation && *incarnation > entry.claimedAt;
 }
 
 std::vector<ClaimBook::TakeOver> ClaimBook::takeOvers(const FleetView& fleet, Clock::time_point now) {

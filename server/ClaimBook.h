@@ -21,7 +21,7 @@ namespace rmpd {
  *
  * A request changes hands when the server expected to plan it
  * - claimed it and then stopped being live for `lossSettle` (long enough for an answer it published
- *   just before to arrive), or
+ *   just before to arrive), or restarted under the same id (a new incarnation knows nothing of it), or
  * - never claimed it within `claimTimeout` of its receipt (the server named in `server` is unknown or
  *   gone, or it never received the request).
  * Claims that arrive before their request (different topics: DDS does not order them) are
@@ -67,6 +67,7 @@ class ClaimBook {
     Clock::time_point received;
     std::string expected;                ///< the server that is to claim it
     std::string claimedBy;               ///< the server that did (empty: none yet)
+    Clock::time_point claimedAt;         ///< when its claim arrived
     Clock::time_point claimDeadline;     ///< when `expected` has not claimed it by then, it is passed on
     std::vector<std::string> lost;       ///< servers that failed it, in order
   };

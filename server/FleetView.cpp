@@ -11,7 +11,7 @@ void FleetView::seen(const msg::ServerStatus& status, Clock::time_point now) {
   Member& member = it->second;
   if (!added) {
     const bool restarted = member.status.incarnation != status.incarnation;
-    if (restarted && !member.lostAt) markLost(member, now);
+    if (restarted && !member.lostAt) member.lostAt = now;
     if (member.lostAt) {
       // Back (a restart, or liveliness regained): a new member that joins from now on.
       member.joined = now;
@@ -23,12 +23,7 @@ void FleetView::seen(const msg::ServerStatus& status, Clock::time_point now) {
 }
 
 void FleetView::lost(const std::string& serverId, Clock::time_point now) {
-  if (const auto it = members_.find(serverId); it != members_.end() && !it->second.lostAt) markLost(it->second, now);
-}
-
-void FleetView::markLost(Member& member, Clock::time_point when) {
-  member.lostAt = when;
-  ++losses_;
+  if (const auto it = members_.find(serverId); it != members_.end() && !it->second.lostAt) it->second.lostAt = now;
 }
 
 bool FleetView::live(const Member& member, Clock::time_point now) const {
@@ -38,6 +33,12 @@ bool FleetView::live(const Member& member, Clock::time_point now) const {
 bool FleetView::isLive(const std::string& serverId, Clock::time_point now) const {
   const auto it = members_.find(serverId);
   return it != members_.end() && live(it->second, now);
+}
+
+std::optional<FleetView::Clock::time_point> FleetView::incarnationStart(const std::string& serverId) const {
+  const auto it = members_.find(serverId);
+  if (it == members_.end()) return std::nullopt;
+  return it->second.joined;
 }
 
 std::optional<FleetView::Clock::duration> FleetView::lostFor(const std::string& serverId, Clock::time_point now) const {

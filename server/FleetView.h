@@ -39,10 +39,11 @@ class FleetView {
   void lost(const std::string& serverId, Clock::time_point now);
 
   bool isLive(const std::string& serverId, Clock::time_point now) const;
+  /** When the server's current incarnation was first seen (a restart under the same id begins a
+   * new one); nullopt when it was never seen. */
+  std::optional<Clock::time_point> incarnationStart(const std::string& serverId) const;
   /** How long ago the server stopped being live; nullopt while it is live or when it was never seen. */
   std::optional<Clock::duration> lostFor(const std::string& serverId, Clock::time_point now) const;
-  /** Incremented whenever a server stops being live: the caller re-examines what it held. */
-  std::uint64_t losses() const { return losses_; }
 
   /** The servers a request on `scene` may be assigned to, ordered by id: the joined live servers
    * that hold `scene` ready; when none does, every joined live server (one of them answers
@@ -61,11 +62,9 @@ class FleetView {
   };
 
   bool live(const Member& member, Clock::time_point now) const;
-  void markLost(Member& member, Clock::time_point when);
 
   Timing timing_;
   std::map<std::string, Member> members_;
-  std::uint64_t losses_ = 0;
 };
 
 }  // namespace rmpd

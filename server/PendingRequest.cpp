@@ -65,6 +65,10 @@ void PendingRequest::noteResolved(std::string planner, unsigned instances) {
 }
 
 void PendingRequest::answer(msg::PlanResult result) {
+  if (context_ != nullptr && control_ && control_->handedOver) {
+    withdraw();
+    return;
+  }
   ReplyContext* context = std::exchange(context_, nullptr);
   if (context == nullptr) return;
   result.clientId = request_.clientId;

@@ -51,12 +51,13 @@ class PendingRequest {
   void noteResolved(std::string planner, unsigned instances);
 
   /** Completes `result` (key, server id, server time), publishes it, logs the request's line and
-   * releases it. Only the first call publishes. */
+   * releases it. Only the first call publishes. A request handed over to the fleet at shutdown
+   * (RequestControl::handedOver) is withdrawn instead. */
   void answer(msg::PlanResult result);
   bool answered() const { return context_ == nullptr; }
 
   /** Releases the request without an answer: another server answers it (it claimed the request
-   * too and wins the tie, see Server::takeClaims). */
+   * too and wins the tie, see Server::takeClaims, or this server is stopping and hands it over). */
   void withdraw();
   /** Prefixed to the result's message, e.g. "planned again by S: server T was lost". */
   void setNote(std::string note) { note_ = std::move(note); }

@@ -22,6 +22,9 @@ struct RequestKey {
 struct RequestControl {
   std::atomic<bool> cancelled{false};     ///< the client sent a Cancel
   std::atomic<bool> shuttingDown{false};  ///< the server is stopping
+  /// The server is stopping and other servers are live: the request is withdrawn, not answered,
+  /// and a survivor plans it (shuttingDown is set too).
+  std::atomic<bool> handedOver{false};
 
   bool stopRequested() const { return cancelled.load() || shuttingDown.load(); }
 };

@@ -40,9 +40,12 @@ bool RequestTracker::takeEarlyCancel(const RequestKey& key) {
   return earlyCancels_.erase(key) > 0;
 }
 
-void RequestTracker::shutdownAll() {
+void RequestTracker::shutdownAll(bool handOver) {
   const std::lock_guard lock(mutex_);
-  for (auto& [key, control] : inFlight_) control->shuttingDown = true;
+  for (auto& [key, control] : inFlight_) {
+    control->handedOver = handOver;
+    control->shuttingDown = true;
+  }
 }
 
 std::size_t RequestTracker::inFlight() const {

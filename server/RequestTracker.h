@@ -33,8 +33,9 @@ class RequestTracker {
   /** True (once) when a cancel for `key` arrived before the request did. */
   bool takeEarlyCancel(const RequestKey& key);
 
-  /** Flags every request in flight as shutting down. */
-  void shutdownAll();
+  /** Flags every request in flight as shutting down; with `handOver`, also as handed over to the
+   * other servers (RequestControl::handedOver). */
+  void shutdownAll(bool handOver = false);
   std::size_t inFlight() const;
 
  private:

@@ -324,7 +324,11 @@ msg::ServerStatus Server::status() const {
 void Server::shutdown() {
   if (shutDown_) return;
   shutDown_ = true;
-  tracker_.shutdownAll();  // running requests stop through their termination conditions
+  // With other servers live, what this one holds is withdrawn and they plan it again once its
+  // status is disposed (below); alone, it answers every request SERVER_ERROR.
+  const bool handOver = fleet_.live(FleetView::Clock::now()).size() > 1;
+  if (handOver) spdlog::info("{} hands {} requests to the fleet", serverId_, tracker_.inFlight());
+  tracker_.shutdownAll(handOver);  // running requests stop through their termination conditions
   for (auto& pending : queue_.close())
     pending.answer(resultOf(pending.request(), {msg::PlanStatus::SERVER_ERROR, "the server is shutting down"}));
   pool_.join();

@@ -40,7 +40,9 @@ class Server {
   Server& operator=(const Server&) = delete;
 
   /** Serves until `stop` becomes true (e.g. set by a signal handler), then shuts down: queued
-   * requests and those still running are answered SERVER_ERROR "shutting down". */
+   * requests and those still running are handed to the other live servers (withdrawn, and planned
+   * again by a survivor once this server's status is disposed) or, when it is alone, answered
+   * SERVER_ERROR "shutting down". */
   void run(const std::atomic<bool>& stop);
 
   const std::string& serverId() const { return serverId_; }

@@ -16,6 +16,7 @@ add_executable(test_integration
   ServiceConcurrencyTest.cpp
   ServiceFleetTest.cpp
   ServiceLifecycleTest.cpp
+  ServiceNetnsTest.cpp
   ServiceScenesTest.cpp
   Subprocess.cpp
 )

@@ -174,6 +174,37 @@ TEST(ServiceFleet, TheRequestsOfAServerKilledWhilePlanningArePlannedByASurvivor)
   EXPECT_EQ(client->statistics().duplicates, 0u);
 }
 
+TEST(ServiceFleet, AServerStoppedCleanlyHandsItsRequestsToTheOthers) {
+  Service service(189, "fleet-handover");
+  service.startFleetServer("stop-a", 1);
+  service.startFleetServer("stop-b", 2);
+  ASSERT_EQ(service.cli({"scene", "put", "builtin:narrow2d"}).exitCode, 0) << service.fleetLogs();
+  auto client = clientOf(service);
+  waitForFleet(*client, 2);
+  client->waitForScene("narrow2d", 1, 30s);
+  std::this_thread::sleep_for(1500ms);
+
+  // stop-a plans an RRT* request (it improves until its budget) and has one more queued.
+  rmpd::msg::PlanRequest long_ = quickRequest(1, "stop-a");
+  long_.planner = "rrtstar";
+  long_.timeBudget = 10.0;
+  auto running = client->submit(long_);
+  auto queued = client->submit(quickRequest(2, "stop-a"));
+  std::this_thread::sleep_for(1000ms);
+  service.stopFleetServer("stop-a");  // SIGTERM
+
+  for (auto* plan : {&running, &queued}) {
+    ASSERT_EQ(plan->result.wait_for(30s), std::future_status::ready) << service.fleetLogs();
+    const auto result = plan->result.get();
+    EXPECT_EQ(result.status, PlanStatus::SOLVED) << result.message;
+    EXPECT_EQ(result.serverId, "stop-b") << result.message;
+    EXPECT_NE(result.message.find("server stop-a was lost before answering"), std::string::npos) << result.message;
+  }
+  EXPECT_NE(service.fleetServerLog("stop-a").find("hands 2 requests to the fleet"), std::string::npos)
+      << service.fleetLogs();
+  EXPECT_EQ(client->statistics().duplicates, 0u);
+}
+
 TEST(ServiceFleet, AServerThatJoinsUnderLoadTakesWork) {
   Service service(187, "fleet-join");
   service.startFleetServer("join-a", 1);

@@ -66,7 +66,6 @@ TEST(FleetView, AServerJoinsAfterTheJoinDelayAndLeavesOnLossStalenessOrRestart) 
   fleet.lost("b", t0 + seconds(2));
   EXPECT_FALSE(fleet.isLive("b", t0 + seconds(2)));
   EXPECT_EQ(fleet.lostFor("b", t0 + seconds(3)), std::optional<Clock::duration>(seconds(1)));
-  EXPECT_EQ(fleet.losses(), 1u);
 
   // Quiet for longer than staleAfter: gone without any event.
   EXPECT_TRUE(fleet.isLive("a", t0 + seconds(9)));
@@ -76,7 +75,6 @@ TEST(FleetView, AServerJoinsAfterTheJoinDelayAndLeavesOnLossStalenessOrRestart) 
   // The same id with another incarnation: the old one is lost, the new one joins anew.
   fleet.seen(statusOf("c", 1), t0);
   fleet.seen(statusOf("c", 2), t0 + seconds(3));
-  EXPECT_EQ(fleet.losses(), 2u);
   EXPECT_TRUE(fleet.isLive("c", t0 + seconds(3)));
   const auto now = t0 + seconds(3) + milliseconds(500);
   fleet.seen(statusOf("a"), now);
@@ -164,6 +162,19 @@ TEST_F(ClaimBookFleet, AClaimOrAnswerThatArrivesBeforeItsRequestIsRemembered) {
   fleet_.seen(statusOf("b"), t0_ + seconds(5));
   EXPECT_TRUE(book.takeOvers(fleet_, t0_ + seconds(5)).empty());
   EXPECT_EQ(book.size(), 1u);
+}
+
+TEST_F(ClaimBookFleet, ARequestOfAServerRestartedUnderItsIdIsTakenOver) {
+  ClaimBook a("a", ClaimBook::Timing{});
+  std::uint64_t toA = 1;
+  while (rendezvousOwner({"robot", toA}, {"a", "c"}) != "a") ++toA;
+  a.watch(requestOf(toA, "b"), t0_, "b");
+  a.claimed(msg::Claim{"robot", toA, "b", msg::Claim::State::PLANNING}, t0_);
+  // b is killed and back within its lease: no loss event, only a new incarnation.
+  fleet_.seen(statusOf("b", 2), t0_ + seconds(2));
+  const auto taken = a.takeOvers(fleet_, t0_ + seconds(2));
+  ASSERT_EQ(taken.size(), 1u);
+  EXPECT_EQ(taken.front().lost, std::vector<std::string>{"b"});
 }
 
 TEST_F(ClaimBookFleet, TheBookIsBounded) {
