@@ -15,8 +15,14 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(RMPD_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RMPD_BUILD_SERVICE "Build the DDS service (idl/, server/, client/)" ON)
 
+option(RMPD_WERROR "Treat the project's warnings as errors (deploy/test.sh, and so CI, turns it on)" OFF)
+
+# Our own code only: generated IDL and protobuf sources are compiled without it.
 add_library(rmpd_warnings INTERFACE)
-target_compile_options(rmpd_warnings INTERFACE -Wall -Wextra -Wpedantic)
+target_compile_options(rmpd_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+if(RMPD_WERROR)
+  target_compile_options(rmpd_warnings INTERFACE -Werror)
+endif()
 
 find_package(ompl REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)

@@ -25,12 +25,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr dds_duration_t kPollPeriod = DDS_MSECS(100);  // the event loop's wake-up for deadlines
+constexpr std::chrono::milliseconds kPollPeriod{100};  // the event loop's wake-up for deadlines
 // A server whose status went quiet for this long is presumed dead even without a liveliness event
 // (it writes every kStatusPeriod; its lease is kStatusLease).
-constexpr auto kStaleStatus = std::chrono::nanoseconds(3 * dds::kStatusLease);
+constexpr auto kStaleStatus = 3 * dds::kStatusLease;
 // With every server gone, pending requests fail after this: a restart within it keeps them alive.
-constexpr auto kServerLossGrace = std::chrono::nanoseconds(dds::kStatusLease);
+constexpr auto kServerLossGrace = dds::kStatusLease;
 // How long a client waits for every live server's request reader to match before it sends anyway.
 constexpr auto kAllServersMatchWait = std::chrono::seconds(2);
 // Budgets beyond this are the server's BAD_REQUEST; the client just must not overflow its deadline.
@@ -241,9 +241,9 @@ class Client::Impl {
   }
 
  private:
-  static constexpr dds_attach_t kResultToken = 1;
-  static constexpr dds_attach_t kStatusToken = 2;
-  static constexpr dds_attach_t kWakeToken = 3;
+  static constexpr dds::WaitToken kResultToken = 1;
+  static constexpr dds::WaitToken kStatusToken = 2;
+  static constexpr dds::WaitToken kWakeToken = 3;
 
   struct Pending {
     std::promise<msg::PlanResult> promise;

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Configures and builds into build/ (Release). Used by test.sh and demo.sh.
+# Configures and builds into build/ (Release). Used by test.sh and demo.sh. RMPD_WERROR=ON makes the
+# project's warnings errors (test.sh sets it, so CI fails on a warning).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 jobs="${RMPD_JOBS:-$(nproc)}"
-cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release
+cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release -DRMPD_WERROR="${RMPD_WERROR:-OFF}"
 cmake --build "$root/build" -j "$jobs"

@@ -3,6 +3,6 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/deploy/install-deps.sh"
-"$root/deploy/build.sh"
+RMPD_WERROR="${RMPD_WERROR:-ON}" "$root/deploy/build.sh"
 cd "$root/build"
 ctest --output-on-failure -j "${RMPD_TEST_JOBS:-2}" --timeout 600

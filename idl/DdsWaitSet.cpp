@@ -1,6 +1,7 @@
 #include "idl/DdsWaitSet.h"
 
 #include <algorithm>
+#include <type_traits>
 
 #include "idl/DdsError.h"
 
@@ -11,7 +12,9 @@ WaitSet::WaitSet(const Participant& participant) : WaitSet(participant.handle())
 WaitSet::WaitSet(dds_entity_t participant)
     : waitSet_(dds_create_waitset(checkEntity(participant, "dds_get_participant")), "dds_create_waitset") {}
 
-void WaitSet::attach(dds_entity_t entity, dds_attach_t token) {
+static_assert(std::is_same_v<WaitToken, dds_attach_t>);
+
+void WaitSet::attach(dds_entity_t entity, WaitToken token) {
   check(dds_waitset_attach(waitSet_.handle(), entity, token), "dds_waitset_attach");
   attached_.push_back(entity);
 }
@@ -21,10 +24,11 @@ void WaitSet::detach(dds_entity_t entity) {
   attached_.erase(std::remove(attached_.begin(), attached_.end(), entity), attached_.end());
 }
 
-std::vector<dds_attach_t> WaitSet::wait(dds_duration_t timeout) {
-  std::vector<dds_attach_t> triggered(std::max<std::size_t>(attached_.size(), 1));
-  const dds_return_t n = check(dds_waitset_wait(waitSet_.handle(), triggered.data(), triggered.size(), timeout),
-                               "dds_waitset_wait");
+std::vector<WaitToken> WaitSet::wait(std::chrono::nanoseconds timeout) {
+  std::vector<WaitToken> triggered(std::max<std::size_t>(attached_.size(), 1));
+  const dds_return_t n = check(
+      dds_waitset_wait(waitSet_.handle(), triggered.data(), triggered.size(), static_cast<dds_duration_t>(timeout.count())),
+      "dds_waitset_wait");
   triggered.resize(std::min(static_cast<std::size_t>(n), triggered.size()));
   return triggered;
 }

@@ -2,12 +2,17 @@
 
 #include <dds/dds.h>
 
+#include <chrono>
+#include <cstdint>
 #include <vector>
 
 #include "idl/DdsEntity.h"
 #include "idl/DdsParticipant.h"
 
 namespace rmpd::dds {
+
+/** What wait() reports for an attached entity that triggered (Cyclone's dds_attach_t). */
+using WaitToken = std::intptr_t;
 
 /** A waitset: blocks a thread until an attached entity or condition triggers, or a timeout passes. */
 class WaitSet {
@@ -17,10 +22,10 @@ class WaitSet {
   explicit WaitSet(dds_entity_t participant);
 
   /** Attaches `entity`; wait() reports `token` when it triggers. */
-  void attach(dds_entity_t entity, dds_attach_t token);
+  void attach(dds_entity_t entity, WaitToken token);
   void detach(dds_entity_t entity);
   /** The tokens of the entities that triggered; empty on timeout. */
-  std::vector<dds_attach_t> wait(dds_duration_t timeout);
+  std::vector<WaitToken> wait(std::chrono::nanoseconds timeout);
 
   dds_entity_t handle() const { return waitSet_.handle(); }
 

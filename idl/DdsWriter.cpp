@@ -49,8 +49,8 @@ int Writer<M>::matchedReaders() const {
 }
 
 template <class M>
-bool Writer<M>::waitForReaders(int count, dds_duration_t timeout) const {
-  const dds_time_t deadline = dds_time() + timeout;
+bool Writer<M>::waitForReaders(int count, std::chrono::nanoseconds timeout) const {
+  const dds_time_t deadline = dds_time() + static_cast<dds_duration_t>(timeout.count());
   check(dds_set_status_mask(writer_.handle(), DDS_PUBLICATION_MATCHED_STATUS), "dds_set_status_mask");
   WaitSet waitSet(dds_get_participant(writer_.handle()));
   waitSet.attach(writer_.handle(), 0);
@@ -59,7 +59,7 @@ bool Writer<M>::waitForReaders(int count, dds_duration_t timeout) const {
     if (now >= deadline) return false;
     // Reading the status above reset its trigger; the wait wakes on the next match. Short slices
     // all the same: another thread reading the status may have reset the trigger first.
-    waitSet.wait(std::min<dds_duration_t>(deadline - now, DDS_MSECS(50)));
+    waitSet.wait(std::min(std::chrono::nanoseconds(deadline - now), std::chrono::nanoseconds(std::chrono::milliseconds(50))));
   }
   return true;
 }

@@ -2,6 +2,7 @@
 
 #include <dds/dds.h>
 
+#include <chrono>
 #include <string>
 
 #include "idl/DdsEntity.h"
@@ -33,7 +34,7 @@ class Writer {
   /** Readers currently matched (DDS publication-matched status). */
   int matchedReaders() const;
   /** Waits until at least `count` readers are matched; false on timeout. */
-  bool waitForReaders(int count, dds_duration_t timeout) const;
+  bool waitForReaders(int count, std::chrono::nanoseconds timeout) const;
 
   dds_entity_t handle() const { return writer_.handle(); }
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "common/core/SceneDescription.h"
-#include "common/tools/ParallelPlanner.h"
+#include "common/tools/Objective.h"
 
 /** The C++ view of the six rmpd topics (idl/rmpd.idl): plain value types that server and client use
  * instead of the generated C structs. The Dds*<M> readers and writers convert on the way in and out;

@@ -64,7 +64,7 @@ Qos topicQos<msg::Claim>() {
 }
 template <>
 Qos topicQos<msg::ServerStatus>() {
-  return std::move(Qos().xcdr2().reliable(DDS_SECS(1)).transientLocal().keepLast(1).manualByTopicLiveliness(kStatusLease));
+  return std::move(Qos().xcdr2().reliable(DDS_SECS(1)).transientLocal().keepLast(1).manualByTopicLiveliness(DDS_MSECS(kStatusLease.count())));
 }
 
 template <class M>

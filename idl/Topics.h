@@ -2,6 +2,7 @@
 
 #include <dds/dds.h>
 
+#include <chrono>
 #include <string>
 
 #include "idl/DdsEntity.h"
@@ -14,7 +15,7 @@
  *   rmpd::dds::Participant participant(domain, configFile);        // configFile "" = CYCLONEDDS_URI
  *   rmpd::dds::Topic<rmpd::msg::PlanRequest> requests(participant);  // name and QoS per topic below
  *   rmpd::dds::Writer<rmpd::msg::PlanRequest> writer(participant, requests);
- *   writer.waitForReaders(1, DDS_SECS(5));                           // a server's reader is matched
+ *   writer.waitForReaders(1, std::chrono::seconds(5));               // a server's reader is matched
  *   writer.write(request);                                           // converts msg -> wire
  *
  *   rmpd::dds::Topic<rmpd::msg::PlanResult> results(participant);
@@ -49,8 +50,8 @@
  *                      and its instance becomes NOT_ALIVE_NO_WRITERS within the lease. */
 namespace rmpd::dds {
 
-inline constexpr dds_duration_t kStatusPeriod = DDS_MSECS(1000);
-inline constexpr dds_duration_t kStatusLease = DDS_MSECS(3000);
+inline constexpr std::chrono::milliseconds kStatusPeriod{1000};
+inline constexpr std::chrono::milliseconds kStatusLease{3000};
 
 /** "rmpd.client.<clientId>": the partition a client's results are published in. A client id may
  * not hold the partition wildcards '*' and '?' (a reader of "rmpd.client.*" would receive every

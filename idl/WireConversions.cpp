@@ -257,8 +257,15 @@ msg::PlanResult Traits<msg::PlanResult>::fromWire(const Wire& wire) {
 }
 
 static_assert(static_cast<int>(msg::PlanStatus::SOLVED) == rmpd_wire_STATUS_SOLVED);
+static_assert(static_cast<int>(msg::PlanStatus::TIMEOUT) == rmpd_wire_STATUS_TIMEOUT);
+static_assert(static_cast<int>(msg::PlanStatus::NO_SOLUTION) == rmpd_wire_STATUS_NO_SOLUTION);
+static_assert(static_cast<int>(msg::PlanStatus::INVALID_START) == rmpd_wire_STATUS_INVALID_START);
 static_assert(static_cast<int>(msg::PlanStatus::INVALID_GOAL) == rmpd_wire_STATUS_INVALID_GOAL);
+static_assert(static_cast<int>(msg::PlanStatus::UNKNOWN_SCENE) == rmpd_wire_STATUS_UNKNOWN_SCENE);
+static_assert(static_cast<int>(msg::PlanStatus::SCENE_VERSION_MISMATCH) == rmpd_wire_STATUS_SCENE_VERSION_MISMATCH);
+static_assert(static_cast<int>(msg::PlanStatus::BAD_REQUEST) == rmpd_wire_STATUS_BAD_REQUEST);
 static_assert(static_cast<int>(msg::PlanStatus::CANCELLED) == rmpd_wire_STATUS_CANCELLED);
+static_assert(static_cast<int>(msg::PlanStatus::OVERLOADED) == rmpd_wire_STATUS_OVERLOADED);
 static_assert(static_cast<int>(msg::PlanStatus::SERVER_ERROR) == rmpd_wire_STATUS_SERVER_ERROR);
 static_assert(static_cast<int>(msg::PlanStatus::SERVER_LOST) == rmpd_wire_STATUS_SERVER_LOST);
 

@@ -31,7 +31,7 @@ class ResultPublisher : public ResultSink {
   /** How long publish() waits for the client's reader to be matched by a new writer. A reliable
    * writer delivers to the readers matched when it writes; a client creates its reader before its
    * first request, so this only waits out discovery of the new writer's partition. */
-  static constexpr dds_duration_t kMatchTimeout = DDS_SECS(2);
+  static constexpr std::chrono::seconds kMatchTimeout{2};
 
  private:
   using ResultWriter = dds::Writer<msg::PlanResult>;

@@ -35,11 +35,11 @@ dds::ReaderOptions ignoringLocal() {
   return options;
 }
 
-constexpr dds_attach_t kScenes = 1;
-constexpr dds_attach_t kRequests = 2;
-constexpr dds_attach_t kCancels = 3;
-constexpr dds_attach_t kClaims = 4;
-constexpr dds_attach_t kStatuses = 5;
+constexpr dds::WaitToken kScenes = 1;
+constexpr dds::WaitToken kRequests = 2;
+constexpr dds::WaitToken kCancels = 3;
+constexpr dds::WaitToken kClaims = 4;
+constexpr dds::WaitToken kStatuses = 5;
 
 // Below this much of its budget left, a request taken over from a lost server is answered
 // SERVER_LOST rather than planned: no planner finds and post-processes a path in less.
@@ -53,7 +53,7 @@ std::uint64_t randomIncarnation() {
 FleetView::Timing fleetTiming() {
   FleetView::Timing timing;
   // Quiet for three leases: gone even if no liveliness event came (the client uses the same).
-  timing.staleAfter = std::chrono::nanoseconds(3 * dds::kStatusLease);
+  timing.staleAfter = 3 * dds::kStatusLease;
   return timing;
 }
 
@@ -124,7 +124,7 @@ void Server::run(const std::atomic<bool>& stop) {
   while (!stop.load()) {
     // A short timeout rather than a guard condition: the stop flag is set from a signal handler,
     // where no Cyclone call is allowed.
-    waitSet_.wait(DDS_MSECS(100));
+    waitSet_.wait(std::chrono::milliseconds(100));
     takeScenes();
     takeStatuses();
     takeClaims();

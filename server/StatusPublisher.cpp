@@ -54,7 +54,7 @@ void StatusPublisher::stop() {
 }
 
 void StatusPublisher::run() {
-  const auto period = std::chrono::nanoseconds(dds::kStatusPeriod);
+  const auto period = dds::kStatusPeriod;
   std::unique_lock lock(mutex_);
   while (!stopping_) {
     wake_.wait_for(lock, period, [this] { return stopping_ || poked_; });

@@ -40,14 +40,18 @@ ob::MotionValidatorPtr makeCertifyingMotionValidator(ob::SpaceInformation* si) {
 }
 
 ScopedCertifiedMotions::ScopedCertifiedMotions(const ob::SpaceInformationPtr& si, bool remember) {
+  const ob::MotionValidatorPtr current = si->getMotionValidator();
   ob::MotionValidatorPtr certifying = makeCertifyingMotionValidator(si.get());
-  if (!certifying) return;
-  certifying_ = true;
-  if (certifying == si->getMotionValidator()) return;  // already exact, nothing to install
+  certifying_ = certifying != nullptr;
+  // Exact already (bitmaps) or only sampled: the installed validator stays, behind the memory.
+  const bool replaces = certifying && certifying != current;
+  ob::MotionValidatorPtr installed = replaces ? std::move(certifying) : current;
+  if (remember) installed = std::make_shared<MemoizedMotionValidator>(si.get(), std::move(installed));
+  if (installed == current) return;  // nothing to install
   si_ = si;
-  original_ = si->getMotionValidator();
-  if (remember) certifying = std::make_shared<MemoizedMotionValidator>(si.get(), std::move(certifying));
-  si_->setMotionValidator(certifying);
+  original_ = current;
+  if (replaces) replaced_ = current;
+  si_->setMotionValidator(installed);
 }
 
 ScopedCertifiedMotions::~ScopedCertifiedMotions() {

@@ -13,9 +13,10 @@ namespace rmpd {
 ompl::base::MotionValidatorPtr makeCertifyingMotionValidator(ompl::base::SpaceInformation* si);
 
 /** Installs makeCertifyingMotionValidator() on `si` while in scope, and the original validator
- * again after; nothing where there is none. With `remember`, it sits behind a
- * MemoizedMotionValidator, so a motion proved twice in the scope costs once (post-processing's
- * operators and their re-checks ask about the same motions).
+ * again after; where there is none (or it is the installed one), the installed one stays. With
+ * `remember`, whichever validator decides sits behind a MemoizedMotionValidator, so a motion
+ * checked twice in the scope costs once (post-processing's operators and their re-checks ask about
+ * the same motions): the one cache of motion outcomes a post-processing has.
  *
  * Why a scope and not the planning validator: planning asks about many motions that fail, and a
  * discrete check at the planning resolution finds most of them blocked sooner; only what is
@@ -31,11 +32,12 @@ class ScopedCertifiedMotions {
   bool certifying() const { return certifying_; }
   /** The validator that was installed before, when this scope replaced it (the planning validator,
    * whose discrete check a planner's path has passed); nullptr when nothing was replaced. */
-  const ompl::base::MotionValidatorPtr& replaced() const { return original_; }
+  const ompl::base::MotionValidatorPtr& replaced() const { return replaced_; }
 
  private:
   ompl::base::SpaceInformationPtr si_;
-  ompl::base::MotionValidatorPtr original_;
+  ompl::base::MotionValidatorPtr original_;  // restored at the end of the scope
+  ompl::base::MotionValidatorPtr replaced_;  // original_, when the proof replaced it
   bool certifying_ = false;
 };
 

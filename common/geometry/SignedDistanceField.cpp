@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "common/core/SquaredDistanceTransform1d.h"
 #include "common/geometry/MeshWelding.h"
 #include "common/geometry/TriangleDistance.h"
 
@@ -314,49 +315,6 @@ void labelNodes(const Grid& g, std::vector<std::uint8_t>& flags, const std::vect
   }
 }
 
-/// Felzenszwalb-Huttenlocher 1D squared distance transform of f (infinite entries are no sites),
-/// also returning for each entry the site it is nearest to (-1 when there is none).
-void distanceTransform1d(const float* f, int n, float* d, int* site, std::vector<int>& v,
-                         std::vector<double>& z) {
-  v.resize(static_cast<std::size_t>(n));
-  z.resize(static_cast<std::size_t>(n) + 1);
-  int k = -1;
-  for (int q = 0; q < n; ++q) {
-    if (!(f[q] < kInfinity)) continue;
-    if (k < 0) {
-      k = 0;
-      v[0] = q;
-      z[0] = -std::numeric_limits<double>::infinity();
-      z[1] = std::numeric_limits<double>::infinity();
-      continue;
-    }
-    // Pop the parabolas that the new one hides; z[0] = -inf stops the loop at k = 0.
-    double s = 0.0;
-    while (true) {
-      const int r = v[static_cast<std::size_t>(k)];
-      s = ((f[q] + static_cast<double>(q) * q) - (f[r] + static_cast<double>(r) * r)) / (2.0 * (q - r));
-      if (s > z[static_cast<std::size_t>(k)] || k == 0) break;
-      --k;
-    }
-    ++k;
-    v[static_cast<std::size_t>(k)] = q;
-    z[static_cast<std::size_t>(k)] = s;
-    z[static_cast<std::size_t>(k) + 1] = std::numeric_limits<double>::infinity();
-  }
-  if (k < 0) {
-    std::fill(d, d + n, kInfinity);
-    std::fill(site, site + n, -1);
-    return;
-  }
-  k = 0;
-  for (int q = 0; q < n; ++q) {
-    while (z[static_cast<std::size_t>(k) + 1] < q) ++k;
-    const int r = v[static_cast<std::size_t>(k)];
-    d[q] = static_cast<float>(static_cast<double>(q - r) * (q - r) + f[r]);
-    site[q] = r;
-  }
-}
-
 /// Step 4: squared grid distance from every node to the nearest band node, and which node that is.
 void transformFarField(const Grid& g, std::vector<float>& f, std::vector<std::int32_t>& nearest) {
   const int maxN = g.n.maxCoeff();
@@ -380,7 +338,7 @@ void transformFarField(const Grid& g, std::vector<float>& f, std::vector<std::in
           inF[k] = f[first + k * step];
           inSite[k] = nearest[first + k * step];
         }
-        distanceTransform1d(inF.data(), n, outF.data(), outSite.data(), v, z);
+        squaredDistanceTransform1d(inF.data(), 1, outF.data(), 1, n, outSite.data(), v, z);
         for (int k = 0; k < n; ++k) {
           f[first + k * step] = outF[k];
           nearest[first + k * step] = outSite[k] < 0 ? -1 : inSite[outSite[k]];

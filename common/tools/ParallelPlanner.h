@@ -10,10 +10,9 @@
 #include <vector>
 
 #include "common/core/Problem.h"
+#include "common/tools/Objective.h"
 
 namespace rmpd {
-
-enum class Objective { LENGTH, SMOOTHNESS };
 
 struct PlanOptions {
   std::string planner;  ///< a name from plannerNames(); empty = defaultPlannerName()

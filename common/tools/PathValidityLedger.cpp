@@ -9,8 +9,6 @@ void PathValidityLedger::trust(const og::PathGeometric& input) {
   const auto& space = *si_->getStateSpace();
   const std::size_t n = input.getStateCount();
   for (std::size_t i = 0; i < n; ++i) validStates_.insert(stateValues(space, input.getState(i)));
-  for (std::size_t i = 0; i + 1 < n; ++i)
-    validMotions_.insert(motionValues(space, input.getState(i), input.getState(i + 1)));
 }
 
 bool PathValidityLedger::checkState(const ob::State* state) {
@@ -21,14 +19,6 @@ bool PathValidityLedger::checkState(const ob::State* state) {
   return true;
 }
 
-bool PathValidityLedger::checkMotion(const ob::State* from, const ob::State* to) {
-  StateValues key = motionValues(*si_->getStateSpace(), from, to);
-  if (validMotions_.count(key) != 0) return true;
-  if (!si_->checkMotion(from, to)) return false;
-  validMotions_.insert(std::move(key));
-  return true;
-}
-
 bool PathValidityLedger::check(const og::PathGeometric& path) {
   const std::size_t n = path.getStateCount();
   if (n == 0) return false;
@@ -36,7 +26,7 @@ bool PathValidityLedger::check(const og::PathGeometric& path) {
   for (std::size_t i = 0; i < n; ++i)
     if (!checkState(path.getState(i))) return false;
   for (std::size_t i = 0; i + 1 < n; ++i)
-    if (!checkMotion(path.getState(i), path.getState(i + 1))) return false;
+    if (!si_->checkMotion(path.getState(i), path.getState(i + 1))) return false;
   return true;
 }
 

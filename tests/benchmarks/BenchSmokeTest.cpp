@@ -245,7 +245,7 @@ TEST_P(BenchSmoke, WritesTheReportLogPlotAndValidPaths) {
 INSTANTIATE_TEST_SUITE_P(Problems, BenchSmoke,
                          ::testing::Values(SmokeCase{"narrow2d", 0.5, ""}, SmokeCase{"wallhole", 1.0, ""},
                                            SmokeCase{"corridor", 5.0, "rrtconnect,crmpd-rrt,ompl-rrtconnect"}),
-                         [](const auto& info) { return info.param.problem; });
+                         [](const auto& test) { return test.param.problem; });
 
 TEST(BenchRunner, SetsPlannerParametersAndNamesABadOne) {
   const auto problem = rmpd::buildProblem(rmpd::loadScene("narrow2d"));

@@ -194,8 +194,8 @@ TEST_P(ClearanceOracle, SafetyCertificatesNeverBoundAboveTheExactDistance) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, ClearanceOracle, ::testing::ValuesIn(scenes()),
-                         [](const testing::TestParamInfo<std::string>& info) {
-                           return fs::path(info.param).stem().string();
+                         [](const testing::TestParamInfo<std::string>& test) {
+                           return fs::path(test.param).stem().string();
                          });
 
 }  // namespace

@@ -155,7 +155,7 @@ TEST_F(ServiceBadInput, MalformedScenesAreRejectedAndTheServerGoesOn) {
   rmpd::dds::Participant participant(service_->domain());
   rmpd::dds::Topic<rmpd::msg::Scene> topic(participant);
   rmpd::dds::Writer<rmpd::msg::Scene> writer(participant, topic, {.partition = "", .autoDispose = false});
-  ASSERT_TRUE(writer.waitForReaders(1, DDS_SECS(10)));
+  ASSERT_TRUE(writer.waitForReaders(1, std::chrono::seconds(10)));
 
   std::vector<rmpd::msg::Scene> bad;
   {

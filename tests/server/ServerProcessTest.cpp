@@ -82,14 +82,14 @@ class TestClient {
   void send(msg::PlanRequest request) {
     request.clientId = clientId_;
     if (!requestsMatched_) {
-      ASSERT_TRUE(requests_.waitForReaders(1, DDS_SECS(10))) << "no server matched the request writer";
+      ASSERT_TRUE(requests_.waitForReaders(1, std::chrono::seconds(10))) << "no server matched the request writer";
       requestsMatched_ = true;
     }
     requests_.write(request);
   }
 
   void cancel(std::uint64_t requestId) {
-    ASSERT_TRUE(cancels_.waitForReaders(1, DDS_SECS(10)));
+    ASSERT_TRUE(cancels_.waitForReaders(1, std::chrono::seconds(10)));
     cancels_.write(msg::Cancel{clientId_, requestId});
   }
 
@@ -101,7 +101,7 @@ class TestClient {
     waitSet.attach(ready.handle(), 1);
     const auto deadline = Clock::now() + timeout;
     while (received.size() < count && Clock::now() < deadline) {
-      waitSet.wait(DDS_MSECS(50));
+      waitSet.wait(std::chrono::milliseconds(50));
       for (auto& sample : results_.take())
         if (sample.validData) received.push_back(std::move(sample.message));
     }
@@ -336,7 +336,7 @@ TEST_F(ServerProcessTest, ServesStoredScenesAfterAKillAndRestart) {
   while (watcher.lastInstanceState_ != dds::InstanceState::NO_WRITERS && Clock::now() - killed < 10s)
     watcher.waitStatus([](const msg::ServerStatus&) { return false; }, 100ms);
   EXPECT_EQ(watcher.lastInstanceState_, dds::InstanceState::NO_WRITERS);
-  EXPECT_LT(Clock::now() - killed, std::chrono::nanoseconds(dds::kStatusLease) + 2s);
+  EXPECT_LT(Clock::now() - killed, dds::kStatusLease + 2s);
   startServer(203);
   TestClient client(203, "after-restart");
   ASSERT_TRUE(client.waitSceneReady("narrow2d", 4, 60s));

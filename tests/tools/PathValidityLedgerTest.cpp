@@ -6,6 +6,8 @@
 
 #include <memory>
 
+#include "common/core/MemoizedMotionValidator.h"
+
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
@@ -41,12 +43,17 @@ class PathValidityLedgerTest : public ::testing::Test {
   int checks_ = 0;
 };
 
-TEST_F(PathValidityLedgerTest, TrustsTheInputAndChecksOnlyWhatIsNew) {
+TEST_F(PathValidityLedgerTest, TrustsTheInputsStatesAndLeavesMotionsToTheMemoizedValidator) {
+  // As post-processing runs it: motions go through a MemoizedMotionValidator (ScopedCertifiedMotions).
+  si_->setMotionValidator(std::make_shared<rmpd::MemoizedMotionValidator>(si_.get(), si_->getMotionValidator()));
+  si_->setup();
   rmpd::PathValidityLedger ledger(si_);
   const auto input = path({{0.1, 0.1}, {0.1, 0.9}, {0.5, 0.95}, {0.9, 0.9}, {0.9, 0.1}});
   ledger.trust(input);
   EXPECT_TRUE(ledger.check(input));
-  EXPECT_EQ(checks_, 0);
+  const int afterInput = checks_;  // its motions, once
+  EXPECT_TRUE(ledger.check(input));
+  EXPECT_EQ(checks_, afterInput);
 
   // A shortcut over the wall from the second state to the fourth: one new motion, checked once.
   const auto shortcut = path({{0.1, 0.1}, {0.1, 0.9}, {0.9, 0.9}, {0.9, 0.1}});
