@@ -4,23 +4,13 @@
 
 namespace rmpd {
 
-namespace {
-
-// A server that dies leaves its claims registered: readers then see the instances lose their
-// writer, which tells nothing the lost liveliness of its ServerStatus does not tell sooner.
-dds::WriterOptions claimWriterOptions() {
-  dds::WriterOptions options;
-  options.autoDispose = false;
-  return options;
-}
-
-}  // namespace
-
+// Not auto-disposing: a server that dies leaves its claims registered (readers see them lose their
+// writer), which tells nothing that the lost liveliness of its ServerStatus does not tell sooner.
 ClaimPublisher::ClaimPublisher(const dds::Participant& participant, std::string serverId, ResultSink& results)
     : serverId_(std::move(serverId)),
       results_(results),
       topic_(participant),
-      writer_(participant, topic_, claimWriterOptions()) {}
+      writer_(participant, topic_, {.partition = "", .autoDispose = false}) {}
 
 void ClaimPublisher::planning(const RequestKey& key) { write(key, msg::Claim::State::PLANNING); }
 

@@ -6,20 +6,12 @@
 
 namespace rmpd {
 
-namespace {
-
 // Not auto-disposing: a server that dies (its liveliness lost) then shows as NOT_ALIVE_NO_WRITERS,
 // distinct from the DISPOSED of a clean stop(). Cyclone treats a lost autodispose writer as a dispose.
-dds::WriterOptions statusWriterOptions() {
-  dds::WriterOptions options;
-  options.autoDispose = false;
-  return options;
-}
-
-}  // namespace
-
 StatusPublisher::StatusPublisher(const dds::Participant& participant, std::function<msg::ServerStatus()> snapshot)
-    : snapshot_(std::move(snapshot)), topic_(participant), writer_(participant, topic_, statusWriterOptions()) {}
+    : snapshot_(std::move(snapshot)),
+      topic_(participant),
+      writer_(participant, topic_, {.partition = "", .autoDispose = false}) {}
 
 void StatusPublisher::start() {
   if (thread_.joinable()) return;

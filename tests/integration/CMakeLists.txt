@@ -19,6 +19,7 @@ add_executable(test_integration
   ServiceNetnsTest.cpp
   ServiceScenesTest.cpp
   Subprocess.cpp
+  WalledOffScene.cpp
 )
 target_link_libraries(test_integration PRIVATE rmpd::client rmpd::cli rmpd::problems GTest::gtest_main rmpd_warnings)
 target_compile_definitions(test_integration PRIVATE

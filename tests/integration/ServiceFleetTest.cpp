@@ -11,26 +11,14 @@
 #include "client/Client.h"
 #include "common/problems/SceneLoader.h"
 #include "tests/integration/Service.h"
+#include "tests/integration/WalledOffScene.h"
 
 namespace {
 
 using rmpd::msg::PlanStatus;
 using rmpd::test::Service;
+using rmpd::test::walledOffScene;
 using namespace std::chrono_literals;
-
-/** A 2D map cut in two by a wall: a request on it runs until its budget. */
-rmpd::SceneDescription walledOffScene() {
-  rmpd::SceneDescription scene;
-  scene.name = "walled-off";
-  scene.space = rmpd::SpaceKind::R2;
-  scene.bitmap.width = 64;
-  scene.bitmap.height = 64;
-  scene.bitmap.cellSize = 0.25;
-  scene.bitmap.occupied.assign(64 * 64, 0);
-  for (int y = 0; y < 64; ++y) scene.bitmap.occupied[static_cast<std::size_t>(y) * 64 + 32] = 1;
-  scene.defaultQuery = rmpd::Query{{2.0, 8.0}, {14.0, 8.0}};
-  return scene;
-}
 
 std::unique_ptr<rmpd::Client> clientOf(const Service& service, bool spreadLoad = true) {
   rmpd::Client::Options options;

@@ -11,27 +11,14 @@
 #include "client/Client.h"
 #include "tests/integration/JsonValue.h"
 #include "tests/integration/Service.h"
+#include "tests/integration/WalledOffScene.h"
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
 using rmpd::msg::PlanStatus;
 using rmpd::test::Service;
-
-/** A 2D map cut in two by a wall: no planner can connect the halves, so a request runs until its
- * budget — or until it is cancelled. */
-rmpd::SceneDescription walledOffScene() {
-  rmpd::SceneDescription scene;
-  scene.name = "walled-off";
-  scene.space = rmpd::SpaceKind::R2;
-  scene.bitmap.width = 64;
-  scene.bitmap.height = 64;
-  scene.bitmap.cellSize = 0.25;
-  scene.bitmap.occupied.assign(64 * 64, 0);
-  for (int y = 0; y < 64; ++y) scene.bitmap.occupied[static_cast<std::size_t>(y) * 64 + 32] = 1;
-  scene.defaultQuery = rmpd::Query{{2.0, 8.0}, {14.0, 8.0}};
-  return scene;
-}
+using rmpd::test::walledOffScene;
 
 rmpd::Client::Options clientOptions(const Service& service) {
   rmpd::Client::Options options;
