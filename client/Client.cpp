@@ -15,6 +15,7 @@
 #include <unordered_map>
 
 #include "idl/DdsReader.h"
+#include "idl/DdsSecurity.h"
 #include "idl/DdsWaitSet.h"
 #include "idl/DdsWriter.h"
 #include "idl/Topics.h"
@@ -78,9 +79,10 @@ class Client::Impl {
  public:
   explicit Impl(Options options)
       : options_(std::move(options)),
-        clientId_(checkedClientId(options_.clientId.empty() ? makeClientId() : options_.clientId)),
-        participant_(options_.domain, options_.configFile),
-        sceneTopic_(participant_),
+        clientId_(checkedClientId(!options_.clientId.empty()     ? options_.clientId
+                                  : !options_.securityDir.empty() ? dds::identityName(options_.securityDir)
+                                                                  : makeClientId())),
+        participant_(options_.domain, options_.configFile, options_.securityDir),
         requestTopic_(participant_),
         resultTopic_(participant_),
         cancelTopic_(participant_),
@@ -89,8 +91,6 @@ class Client::Impl {
         resultReader_(participant_, resultTopic_,
                       {.partition = dds::resultPartition(clientId_), .ignoreLocal = false}),
         statusReader_(participant_, statusTopic_),
-        // A scene outlives its uploader in the servers' stores: deleting this writer must not dispose it.
-        sceneWriter_(participant_, sceneTopic_, {.partition = "", .autoDispose = false}),
         requestWriter_(participant_, requestTopic_, {.partition = "", .autoDispose = false}),
         cancelWriter_(participant_, cancelTopic_, {.partition = "", .autoDispose = false}),
         waitSet_(participant_),
@@ -138,8 +138,7 @@ class Client::Impl {
       // waited for beyond kAllServersMatchWait.
       const auto matched = static_cast<std::size_t>(std::max(requestWriter_.matchedReaders(), 0));
       const bool allMatched = matched >= servers_.size() || Clock::now() - start > kAllServersMatchWait;
-      if (!servers_.empty() && matched > 0 && allMatched && cancelWriter_.matchedReaders() > 0 &&
-          sceneWriter_.matchedReaders() > 0) {
+      if (!servers_.empty() && matched > 0 && allMatched && cancelWriter_.matchedReaders() > 0) {
         std::vector<msg::ServerStatus> out;
         for (const auto& [id, entry] : servers_) out.push_back(entry.status);
         return out;
@@ -161,7 +160,7 @@ class Client::Impl {
     scene.validate();
     if (version == 0)
       throw std::invalid_argument("scene version 0 means 'any' on the wire: give a positive version");
-    sceneWriter_.write(msg::Scene{scene, version});
+    sceneWriter().write(msg::Scene{scene, version});
   }
 
   msg::ServerStatus waitForScene(const std::string& name, std::uint64_t version,
@@ -283,6 +282,30 @@ class Client::Impl {
     return chosen->status.serverId;
   }
 
+  /** Created on the first upload: most clients never publish a scene, and under DDS Security only
+   * an identity allowed to (the operator) may create the topic's writer. */
+  dds::Writer<msg::Scene>& sceneWriter() {
+    const std::lock_guard lock(sceneMutex_);
+    if (!sceneWriter_) {
+      try {
+        sceneTopic_ = std::make_unique<dds::Topic<msg::Scene>>(participant_);
+        // A scene outlives its uploader in the servers' stores: deleting this writer must not dispose it.
+        sceneWriter_ = std::make_unique<dds::Writer<msg::Scene>>(participant_, *sceneTopic_,
+                                                                 dds::WriterOptions{.partition = "", .autoDispose = false});
+      } catch (const std::exception& e) {
+        sceneTopic_.reset();
+        if (options_.securityDir.empty()) throw;
+        throw std::runtime_error("the identity " + clientId_ +
+                                 " may not publish scenes (its DDS Security permissions do not allow it; the operator's "
+                                 "do): " + e.what());
+      }
+      // Matched before the first write: a TRANSIENT_LOCAL sample reaches late readers, but a server
+      // present now should not wait for a retransmission.
+      sceneWriter_->waitForReaders(1, std::chrono::seconds(2));
+    }
+    return *sceneWriter_;
+  }
+
   std::map<std::string, msg::ServerStatus> currentServers() const {
     std::map<std::string, msg::ServerStatus> out;
     for (const auto& [id, entry] : servers_) out[id] = entry.status;
@@ -394,14 +417,12 @@ class Client::Impl {
   Options options_;
   std::string clientId_;
   dds::Participant participant_;  // first: deleting it deletes everything below, so it must outlive them
-  dds::Topic<msg::Scene> sceneTopic_;
   dds::Topic<msg::PlanRequest> requestTopic_;
   dds::Topic<msg::PlanResult> resultTopic_;
   dds::Topic<msg::Cancel> cancelTopic_;
   dds::Topic<msg::ServerStatus> statusTopic_;
   dds::Reader<msg::PlanResult> resultReader_;
   dds::Reader<msg::ServerStatus> statusReader_;
-  dds::Writer<msg::Scene> sceneWriter_;
   dds::Writer<msg::PlanRequest> requestWriter_;
   dds::Writer<msg::Cancel> cancelWriter_;
   dds::WaitSet waitSet_;
@@ -409,6 +430,9 @@ class Client::Impl {
   dds::ReadCondition resultsReady_;
   dds::ReadCondition statusReady_;
 
+  std::mutex sceneMutex_;
+  std::unique_ptr<dds::Topic<msg::Scene>> sceneTopic_;    // with sceneWriter_, on the first upload
+  std::unique_ptr<dds::Writer<msg::Scene>> sceneWriter_;
   mutable std::mutex mutex_;
   mutable std::condition_variable changed_;
   std::map<std::string, ServerEntry> servers_;

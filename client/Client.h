@@ -50,6 +50,9 @@ class Client {
     int domain = 0;
     std::string clientId;            ///< empty = host name, process id and a random suffix
     std::string configFile;          ///< a Cyclone XML file; empty = CYCLONEDDS_URI as usual
+    /// A DDS Security identity directory (deploy/security/make-pki.sh); the client id is then the
+    /// identity's name unless clientId says otherwise. Empty = no security.
+    std::string securityDir;
     double discoveryTimeout = 10.0;  ///< seconds to wait for a server before sending
     double replyGrace = 10.0;        ///< seconds beyond a request's budget before giving up on it
     /// A request without `server` goes to the less loaded of two servers drawn among those holding

@@ -27,6 +27,7 @@ add_library(rmpd_idl
   DdsParticipant.cpp
   DdsQos.cpp
   DdsReader.cpp
+  DdsSecurity.cpp
   DdsWaitSet.cpp
   DdsWriter.cpp
   Messages.cpp
@@ -41,3 +42,14 @@ target_include_directories(rmpd_idl PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rmpd_idl
   PUBLIC rmpd::core CycloneDDS::ddsc
   PRIVATE rmpd_idl_wire rmpd_idl_proto rmpd::geometry rmpd::problems rmpd_warnings)
+
+# Cyclone's DDS Security plugins: Debian installs them beside libddsc in a directory of their own.
+find_file(RMPD_DDS_SECURITY_AUTH libdds_security_auth.so
+          PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libddsc0debian /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE} /usr/lib
+          NO_DEFAULT_PATH)
+if(RMPD_DDS_SECURITY_AUTH)
+  get_filename_component(RMPD_DDS_SECURITY_DIR ${RMPD_DDS_SECURITY_AUTH} DIRECTORY)
+else()
+  set(RMPD_DDS_SECURITY_DIR "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libddsc0debian")
+endif()
+set_source_files_properties(DdsSecurity.cpp PROPERTIES COMPILE_DEFINITIONS RMPD_DDS_SECURITY_DIR="${RMPD_DDS_SECURITY_DIR}")

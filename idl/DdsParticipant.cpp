@@ -6,10 +6,12 @@
 #include <stdexcept>
 
 #include "idl/DdsError.h"
+#include "idl/DdsSecurity.h"
 
 namespace rmpd::dds {
 
-Participant::Participant(dds_domainid_t domain, const std::string& configFile) : domainId_(domain) {
+Participant::Participant(dds_domainid_t domain, const std::string& configFile, const std::string& securityDir)
+    : domainId_(domain) {
   if (domain > 232)  // the RTPS port mapping of the DDS spec leaves room for domains 0..232 only
     throw std::invalid_argument("DDS domain id " + std::to_string(domain) + " is out of range 0..232");
   if (!configFile.empty()) {
@@ -19,7 +21,18 @@ Participant::Participant(dds_domainid_t domain, const std::string& configFile) :
       throw std::invalid_argument("Cyclone DDS configuration file '" + configFile + "' does not exist");
     domain_ = explicitDomain(domain, "file://" + path.string());
   }
-  participant_ = DdsEntity(dds_create_participant(domain, nullptr, nullptr), "dds_create_participant");
+  if (securityDir.empty()) {
+    participant_ = DdsEntity(dds_create_participant(domain, nullptr, nullptr), "dds_create_participant");
+  } else {
+    const Qos secured = securedParticipantQos(securityDir);
+    const dds_entity_t handle = dds_create_participant(domain, secured.get(), nullptr);
+    if (handle < 0)
+      throw std::invalid_argument("DDS Security: the identity in " + securityDir +
+                                  " was refused (a certificate, governance or permissions document that is invalid, "
+                                  "not signed by its CA, or tampered with; Cyclone's log says which): " +
+                                  dds_strretcode(handle));
+    participant_ = DdsEntity(handle, "dds_create_participant");
+  }
 }
 
 std::shared_ptr<Participant::ExplicitDomain> Participant::explicitDomain(dds_domainid_t domain, const std::string& uri) {

@@ -19,7 +19,8 @@ namespace rmpd::dds {
  * a missing file) naming the problem. */
 class Participant {
  public:
-  explicit Participant(dds_domainid_t domain, const std::string& configFile = "");
+  /** With `securityDir`, the participant is secured with that identity (DdsSecurity.h). */
+  explicit Participant(dds_domainid_t domain, const std::string& configFile = "", const std::string& securityDir = "");
 
   dds_entity_t handle() const { return participant_.handle(); }
   dds_domainid_t domainId() const { return domainId_; }

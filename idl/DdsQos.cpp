@@ -73,6 +73,11 @@ Qos& Qos::ignoreLocalParticipant() {
   return *this;
 }
 
+Qos& Qos::property(const std::string& name, const std::string& value) {
+  dds_qset_prop(qos_.get(), name.c_str(), value.c_str());
+  return *this;
+}
+
 Qos& Qos::xcdr2() {
   const dds_data_representation_id_t representation[] = {DDS_DATA_REPRESENTATION_XCDR2};
   dds_qset_data_representation(qos_.get(), 1, representation);

@@ -28,6 +28,8 @@ class Qos {
   Qos& partition(const std::string& name);
   /** Readers ignore samples written by their own participant. */
   Qos& ignoreLocalParticipant();
+  /** A property (participants: the DDS Security "dds.sec.*" settings, DdsSecurity.h). */
+  Qos& property(const std::string& name, const std::string& value);
   /** Samples in XCDR2 (XTypes 1.3), the only representation reader and writer offer. */
   Qos& xcdr2();
   /** Unregistering does not dispose: a dying server's status instance becomes NOT_ALIVE_NO_WRITERS. */

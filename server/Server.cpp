@@ -75,7 +75,7 @@ Server::Server(const ServerOptions& options)
     : options_(options),
       serverId_(options.serverId.empty() ? persistentServerId(options.stateDir) : options.serverId),
       incarnation_(randomIncarnation()),
-      participant_(options.domain, options.configFile),
+      participant_(options.domain, options.configFile, options.securityDir),
       sceneTopic_(participant_),
       requestTopic_(participant_),
       cancelTopic_(participant_),
@@ -113,9 +113,10 @@ Server::Server(const ServerOptions& options)
   waitSet_.attach(statusesReady_.handle(), kStatuses);
   const std::size_t stored = store_.loadPersisted();
   status_.start();
-  spdlog::info("{} serving on domain {}: {} worker threads planning on {} cores, queue capacity {}, state dir '{}' ({} stored scenes), {}",
+  spdlog::info("{} serving on domain {}: {} worker threads planning on {} cores, queue capacity {}, state dir '{}' ({} stored scenes), {}, {}",
                serverId_, options.domain, options.threads, options.cores, options.queueCapacity, options.stateDir, stored,
-               options.configFile.empty() ? "Cyclone config from CYCLONEDDS_URI" : "Cyclone config " + options.configFile);
+               options.configFile.empty() ? "Cyclone config from CYCLONEDDS_URI" : "Cyclone config " + options.configFile,
+               options.securityDir.empty() ? "no DDS Security" : "DDS Security as " + options.securityDir);
 }
 
 Server::~Server() { shutdown(); }

@@ -28,13 +28,15 @@ T parseNumber(std::string_view option, std::string_view text, T min, T max) {
 }  // namespace
 
 std::string serverUsage() {
-  return "usage: rmpd-server --domain N --threads T --state-dir DIR [--config FILE] [--server-id ID]\n"
+  return "usage: rmpd-server --domain N --threads T --state-dir DIR [--config FILE] [--security DIR] [--server-id ID]\n"
          "                   [--queue-capacity Q] [--default-instances K] [--max-instances K]\n"
          "                   [--max-budget SECONDS] [--no-republish] [--log-level trace|debug|info|warn|error]\n"
          "  --domain N          DDS domain id (0..232)\n"
          "  --threads T         worker threads: requests planned at once (default 2)\n"
          "  --state-dir DIR     scene store directory; scenes found there are served at start\n"
          "  --config FILE       Cyclone DDS XML (deploy/cyclonedds-loopback.xml, -lan.xml); default CYCLONEDDS_URI\n"
+         "  --security DIR      DDS Security with the identity in DIR (deploy/security/make-pki.sh writes it,\n"
+         "                      e.g. PKI/server-1): authenticated, access-controlled, encrypted\n"
          "  --server-id ID      name in ServerStatus and results (default: kept in DIR/server-id, made\n"
          "                      rmpd-server@HOST-XXXXXXXX on the first start, so a restart keeps it)\n"
          "  --queue-capacity Q  waiting requests beyond Q are answered OVERLOADED (default 64)\n"
@@ -65,6 +67,8 @@ ServerOptions parseServerOptions(int argc, const char* const* argv) {
       options.stateDir = value();
     } else if (option == "--config") {
       options.configFile = value();
+    } else if (option == "--security") {
+      options.securityDir = value();
     } else if (option == "--server-id") {
       options.serverId = value();
     } else if (option == "--queue-capacity") {

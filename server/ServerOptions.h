@@ -12,6 +12,7 @@ struct ServerOptions {
   unsigned threads = 2;         ///< worker threads: requests planned at once (each runs its own instances)
   std::string stateDir;         ///< where the scene store persists scenes (required)
   std::string configFile;       ///< Cyclone XML; empty = CYCLONEDDS_URI
+  std::string securityDir;      ///< a DDS Security identity (dds::securedParticipantQos); empty = none
   std::string serverId;         ///< empty = the one kept in the state directory (persistentServerId)
   unsigned queueCapacity = 64;  ///< requests waiting beyond this are answered OVERLOADED
   unsigned defaultInstances = 1;

@@ -55,6 +55,11 @@ bool parseCommonOption(const std::string& option, ArgumentCursor& cursor, CliArg
     if (out.configFile.empty()) throw UsageError("--config needs a Cyclone XML file");
     return true;
   }
+  if (option == "--security") {
+    out.securityDir = cursor.value(option);
+    if (out.securityDir.empty()) throw UsageError("--security needs an identity directory");
+    return true;
+  }
   if (option == "--wait") {
     out.waitSeconds = parseDouble(cursor.value(option), option);
     if (!(out.waitSeconds > 0.0) || out.waitSeconds > 3600.0)
@@ -206,7 +211,9 @@ std::string cliUsage() {
        [--out FILE.path] [--scene-version V] [--no-post-process] [--margin M] [--server ID]
   rmpd --domain N status [--json]
 common options: --domain N (DDS domain, default 0), --wait S (seconds to wait for a server, default 10),
-                --config FILE (a Cyclone XML, e.g. deploy/cyclonedds-lan.xml; default: CYCLONEDDS_URI)
+                --config FILE (a Cyclone XML, e.g. deploy/cyclonedds-lan.xml; default: CYCLONEDDS_URI),
+                --security DIR (DDS Security as the identity in DIR, e.g. PKI/client-1: see
+                deploy/security/make-pki.sh; the client id is then the identity's name)
 states are in OMPL's matrix format: R2 "x y", SE2 "x y yaw", SE3 "x y z qx qy qz qw".
 exit status: 0 solved / scene ready / a server seen; 1 the server answered with another status;
              2 the command line or a file it names is wrong (usage, unreadable or rejected scene,

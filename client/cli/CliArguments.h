@@ -23,8 +23,8 @@ class UsageError : public std::invalid_argument {
  *   rmpd --domain N status [--json]
  * and on every command `--wait S`: how long to wait for a server (and, for `scene put`, for a
  * server to report the scene ready), and `--config FILE`: a Cyclone XML file (deploy/) instead of
- * CYCLONEDDS_URI. Options may come in any order after the command; --domain, --wait and --config
- * also before it.
+ * CYCLONEDDS_URI, and `--security DIR`: a DDS Security identity. Options may come in any order after
+ * the command; --domain, --wait, --config and --security also before it.
  *
  * Only syntax is checked here: a number must be a number. Whether a value makes sense (a zero
  * budget, a start of the wrong dimension, NaN) is the server's call, so that there is one place that
@@ -35,6 +35,7 @@ struct CliArguments {
   Command command = Command::HELP;
   int domain = 0;
   std::string configFile;  ///< --config: a Cyclone XML file; empty = CYCLONEDDS_URI
+  std::string securityDir;  ///< --security: a DDS Security identity directory; empty = none
   double waitSeconds = 10.0;
   bool json = false;
 

@@ -11,6 +11,7 @@ Client::Options clientOptions(const CliArguments& args) {
   Client::Options options;
   options.domain = args.domain;
   options.configFile = args.configFile;
+  options.securityDir = args.securityDir;
   options.discoveryTimeout = args.waitSeconds;
   return options;
 }

@@ -18,6 +18,7 @@ add_executable(test_integration
   ServiceLifecycleTest.cpp
   ServiceNetnsTest.cpp
   ServiceScenesTest.cpp
+  ServiceSecurityTest.cpp
   Subprocess.cpp
   WalledOffScene.cpp
 )
