@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <deque>
 #include <condition_variable>
 #include <map>
 #include <mutex>
@@ -34,6 +35,8 @@ constexpr auto kStaleStatus = 3 * dds::kStatusLease;
 constexpr auto kServerLossGrace = dds::kStatusLease;
 // How long a client waits for every live server's request reader to match before it sends anyway.
 constexpr auto kAllServersMatchWait = std::chrono::seconds(2);
+// Failed request ids remembered, to tell a late result from a duplicate.
+constexpr std::size_t kFailedMemory = 4096;
 // Budgets beyond this are the server's BAD_REQUEST; the client just must not overflow its deadline.
 constexpr double kMaxReplyWait = 24.0 * 3600.0;
 
@@ -56,7 +59,7 @@ std::string describeServers(const std::map<std::string, msg::ServerStatus>& serv
 
 const std::string& checkedClientId(const std::string& id) {
   if (dds::hasPartitionWildcard(id))
-    throw std::invalid_argument("client id '" + id + "' holds a partition wildcard ('*' or '?'); give a literal id");
+    throw std::invalid_argument("client id '" + id + "' holds a partition wildcard ('*', '?' or '['); give a literal id");
   return id;
 }
 
@@ -68,7 +71,7 @@ std::string makeClientId() {
   std::string hostName(host);
   // Partition names treat '*' and '?' as wildcards: keep the id literal.
   std::replace_if(
-      hostName.begin(), hostName.end(), [](char c) { return c == '*' || c == '?' || c == ' '; }, '_');
+      hostName.begin(), hostName.end(), [](char c) { return c == '*' || c == '?' || c == '[' || c == ' '; }, '_');
   std::random_device entropy;
   char suffix[16];
   std::snprintf(suffix, sizeof suffix, "%08x", static_cast<unsigned>(entropy()));
@@ -357,7 +360,7 @@ class Client::Impl {
         }
         const auto it = pending_.find(result.requestId);
         if (result.clientId != clientId_ || it == pending_.end()) {
-          if (result.clientId == clientId_ && result.requestId > 0 &&
+          if (result.clientId == clientId_ && result.requestId >= firstRequestId_ &&
               result.requestId < nextRequestId_.load())
             ++(failed_.count(result.requestId) ? stats_.late : stats_.duplicates);
           else
@@ -410,7 +413,13 @@ class Client::Impl {
     if (it == pending_.end()) return;
     it->second.promise.set_exception(std::make_exception_ptr(ServiceUnavailable(why)));
     pending_.erase(it);
-    failed_.insert(id);
+    // Bounded: a long-lived client must not grow with every request that ever failed. A result that
+    // comes later than the last kFailedMemory failures is counted as a duplicate instead of late.
+    if (failed_.insert(id).second) failedOrder_.push_back(id);
+    while (failedOrder_.size() > kFailedMemory) {
+      failed_.erase(failedOrder_.front());
+      failedOrder_.pop_front();
+    }
     ++stats_.failed;
   }
 
@@ -439,7 +448,13 @@ class Client::Impl {
   std::optional<Clock::time_point> noServerSince_;
   std::unordered_map<std::uint64_t, Pending> pending_;
   std::set<std::uint64_t> failed_;
-  std::atomic<std::uint64_t> nextRequestId_{1};
+  std::deque<std::uint64_t> failedOrder_;
+  // Ids are never reused under one client id (rmpd.idl): they start at the construction time in
+  // microseconds, so a client restarted under the same id (a secured robot's identity name) does not
+  // repeat the ids of its previous run.
+  const std::uint64_t firstRequestId_ = static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
+  std::atomic<std::uint64_t> nextRequestId_{firstRequestId_};
   std::mt19937_64 random_{std::random_device{}()};
   Statistics stats_;
   std::atomic<bool> stop_{false};

@@ -6,13 +6,25 @@
 #
 #   ./deploy/demo.sh              # domain 77; RMPD_DEMO_DOMAIN=N to choose another
 #   ./deploy/demo.sh --no-build   # reuse the binaries of $RMPD_BUILD_DIR (default build/)
+#   ./deploy/demo.sh --secure     # the same with DDS Security on (a PKI made by deploy/security/make-pki.sh
+#                                 # in the temporary directory; the server as server-1, the upload as the
+#                                 # operator, the plan as client-1); --no-build and --secure combine
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 domain="${RMPD_DEMO_DOMAIN:-77}"
 out="$root/out"
 build_dir="${RMPD_BUILD_DIR:-$root/build}"
 
-if [ "${1:-}" != "--no-build" ]; then
+build=1
+secure=0
+for arg in "$@"; do
+  case "$arg" in
+    --no-build) build=0 ;;
+    --secure) secure=1 ;;
+    *) echo "usage: $0 [--no-build] [--secure]" >&2; exit 2 ;;
+  esac
+done
+if [ "$build" -eq 1 ]; then
   "$root/deploy/install-deps.sh"
   "$root/deploy/build.sh"
   build_dir="$root/build"
@@ -40,16 +52,28 @@ trap stop_server EXIT
 trap 'exit 130' INT TERM
 
 mkdir -p "$out"
+server_security=()
+operator=()
+robot=()
+if [ "$secure" -eq 1 ]; then
+  echo "== DDS Security: identities in $work/pki"
+  "$root/deploy/security/make-pki.sh" "$work/pki"
+  server_security=(--security "$work/pki/server-1")
+  operator=(--security "$work/pki/operator")
+  robot=(--security "$work/pki/client-1")
+fi
 echo "== starting rmpd-server on loopback, DDS domain $domain"
-"$bin/rmpd-server" --domain "$domain" --threads 2 --state-dir "$work/state" >"$work/server.log" 2>&1 &
+"$bin/rmpd-server" --domain "$domain" --threads 2 --state-dir "$work/state" "${server_security[@]}" \
+  >"$work/server.log" 2>&1 &
 server_pid=$!
-"$bin/rmpd" --domain "$domain" status --wait 30
+"$bin/rmpd" --domain "$domain" "${operator[@]}" status --wait 30
 
 echo "== uploading builtin:wallhole"
-"$bin/rmpd" --domain "$domain" scene put builtin:wallhole --wait 60
+"$bin/rmpd" --domain "$domain" "${operator[@]}" scene put builtin:wallhole --wait 60
 
 echo "== planning on wallhole with 4 parallel instances"
-"$bin/rmpd" --domain "$domain" plan --scene wallhole --instances 4 --time 20 --seed 1 --out "$out/wallhole.path"
+"$bin/rmpd" --domain "$domain" "${robot[@]}" plan --scene wallhole --instances 4 --time 20 --seed 1 \
+  --out "$out/wallhole.path"
 
 "$bin/rmpd-render" builtin:wallhole "$out/wallhole.path" "$out/wallhole.svg" \
   --title "wallhole: rmpd plan --instances 4 (seed 1)"

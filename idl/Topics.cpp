@@ -8,12 +8,12 @@ namespace rmpd::dds {
 
 std::string resultPartition(const std::string& clientId) {
   std::string partition = "rmpd.client." + clientId;
-  std::replace_if(partition.begin(), partition.end(), [](char c) { return c == '*' || c == '?'; }, '_');
+  std::replace_if(partition.begin(), partition.end(), [](char c) { return c == '*' || c == '?' || c == '['; }, '_');
   return partition;
 }
 
 bool hasPartitionWildcard(const std::string& clientId) {
-  return clientId.find_first_of("*?") != std::string::npos;
+  return clientId.find_first_of("*?[") != std::string::npos;
 }
 
 template <>

@@ -54,8 +54,8 @@ inline constexpr std::chrono::milliseconds kStatusPeriod{1000};
 inline constexpr std::chrono::milliseconds kStatusLease{3000};
 
 /** "rmpd.client.<clientId>": the partition a client's results are published in. A client id may
- * not hold the partition wildcards '*' and '?' (a reader of "rmpd.client.*" would receive every
- * client's results): servers answer such a request BAD_REQUEST, and that answer goes to the
+ * not hold the partition wildcards '*', '?' and '[' (a reader of "rmpd.client.*" would receive
+ * every client's results): servers answer such a request BAD_REQUEST, and that answer goes to the
  * partition with each wildcard replaced by '_', never to a wildcard partition. */
 std::string resultPartition(const std::string& clientId);
 bool hasPartitionWildcard(const std::string& clientId);

@@ -46,7 +46,7 @@ std::string checkRequestFields(const msg::PlanRequest& request, const RequestLim
   if (request.clientId.empty()) throw BadRequest("the request has an empty client id");
   if (dds::hasPartitionWildcard(request.clientId))
     throw BadRequest("the client id '" + request.clientId +
-                     "' holds a partition wildcard ('*' or '?'); a client id must be literal");
+                     "' holds a partition wildcard ('*', '?' or '['); a client id must be literal");
   if (request.scene.empty()) throw BadRequest("the request names no scene");
   if (!std::isfinite(request.timeBudget) || request.timeBudget <= 0.0)
     throw BadRequest("the time budget must be a positive number of seconds, got " + std::to_string(request.timeBudget));

@@ -27,7 +27,7 @@
 
 namespace {
 
-constexpr const char* kUsage = R"(usage: rmpd-loadgen [--domain N] [--config FILE.xml] [--planner NAME] [--budget S]
+constexpr const char* kUsage = R"(usage: rmpd-loadgen [--domain N] [--config FILE.xml] [--security DIR] [--planner NAME] [--budget S]
                     [--overhead-requests N] [--throughput-clients 1,4,16] [--throughput-seconds S]
                     [--integrity-requests N] [--integrity-clients C] [--window W]
                     [--apartment FILE.cfg] [--skip overhead,throughput,integrity]
@@ -79,6 +79,8 @@ int main(int argc, char** argv) {
         options.client.domain = static_cast<int>(toUnsigned(value(), a));
       else if (a == "--config")
         options.client.configFile = value();
+      else if (a == "--security")
+        options.client.securityDir = value();
       else if (a == "--planner")
         options.planner = value();
       else if (a == "--overhead-requests")
