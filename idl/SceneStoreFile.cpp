@@ -1,6 +1,11 @@
 #include "idl/SceneStoreFile.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -154,6 +159,39 @@ fs::path storedScenePath(const fs::path& dir, const std::string& sceneName) {
   return dir / (file.str() + kStoredSceneExtension);
 }
 
+namespace {
+
+void writeDurably(const fs::path& path, const std::string& bytes) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error("cannot create '" + path.string() + "': " + std::strerror(errno));
+  std::size_t written = 0;
+  while (written < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const std::string why = std::strerror(errno);
+      ::close(fd);
+      throw std::runtime_error("cannot write '" + path.string() + "': " + why);
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0) {
+    const std::string why = std::strerror(errno);
+    ::close(fd);
+    throw std::runtime_error("cannot sync '" + path.string() + "': " + why);
+  }
+  if (::close(fd) != 0) throw std::runtime_error("cannot close '" + path.string() + "': " + std::strerror(errno));
+}
+
+void syncDirectory(const fs::path& dir) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;  // the rename is done; only its durability across a power loss is not proven
+  (void)::fsync(fd);
+  ::close(fd);
+}
+
+}  // namespace
+
 void saveStoredScene(const fs::path& dir, const msg::Scene& scene) {
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -161,14 +199,13 @@ void saveStoredScene(const fs::path& dir, const msg::Scene& scene) {
   const fs::path path = storedScenePath(dir, scene.description.name);
   const fs::path temporary = path.string() + ".tmp";
   const std::string bytes = encodeStoredScene(scene);
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write '" + temporary.string() + "'");
-  }
+  // Written whole to a temporary file and made durable before it replaces the old one (rename is
+  // atomic), then the directory entry made durable: a crash or power loss at any moment leaves the
+  // old version or the new one, never a part of either.
+  writeDurably(temporary, bytes);
   fs::rename(temporary, path, ec);
   if (ec) throw std::runtime_error("cannot rename '" + temporary.string() + "' to '" + path.string() + "': " + ec.message());
+  syncDirectory(dir);
 }
 
 std::vector<msg::Scene> loadStoredScenes(

@@ -11,6 +11,7 @@
 #include "client/Client.h"
 #include "tests/integration/JsonValue.h"
 #include "tests/integration/Service.h"
+#include "tests/integration/Subprocess.h"
 #include "tests/integration/WalledOffScene.h"
 
 namespace {
@@ -108,6 +109,37 @@ TEST(ServiceLifecycle, AServerKilledWithSigkillServesItsScenesAgainAfterARestart
   EXPECT_EQ(json.at("status").text, "SOLVED");
   EXPECT_EQ(json.at("scene_version").number, before.at("scene_version").number);
   EXPECT_NE(json.at("server").text, "") << "answered by the restarted server";
+}
+
+TEST(ServiceLifecycle, TheSceneStoreKeepsAWholeVersionThroughKillsDuringUploads) {
+  Service service(192, "store-kills");
+  // Each round uploads a new version of "churn" (wallhole and corridor in turn, so that versions
+  // differ in size and content) from a CLI that dies with the server: only the state dir remains.
+  for (int round = 0; round < 6; ++round) {
+    service.startServer(2);
+    const std::string log = service.serverLog();
+    EXPECT_EQ(log.find("scene store: skipping"), std::string::npos) << "round " << round << ":\n" << log;
+    EXPECT_EQ(log.find("is invalid, skipped"), std::string::npos) << "round " << round << ":\n" << log;
+    std::vector<std::string> argv{Service::binary("rmpd"), "--domain", std::to_string(service.domain()), "scene",
+                                  "put", round % 2 == 0 ? "builtin:wallhole" : "builtin:corridor", "--name", "churn",
+                                  "--version", std::to_string(round + 1), "--wait", "30"};
+    rmpd::test::ChildProcess upload(argv, service.env(), service.workDir() + "/upload.log");
+    // Killed at a different moment of the upload, build and write each round.
+    std::this_thread::sleep_for(std::chrono::milliseconds(150 + 120 * round));
+    service.killServer();
+    upload.kill9();
+  }
+  service.startServer(2);
+  EXPECT_EQ(service.serverLog().find("scene store: skipping"), std::string::npos) << service.serverLog();
+  const auto status = rmpd::test::parseJson(service.cli({"status", "--json"}).out);
+  bool served = false;
+  for (const auto& scene : *status.at("servers").array->front().at("scenes").array)
+    served |= scene.at("name").text == "churn";
+  if (served) {  // some round got as far as the write: that version plans, whole
+    const auto plan = service.cli({"plan", "--scene", "churn", "--json", "--wait", "20"});
+    ASSERT_EQ(plan.exitCode, 0) << plan.out << plan.err << service.serverLog();
+    EXPECT_EQ(rmpd::test::parseJson(plan.out).at("status").text, "SOLVED");
+  }
 }
 
 TEST(ServiceLifecycle, ARequestPendingOnAServerThatDiesFailsClearlyInsteadOfHanging) {

@@ -178,10 +178,17 @@ TEST(ServiceNetns, ServersAndAClientInTwoNamespacesPlanAndFailOverAcrossTheVethP
   const auto deadline = std::chrono::steady_clock::now() + 40s;
   while (pinned.running() && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(100ms);
   ASSERT_FALSE(pinned.running()) << logs();
+  // The file holds the CLI's stderr too (Cyclone may warn of the dead peer): the result is the line
+  // that is a JSON object.
   std::ifstream in(outFile);
   std::stringstream text;
-  text << in.rdbuf();
-  const auto json = rmpd::test::parseJson(text.str());
+  std::string resultLine;
+  for (std::string line; std::getline(in, line);) {
+    text << line << '\n';
+    if (!line.empty() && line.front() == '{') resultLine = line;
+  }
+  ASSERT_FALSE(resultLine.empty()) << text.str();
+  const auto json = rmpd::test::parseJson(resultLine);
   EXPECT_EQ(json.at("server").text, "net-b") << text.str();
   EXPECT_NE(json.at("message").text.find("server net-a was lost before answering"), std::string::npos) << text.str();
 }
