@@ -124,8 +124,13 @@ TEST(ServiceLifecycle, TheSceneStoreKeepsAWholeVersionThroughKillsDuringUploads)
                                   "put", round % 2 == 0 ? "builtin:wallhole" : "builtin:corridor", "--name", "churn",
                                   "--version", std::to_string(round + 1), "--wait", "30"};
     rmpd::test::ChildProcess upload(argv, service.env(), service.workDir() + "/upload.log");
-    // Killed at a different moment of the upload, build and write each round.
-    std::this_thread::sleep_for(std::chrono::milliseconds(150 + 120 * round));
+    if (round == 0) {
+      // The first version completes (ready, so persisted): from then on there is an old version to keep.
+      while (upload.running()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    } else {
+      // Killed at a different moment of the discovery, build and write each round.
+      std::this_thread::sleep_for(std::chrono::milliseconds(200 * round));
+    }
     service.killServer();
     upload.kill9();
   }
@@ -135,11 +140,10 @@ TEST(ServiceLifecycle, TheSceneStoreKeepsAWholeVersionThroughKillsDuringUploads)
   bool served = false;
   for (const auto& scene : *status.at("servers").array->front().at("scenes").array)
     served |= scene.at("name").text == "churn";
-  if (served) {  // some round got as far as the write: that version plans, whole
-    const auto plan = service.cli({"plan", "--scene", "churn", "--json", "--wait", "20"});
-    ASSERT_EQ(plan.exitCode, 0) << plan.out << plan.err << service.serverLog();
-    EXPECT_EQ(rmpd::test::parseJson(plan.out).at("status").text, "SOLVED");
-  }
+  ASSERT_TRUE(served) << "version 1 was ready before the first kill; nothing may lose it:\n" << service.serverLog();
+  const auto plan = service.cli({"plan", "--scene", "churn", "--json", "--wait", "20"});
+  ASSERT_EQ(plan.exitCode, 0) << plan.out << plan.err << service.serverLog();
+  EXPECT_EQ(rmpd::test::parseJson(plan.out).at("status").text, "SOLVED");
 }
 
 TEST(ServiceLifecycle, ARequestPendingOnAServerThatDiesFailsClearlyInsteadOfHanging) {
