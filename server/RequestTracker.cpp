@@ -7,12 +7,21 @@ RequestTracker::RequestTracker(std::chrono::seconds earlyCancelMemory, std::size
 
 bool RequestTracker::admit(const RequestKey& key, std::shared_ptr<RequestControl> control) {
   const std::lock_guard lock(mutex_);
-  return inFlight_.emplace(key, std::move(control)).second;
+  if (!inFlight_.emplace(key, std::move(control)).second) return false;
+  ++perClient_[key.clientId];
+  return true;
 }
 
 void RequestTracker::release(const RequestKey& key) {
   const std::lock_guard lock(mutex_);
-  inFlight_.erase(key);
+  if (inFlight_.erase(key) == 0) return;
+  if (const auto it = perClient_.find(key.clientId); it != perClient_.end() && --it->second == 0) perClient_.erase(it);
+}
+
+std::size_t RequestTracker::inFlightFor(const std::string& clientId) const {
+  const std::lock_guard lock(mutex_);
+  const auto it = perClient_.find(clientId);
+  return it == perClient_.end() ? 0 : it->second;
 }
 
 bool RequestTracker::cancel(const RequestKey& key) {

@@ -37,6 +37,8 @@ class RequestTracker {
    * other servers (RequestControl::handedOver). */
   void shutdownAll(bool handOver = false);
   std::size_t inFlight() const;
+  /** The requests of `clientId` in flight (queued or running) here. */
+  std::size_t inFlightFor(const std::string& clientId) const;
 
  private:
   void expireEarlyCancels(Clock::time_point now);
@@ -45,6 +47,7 @@ class RequestTracker {
   std::size_t maxEarlyCancels_;
   mutable std::mutex mutex_;
   std::map<RequestKey, std::shared_ptr<RequestControl>> inFlight_;
+  std::map<std::string, std::size_t> perClient_;
   std::map<RequestKey, Clock::time_point> earlyCancels_;
   std::deque<std::pair<Clock::time_point, RequestKey>> earlyCancelOrder_;
 };

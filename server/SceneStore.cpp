@@ -18,8 +18,8 @@ double secondsSince(SceneStore::Clock::time_point start) {
 
 }  // namespace
 
-SceneStore::SceneStore(std::filesystem::path stateDir, Builder builder, Listeners listeners)
-    : stateDir_(std::move(stateDir)), builder_(std::move(builder)), listeners_(std::move(listeners)) {
+SceneStore::SceneStore(std::filesystem::path stateDir, Builder builder, Listeners listeners, Limits limits)
+    : stateDir_(std::move(stateDir)), builder_(std::move(builder)), listeners_(std::move(listeners)), limits_(limits) {
   if (!builder_) throw std::invalid_argument("SceneStore needs a problem builder");
   builderThread_ = std::thread([this] { builderLoop(); });
 }
@@ -67,12 +67,25 @@ SceneStore::Offer SceneStore::offer(msg::Scene scene, std::string* reason) {
   } else {
     {
       const std::lock_guard lock(mutex_);
-      if (const auto it = entries_.find(name); it != entries_.end() && version <= it->second.latest) return Offer::STALE;
+      const auto it = entries_.find(name);
+      if (it != entries_.end() && version <= it->second.latest) return Offer::STALE;
+      if (it == entries_.end() && entries_.size() >= limits_.maxScenes)
+        why = "scene '" + name + "': this server holds " + std::to_string(entries_.size()) +
+              " scenes, its limit (rmpd-server --max-scenes " + std::to_string(limits_.maxScenes) +
+              "); replace one by publishing a new version of it";
     }
-    try {
-      scene.description.validate();  // outside the lock: linear in the mesh size
-    } catch (const std::exception& e) {
-      why = e.what();
+    std::size_t triangles = scene.description.environment.triangles.size();
+    for (const auto& part : scene.description.robot) triangles += part.triangles.size();
+    if (why.empty() && triangles > limits_.maxTriangles)
+      why = "scene '" + name + "'@" + std::to_string(version) + " has " + std::to_string(triangles) +
+            " triangles, over this server's limit of " + std::to_string(limits_.maxTriangles) +
+            " (rmpd-server --max-triangles)";
+    if (why.empty()) {
+      try {
+        scene.description.validate();  // outside the lock: linear in the mesh size
+      } catch (const std::exception& e) {
+        why = e.what();
+      }
     }
   }
   if (!why.empty()) {

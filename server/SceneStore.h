@@ -19,6 +19,13 @@ namespace rmpd {
 
 /** One version of a scene, built and ready: what a request plans on. The Problem is shared and
  * read-only; a request holding a snapshot keeps its version alive after a newer one replaced it. */
+/** What one SceneStore holds at most (rmpd-server --max-triangles, --max-scenes): beyond them a scene
+ * is REJECTED with a reason that names the limit, before anything is built. */
+struct SceneStoreLimits {
+  std::size_t maxTriangles = 2'000'000;  ///< environment and robot together
+  std::size_t maxScenes = 256;           ///< distinct scene names
+};
+
 struct SceneSnapshot {
   std::string name;
   std::uint64_t version = 0;
@@ -44,7 +51,9 @@ class SceneStore {
 
   enum class Offer { ACCEPTED, STALE, REJECTED };
 
-  SceneStore(std::filesystem::path stateDir, Builder builder, Listeners listeners = {});
+  using Limits = SceneStoreLimits;
+
+  SceneStore(std::filesystem::path stateDir, Builder builder, Listeners listeners = {}, Limits limits = {});
   ~SceneStore();
   SceneStore(const SceneStore&) = delete;
   SceneStore& operator=(const SceneStore&) = delete;
@@ -54,7 +63,8 @@ class SceneStore {
   std::size_t loadPersisted();
 
   /** A scene received from a client. STALE (ignored) when this version or a newer one is already
-   * held; REJECTED (recorded in rejections(), reason in *reason) when it is malformed. */
+   * held; REJECTED (recorded in rejections(), reason in *reason) when it is malformed or beyond the
+   * Limits. */
   Offer offer(msg::Scene scene, std::string* reason = nullptr);
 
   /** Records a rejection decided elsewhere (a wire sample that could not even be converted). */
@@ -103,6 +113,7 @@ class SceneStore {
   mutable std::condition_variable changed_;  // a version became ready or was dropped
   std::condition_variable jobsAvailable_;
   std::map<std::string, Entry> entries_;
+  Limits limits_;
   std::map<std::string, Job> jobs_;   // at most one pending build per name: the newest version
   std::deque<std::string> jobOrder_;
   std::deque<msg::SceneRejection> rejections_;

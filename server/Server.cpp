@@ -97,7 +97,8 @@ Server::Server(const ServerOptions& options)
       queue_(options.queueCapacity),
       status_(participant_, [this] { return status(); }),
       store_(usableStateDir(options.stateDir), buildProblem,
-             SceneStore::Listeners{[this](const msg::Scene& scene) { republish(scene); }, [this] { status_.poke(); }}),
+             SceneStore::Listeners{[this](const msg::Scene& scene) { republish(scene); }, [this] { status_.poke(); }},
+             SceneStore::Limits{options.maxTriangles, options.maxScenes}),
       service_(store_, requestLimits(options)),
       pool_(options.threads, queue_, service_),
       waitSet_(participant_),
@@ -243,6 +244,14 @@ void Server::takeRequests() {
 void Server::enqueue(PendingRequest pending) {
   if (tracker_.takeEarlyCancel(pending.key())) {
     pending.answer(resultOf(pending.request(), {msg::PlanStatus::CANCELLED, "cancelled before the request arrived"}));
+    return;
+  }
+  if (const std::size_t mine = tracker_.inFlightFor(pending.key().clientId); mine > options_.maxClientRequests) {
+    pending.answer(resultOf(pending.request(), {msg::PlanStatus::OVERLOADED,
+                                                "client " + pending.key().clientId + " has " + std::to_string(mine) +
+                                                    " requests in flight here, over this server's limit of " +
+                                                    std::to_string(options_.maxClientRequests) +
+                                                    " per client (rmpd-server --max-client-requests); retry later"}));
     return;
   }
   // Requests that are wrong whatever the scene are answered now, without taking a queue slot.

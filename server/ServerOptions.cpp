@@ -30,7 +30,8 @@ T parseNumber(std::string_view option, std::string_view text, T min, T max) {
 std::string serverUsage() {
   return "usage: rmpd-server --domain N --threads T --state-dir DIR [--config FILE] [--security DIR] [--server-id ID]\n"
          "                   [--queue-capacity Q] [--default-instances K] [--max-instances K]\n"
-         "                   [--max-budget SECONDS] [--no-republish] [--log-level trace|debug|info|warn|error]\n"
+         "                   [--max-budget SECONDS] [--max-triangles N] [--max-scenes N] [--max-client-requests N]\n"
+         "                   [--no-republish] [--log-level trace|debug|info|warn|error]\n"
          "  --domain N          DDS domain id (0..232)\n"
          "  --threads T         worker threads: requests planned at once (default 2)\n"
          "  --state-dir DIR     scene store directory; scenes found there are served at start\n"
@@ -44,6 +45,11 @@ std::string serverUsage() {
          "                      at once: a request gets as many instances as it asks and cores are free,\n"
          "                      and at least one (default: the machine's, here " +
          std::to_string(machineCores()) + ")\n"
+         "  --max-triangles N   a scene with more triangles (environment and robot) is rejected (default and\n"
+         "                      most 2000000)\n"
+         "  --max-scenes N      scene names held at most; a new one beyond is rejected (default 256)\n"
+         "  --max-client-requests N\n"
+         "                      one client's requests in flight here at most; more are OVERLOADED (default 1024)\n"
          "  --no-republish      do not re-publish held scenes for late-joining servers\n";
 }
 
@@ -91,6 +97,12 @@ ServerOptions parseServerOptions(int argc, const char* const* argv) {
       if (used != text.size() || !std::isfinite(budget) || budget <= 0.0)
         throw std::invalid_argument("--max-budget needs a positive number of seconds, got '" + text + "'");
       options.maxBudget = budget;
+    } else if (option == "--max-triangles") {
+      options.maxTriangles = parseNumber<std::size_t>(option, value(), 1, 2'000'000);
+    } else if (option == "--max-scenes") {
+      options.maxScenes = parseNumber<std::size_t>(option, value(), 1, 100'000);
+    } else if (option == "--max-client-requests") {
+      options.maxClientRequests = parseNumber<unsigned>(option, value(), 1, 1'000'000);
     } else if (option == "--no-republish") {
       options.republishScenes = false;
     } else if (option == "--log-level") {

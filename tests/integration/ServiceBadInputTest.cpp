@@ -13,6 +13,7 @@
 #include "idl/DdsWriter.h"
 #include "idl/Topics.h"
 #include "tests/integration/Service.h"
+#include "tests/integration/WalledOffScene.h"
 
 namespace {
 
@@ -226,6 +227,50 @@ TEST_F(ServiceBadInput, TheCliShowsTheServersVerdict) {
   const auto usage = service_->cli({"plan", "--scene", "wallhole", "--time", "soon"});
   EXPECT_EQ(usage.exitCode, 2);
   EXPECT_NE(usage.err.find("--time expects a number, got 'soon'"), std::string::npos) << usage.err;
+}
+
+}  // namespace
+
+namespace {
+
+TEST(ServiceLimits, AScenePastATriangleOrSceneLimitAndRequestsPastTheClientLimitAreRefusedByName) {
+  Service service(193, "limits");
+  service.startServer(1, {"--max-triangles", "100", "--max-scenes", "2", "--max-client-requests", "2"});
+  // corridor has 132 triangles, wallhole 84.
+  const auto big = service.cli({"scene", "put", "builtin:corridor", "--wait", "20"});
+  EXPECT_EQ(big.exitCode, 2) << big.out << big.err;
+  EXPECT_NE(big.err.find("over this server's limit of 100 (rmpd-server --max-triangles)"), std::string::npos) << big.err;
+  ASSERT_EQ(service.cli({"scene", "put", "builtin:wallhole"}).exitCode, 0) << service.serverLog();
+
+  rmpd::Client::Options options;
+  options.domain = service.domain();
+  options.discoveryTimeout = 20.0;
+  rmpd::Client client(options);
+  const auto walled = rmpd::test::walledOffScene();  // a request on it runs its whole budget
+  client.putScene(walled, 1);
+  client.waitForScene(walled.name, 1, std::chrono::seconds(30));
+  const auto third = service.cli({"scene", "put", "builtin:narrow2d", "--wait", "20"});
+  EXPECT_EQ(third.exitCode, 2) << third.out << third.err;
+  EXPECT_NE(third.err.find("--max-scenes 2"), std::string::npos) << third.err;
+
+  std::vector<rmpd::Client::PendingPlan> pending;
+  for (int i = 0; i < 4; ++i) {
+    rmpd::msg::PlanRequest request;
+    request.scene = walled.name;
+    request.planner = "rrtconnect";
+    request.timeBudget = 2.0;
+    pending.push_back(client.submit(request));
+  }
+  int overloaded = 0;
+  for (auto& plan : pending) {
+    const auto result = plan.result.get();
+    if (result.status == PlanStatus::OVERLOADED) {
+      ++overloaded;
+      EXPECT_NE(result.message.find("per client (rmpd-server --max-client-requests)"), std::string::npos)
+          << result.message;
+    }
+  }
+  EXPECT_EQ(overloaded, 2) << "two in flight (one running, one queued), two beyond the limit";
 }
 
 }  // namespace
