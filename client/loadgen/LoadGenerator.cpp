@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <fstream>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -165,6 +166,76 @@ ThroughputFigures LoadGenerator::closedLoop(unsigned clients, double seconds,
   figures.seconds = millisecondsSince(start) / 1000.0;
   figures.requestsPerSecond = static_cast<double>(figures.answered) / figures.seconds;
   figures.notSolved = notSolved.load();
+  return figures;
+}
+
+namespace {
+
+/** VmRSS of process `pid` (0: this one) in MB, from /proc; 0 when it cannot be read. */
+double residentMb(int pid) {
+  std::ifstream status(pid > 0 ? "/proc/" + std::to_string(pid) + "/status" : std::string("/proc/self/status"));
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmRSS:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;  // kB
+  return 0.0;
+}
+
+}  // namespace
+
+SoakFigures LoadGenerator::soak() {
+  constexpr unsigned kClients = 4;
+  std::vector<std::unique_ptr<Client>> pool;
+  for (unsigned c = 0; c < kClients; ++c) {
+    pool.push_back(std::make_unique<Client>(clientOptions()));
+    pool.back()->waitForServers(std::chrono::duration<double>(options_.client.discoveryTimeout));
+  }
+  SoakFigures figures;
+  std::mutex mutex;
+  std::atomic<bool> done{false};
+  const auto start = Clock::now();
+  std::vector<std::thread> threads;
+  for (unsigned c = 0; c < kClients; ++c) {
+    threads.emplace_back([&, c] {
+      Client& client = *pool[c];
+      std::map<std::string, std::uint64_t> statuses;
+      std::uint64_t sent = 0;
+      std::uint64_t lost = 0;
+      for (std::uint64_t i = 0; !done.load(); ++i, ++sent) {
+        msg::PlanRequest request = trivialRequest(c * 1000000 + i);
+        switch (i % 10) {
+          case 7:
+            request.timeBudget = -1.0;  // BAD_REQUEST
+            break;
+          case 8:
+            request.scene = "loadgen-no-such-scene";  // UNKNOWN_SCENE
+            break;
+          default:
+            break;
+        }
+        auto pending = client.submit(request);
+        if (i % 10 == 9) client.cancel(pending.requestId);  // CANCELLED, or SOLVED if first
+        try {
+          ++statuses[msg::toString(pending.result.get().status)];
+        } catch (const ServiceUnavailable&) {
+          ++lost;
+        }
+      }
+      std::lock_guard lock(mutex);
+      figures.requests += sent;
+      figures.lost += lost;
+      for (const auto& [status, n] : statuses) figures.statuses[status] += n;
+    });
+  }
+  const auto sampleEvery = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(std::max(options_.soakSampleSeconds, 0.1)));
+  const auto end = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.soakSeconds));
+  for (auto next = start; next <= end; next += sampleEvery) {
+    std::this_thread::sleep_until(next);
+    figures.samples.push_back(RssSample{std::chrono::duration<double>(Clock::now() - start).count(),
+                                        options_.soakServerPid > 0 ? residentMb(options_.soakServerPid) : 0.0,
+                                        residentMb(0)});
+  }
+  done = true;
+  for (auto& t : threads) t.join();
   return figures;
 }
 

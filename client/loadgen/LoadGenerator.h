@@ -31,6 +31,26 @@ struct LoadOptions {
   std::string cpuScene;
   unsigned cpuClients = 4;
   double cpuSeconds = 20.0;
+  /// Soak: closed-loop clients sending a mix of good, bad, unknown-scene and cancelled requests for
+  /// this long, the RSS of this process and of server `soakServerPid` (on this host) sampled every
+  /// soakSampleSeconds; 0 = skip.
+  double soakSeconds = 0.0;
+  int soakServerPid = 0;
+  double soakSampleSeconds = 10.0;
+};
+
+/** One RSS sample of the soak, in MB. */
+struct RssSample {
+  double second = 0.0;
+  double serverMb = 0.0;  ///< 0 when no server pid was given or it could not be read
+  double clientMb = 0.0;
+};
+
+struct SoakFigures {
+  std::uint64_t requests = 0;
+  std::map<std::string, std::uint64_t> statuses;
+  std::uint64_t lost = 0;  ///< futures without a result
+  std::vector<RssSample> samples;
 };
 
 /** Latency percentiles in milliseconds (nearest rank). */
@@ -91,6 +111,8 @@ class LoadGenerator {
   IntegrityFigures checkIntegrity();
   /** Closed-loop requests on options.cpuScene (uploaded first) for options.cpuSeconds. */
   ThroughputFigures measureCpuBound();
+  /** The soak of LoadOptions::soakSeconds. */
+  SoakFigures soak();
   /** Seconds from publishing the scene to a server reporting it ready. */
   double measureUpload(const SceneDescription& scene);
 

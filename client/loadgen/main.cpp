@@ -33,6 +33,7 @@ constexpr const char* kUsage = R"(usage: rmpd-loadgen [--domain N] [--config FIL
                     [--apartment FILE.cfg] [--skip overhead,throughput,integrity]
                     [--kill-pid PID [--kill-at FRACTION]]
                     [--cpu-scene BUILTIN [--cpu-clients K] [--cpu-seconds S]]
+                    [--soak-seconds S [--soak-server-pid PID] [--soak-sample-seconds S]]
 )";
 
 unsigned toUnsigned(const std::string& text, const std::string& option) {
@@ -101,6 +102,12 @@ int main(int argc, char** argv) {
         options.killPid = static_cast<int>(toUnsigned(value(), a));
       else if (a == "--kill-at")
         options.killAt = std::stod(value());
+      else if (a == "--soak-seconds")
+        options.soakSeconds = std::stod(value());
+      else if (a == "--soak-server-pid")
+        options.soakServerPid = static_cast<int>(toUnsigned(value(), a));
+      else if (a == "--soak-sample-seconds")
+        options.soakSampleSeconds = std::stod(value());
       else if (a == "--cpu-scene")
         options.cpuScene = value();
       else if (a == "--cpu-clients")
@@ -192,6 +199,17 @@ int main(int argc, char** argv) {
       std::printf("CPU-bound throughput, %u closed-loop clients on %s, %.1f s: %.2f requests/s (%llu answered, %u not SOLVED)\n",
                   f.clients, options.cpuScene.c_str(), f.seconds, f.requestsPerSecond,
                   static_cast<unsigned long long>(f.answered), f.notSolved);
+    }
+    if (options.soakSeconds > 0.0) {
+      const auto f = generator.soak();
+      std::printf("soak, 4 closed-loop clients, %.0f s, a tenth of the requests bad, a tenth on an unknown scene, a tenth cancelled:\n",
+                  options.soakSeconds);
+      std::printf("  %llu requests, %llu without a result\n", static_cast<unsigned long long>(f.requests),
+                  static_cast<unsigned long long>(f.lost));
+      printCounts("statuses", f.statuses);
+      std::printf("  %8s %12s %12s\n", "second", "server MB", "loadgen MB");
+      for (const auto& s : f.samples) std::printf("  %8.0f %12.1f %12.1f\n", s.second, s.serverMb, s.clientMb);
+      if (f.lost > 0) exitStatus = 1;
     }
     if (!options.apartment.empty()) {
       const rmpd::SceneDescription scene = rmpd::loadScene(options.apartment);
