@@ -28,6 +28,13 @@ using namespace std::chrono_literals;
 
 constexpr int kDomain = 188;
 
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 std::string ipTool() {
   for (const char* path : {"/usr/sbin/ip", "/sbin/ip", "/usr/bin/ip", "/bin/ip"})
     if (fs::exists(path)) return path;
@@ -158,7 +165,8 @@ TEST(ServiceNetns, ServersAndAClientInTwoNamespacesPlanAndFailOverAcrossTheVethP
 
   std::map<std::string, int> answeredBy;
   for (int i = 0; i < 6; ++i) {
-    const CommandResult plan = cli({"plan", "--scene", "wallhole", "--time", "20", "--seed", std::to_string(i), "--json"});
+    const CommandResult plan =
+        cli({"plan", "--scene", "wallhole", "--time", "20", "--seed", std::to_string(i), "--json", "--wait", "30"});
     ASSERT_EQ(plan.exitCode, 0) << plan.out << plan.err << logs();
     const auto json = rmpd::test::parseJson(plan.out);
     EXPECT_EQ(json.at("status").text, "SOLVED");
@@ -171,13 +179,13 @@ TEST(ServiceNetns, ServersAndAClientInTwoNamespacesPlanAndFailOverAcrossTheVethP
   rmpd::test::ChildProcess pinned(
       hosts.in(hosts.clients(), {Service::binary("rmpd"), "--domain", std::to_string(kDomain), "--config", clientConfig,
                                  "plan", "--scene", "wallhole", "--planner", "rrtstar", "--time", "10", "--server",
-                                 "net-a", "--json"}),
+                                 "net-a", "--json", "--wait", "30"}),
       {}, outFile);
   std::this_thread::sleep_for(2s);
   servers.at("net-a")->kill9();
   const auto deadline = std::chrono::steady_clock::now() + 40s;
   while (pinned.running() && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(100ms);
-  ASSERT_FALSE(pinned.running()) << logs();
+  ASSERT_FALSE(pinned.running()) << readFile(outFile) << logs();
   // The file holds the CLI's stderr too (Cyclone may warn of the dead peer): the result is the line
   // that is a JSON object.
   std::ifstream in(outFile);
@@ -187,7 +195,7 @@ TEST(ServiceNetns, ServersAndAClientInTwoNamespacesPlanAndFailOverAcrossTheVethP
     text << line << '\n';
     if (!line.empty() && line.front() == '{') resultLine = line;
   }
-  ASSERT_FALSE(resultLine.empty()) << text.str();
+  ASSERT_FALSE(resultLine.empty()) << text.str() << logs();
   const auto json = rmpd::test::parseJson(resultLine);
   EXPECT_EQ(json.at("server").text, "net-b") << text.str();
   EXPECT_NE(json.at("message").text.find("server net-a was lost before answering"), std::string::npos) << text.str();
