@@ -4,6 +4,7 @@ add_executable(test_geometry
   MeshSceneTest.cpp
   SignAgreementTest.cpp
   SignedDistanceFieldTest.cpp
+  TriangleDistanceTest.cpp
 )
 target_link_libraries(test_geometry PRIVATE rmpd::geometry rmpd::problems Threads::Threads GTest::gtest_main rmpd_warnings)
 target_compile_definitions(test_geometry PRIVATE RMPD_SHARED_DIR="${RMPD_SHARED_DIR}")
