@@ -265,8 +265,8 @@ class Client::Impl {
    * assign the request among themselves (and answer UNKNOWN_SCENE). */
   std::string pickServer(const msg::PlanRequest& request) {
     std::lock_guard lock(mutex_);
-    std::vector<const ServerEntry*> holding;
-    for (const auto& [id, entry] : servers_)
+    std::vector<ServerEntry*> holding;
+    for (auto& [id, entry] : servers_)
       for (const auto& info : entry.status.scenes)
         if (info.name == request.scene && info.ready && info.version >= request.sceneVersion) {
           holding.push_back(&entry);
@@ -278,9 +278,9 @@ class Client::Impl {
       return static_cast<double>(s.queueDepth + s.activeRequests + entry->sentSinceStatus) / std::max(s.threads, 1u);
     };
     std::uniform_int_distribution<std::size_t> draw(0, holding.size() - 1);
-    const ServerEntry* first = holding[draw(random_)];
-    const ServerEntry* second = holding[draw(random_)];
-    ServerEntry* chosen = const_cast<ServerEntry*>(load(second) < load(first) ? second : first);
+    ServerEntry* first = holding[draw(random_)];
+    ServerEntry* second = holding[draw(random_)];
+    ServerEntry* chosen = load(second) < load(first) ? second : first;
     ++chosen->sentSinceStatus;
     return chosen->status.serverId;
   }

@@ -41,6 +41,10 @@ constexpr dds::WaitToken kCancels = 3;
 constexpr dds::WaitToken kClaims = 4;
 constexpr dds::WaitToken kStatuses = 5;
 
+// How often the watched requests are checked for a lost planner: well below the claim timeout and
+// the loss settle time, so that a take-over is late by at most this.
+constexpr auto kTakeOverSweepPeriod = std::chrono::milliseconds(100);
+
 // Below this much of its budget left, a request taken over from a lost server is answered
 // SERVER_LOST rather than planned: no planner finds and post-processes a path in less.
 constexpr double kMinReplanSeconds = 0.25;
@@ -97,7 +101,11 @@ Server::Server(const ServerOptions& options)
       queue_(options.queueCapacity),
       status_(participant_, [this] { return status(); }),
       store_(usableStateDir(options.stateDir), buildProblem,
-             SceneStore::Listeners{[this](const msg::Scene& scene) { republish(scene); }, [this] { status_.poke(); }},
+             SceneStore::Listeners{[this](const msg::Scene& scene) { republish(scene); },
+                                   [this] {
+                                     selfChanged_ = true;
+                                     status_.poke();
+                                   }},
              SceneStore::Limits{options.maxTriangles, options.maxScenes}),
       service_(store_, requestLimits(options)),
       pool_(options.threads, queue_, service_),
@@ -132,7 +140,11 @@ void Server::run(const std::atomic<bool>& stop) {
     takeClaims();
     takeRequests();
     takeCancels();
-    takeOverLostRequests();
+    // A sweep of every watched request: on a clock, not on every wake of a loaded receive loop.
+    if (const auto now = FleetView::Clock::now(); now - lastTakeOverSweep_ >= kTakeOverSweepPeriod) {
+      lastTakeOverSweep_ = now;
+      takeOverLostRequests();
+    }
   }
   spdlog::info("{} stopping", serverId_);
   shutdown();
@@ -179,8 +191,12 @@ void Server::takeStatuses() {
       fleet_.seen(sample.message, now);
     }
   }
-  // This server is always live to itself, with the scenes it holds right now.
-  fleet_.seen(status(), now);
+  // This server is always live to itself, with the scenes it holds: refreshed when the store says
+  // they changed (the view uses only the scene list and the incarnation), and once a status period.
+  if (selfChanged_.exchange(false) || now - lastSelfStatus_ >= dds::kStatusPeriod) {
+    lastSelfStatus_ = now;
+    fleet_.seen(status(), now);
+  }
 }
 
 void Server::takeClaims() {

@@ -95,6 +95,9 @@ class Server {
   dds::ReadCondition cancelsReady_;
   dds::ReadCondition claimsReady_;
   dds::ReadCondition statusesReady_;
+  std::atomic<bool> selfChanged_{true};  // the store's scene list changed (builder thread)
+  FleetView::Clock::time_point lastSelfStatus_{};
+  FleetView::Clock::time_point lastTakeOverSweep_{};
   bool shutDown_ = false;
 };
 

@@ -101,12 +101,7 @@ void Service::killFleetServer(const std::string& id) {
   if (const auto it = fleet_.find(id); it != fleet_.end()) it->second->kill9();
 }
 
-std::string Service::fleetServerLog(const std::string& id) const {
-  std::ifstream in(workDir_ + "/" + id + ".log");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+std::string Service::fleetServerLog(const std::string& id) const { return readText(workDir_ + "/" + id + ".log"); }
 
 std::string Service::fleetLogs() const {
   std::string out;
@@ -120,11 +115,6 @@ CommandResult Service::cli(const std::vector<std::string>& args, double timeoutS
   return runCommand(argv, env_, timeoutSeconds);
 }
 
-std::string Service::serverLog() const {
-  std::ifstream in(logFile_);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+std::string Service::serverLog() const { return readText(logFile_); }
 
 }  // namespace rmpd::test

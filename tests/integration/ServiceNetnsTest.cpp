@@ -22,18 +22,12 @@ namespace {
 
 namespace fs = std::filesystem;
 using rmpd::test::CommandResult;
+using rmpd::test::readText;
 using rmpd::test::runCommand;
 using rmpd::test::Service;
 using namespace std::chrono_literals;
 
 constexpr int kDomain = 188;
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 std::string ipTool() {
   for (const char* path : {"/usr/sbin/ip", "/sbin/ip", "/usr/bin/ip", "/bin/ip"})
@@ -137,12 +131,8 @@ TEST(ServiceNetns, ServersAndAClientInTwoNamespacesPlanAndFailOverAcrossTheVethP
   }
   const auto logs = [&] {
     std::string out;
-    for (const auto& id : {"net-a", "net-b"}) {
-      std::ifstream in(service.workDir() + "/" + id + ".log");
-      std::stringstream text;
-      text << in.rdbuf();
-      out += "---- " + std::string(id) + " ----\n" + text.str();
-    }
+    for (const auto& id : {"net-a", "net-b"})
+      out += "---- " + std::string(id) + " ----\n" + readText(service.workDir() + "/" + id + ".log");
     return out;
   };
   const auto cli = [&](const std::vector<std::string>& args, double timeout = 60.0) {
@@ -185,7 +175,7 @@ TEST(ServiceNetns, ServersAndAClientInTwoNamespacesPlanAndFailOverAcrossTheVethP
   servers.at("net-a")->kill9();
   const auto deadline = std::chrono::steady_clock::now() + 40s;
   while (pinned.running() && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(100ms);
-  ASSERT_FALSE(pinned.running()) << readFile(outFile) << logs();
+  ASSERT_FALSE(pinned.running()) << readText(outFile) << logs();
   // The file holds the CLI's stderr too (Cyclone may warn of the dead peer): the result is the line
   // that is a JSON object.
   std::ifstream in(outFile);

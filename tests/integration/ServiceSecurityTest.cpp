@@ -21,6 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 using rmpd::test::ChildProcess;
 using rmpd::test::CommandResult;
+using rmpd::test::readText;
 using rmpd::test::runCommand;
 using rmpd::test::Service;
 using namespace std::chrono_literals;
@@ -30,13 +31,6 @@ int exitStatusOf(ChildProcess& process) {
   const auto deadline = std::chrono::steady_clock::now() + 20s;
   while (process.running() && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(100ms);
   return process.running() ? -1000 : process.stop(1.0);
-}
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 /** A service whose server runs as PKI/server-1; the PKI made by the project's script. */
@@ -84,7 +78,7 @@ TEST(ServiceSecurity, OnlyAuthenticatedParticipantsReachTheServerAndEachOnlyWhat
   SecureService secure(190, "security");
   if (!secure.makePki()) GTEST_SKIP() << "no PKI here: " << secure.why();
   const auto server = secure.startServer(secure.pki() + "/server-1", "server.log");
-  const auto log = [&] { return readFile(secure.service().workDir() + "/server.log"); };
+  const auto log = [&] { return readText(secure.service().workDir() + "/server.log"); };
 
   // The operator uploads; a robot plans.
   const CommandResult put = secure.cli("operator", {"scene", "put", "builtin:wallhole", "--wait", "30"});
@@ -127,15 +121,15 @@ TEST(ServiceSecurity, AServerRefusesATamperedOrIncompleteIdentityAtStart) {
   // Permissions edited after signing: client-1's grant widened to every result partition.
   const std::string tampered = secure.pki() + "/tampered";
   fs::copy(secure.pki() + "/server-1", tampered, fs::copy_options::recursive);
-  std::string permissions = readFile(tampered + "/permissions.p7s");
+  std::string permissions = readText(tampered + "/permissions.p7s");
   const auto at = permissions.find("rmpd.client.client-1");
   ASSERT_NE(at, std::string::npos);
   permissions.replace(at, std::string("rmpd.client.client-1").size(), "rmpd.client.*");
   std::ofstream(tampered + "/permissions.p7s") << permissions;
   auto refused = secure.startServer(tampered, "tampered.log");
   EXPECT_EQ(exitStatusOf(*refused), 1);
-  EXPECT_NE(readFile(secure.service().workDir() + "/tampered.log").find("was refused"), std::string::npos)
-      << readFile(secure.service().workDir() + "/tampered.log");
+  EXPECT_NE(readText(secure.service().workDir() + "/tampered.log").find("was refused"), std::string::npos)
+      << readText(secure.service().workDir() + "/tampered.log");
 
   // A key missing: named.
   const std::string incomplete = secure.pki() + "/incomplete";
@@ -143,9 +137,9 @@ TEST(ServiceSecurity, AServerRefusesATamperedOrIncompleteIdentityAtStart) {
   fs::remove(incomplete + "/identity_key.pem");
   auto missing = secure.startServer(incomplete, "incomplete.log");
   EXPECT_EQ(exitStatusOf(*missing), 1);
-  EXPECT_NE(readFile(secure.service().workDir() + "/incomplete.log").find("identity_key.pem is missing"),
+  EXPECT_NE(readText(secure.service().workDir() + "/incomplete.log").find("identity_key.pem is missing"),
             std::string::npos)
-      << readFile(secure.service().workDir() + "/incomplete.log");
+      << readText(secure.service().workDir() + "/incomplete.log");
 }
 
 }  // namespace

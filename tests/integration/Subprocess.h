@@ -16,6 +16,9 @@ struct CommandResult {
   std::string err;
 };
 
+/** The whole text of `path` (a child's log, a command's output file); empty when it cannot be read. */
+std::string readText(const std::string& path);
+
 /** Runs `argv` (argv[0] a path) with `env` added to this process's environment, and kills it with
  * SIGKILL when it has not ended within `timeoutSeconds`: a hung child fails its test, it does not hang
  * the suite. */
