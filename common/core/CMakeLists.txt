@@ -6,6 +6,7 @@ add_library(rmpd_core
   MemoizedMotionValidator.cpp
   MiddleOutMotionValidator.cpp
   MotionKey.cpp
+  MotionPiece.cpp
   OccupancyGrid.cpp
   Problem.cpp
   SceneDescription.cpp

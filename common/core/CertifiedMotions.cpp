@@ -20,6 +20,13 @@ namespace {
 // rejected rather than bisected without end.
 constexpr double kMaxQueryDistance = 0.25;
 constexpr double kContactTolerance = 1e-5;
+// What post-processing's own motions keep: a shortcut or smoothed motion that the proof finds within
+// 0.5 % of the radius of a wall is rejected as soon as it is found there, instead of being proved in
+// ever shorter stretches (the queries a stretch needs grow as the distance shrinks). Such a motion
+// leaves no room to execute it, and rejecting it costs only its operator's gain. The planner's own
+// motions keep the contact tolerance: one of them that cannot be proved needs a detour. Measured on
+// Apartment in docs/certified-motions.md.
+constexpr double kGrazingSlack = 0.005;
 
 }  // namespace
 
@@ -45,6 +52,8 @@ ScopedCertifiedMotions::ScopedCertifiedMotions(const ob::SpaceInformationPtr& si
   certifying_ = certifying != nullptr;
   // Exact already (bitmaps) or only sampled: the installed validator stays, behind the memory.
   const bool replaces = certifying && certifying != current;
+  if (replaces) continuous_ = std::dynamic_pointer_cast<ContinuousMotionValidator>(certifying);
+  piecesAreValid_ = continuous_ != nullptr;
   ob::MotionValidatorPtr installed = replaces ? std::move(certifying) : current;
   if (remember) installed = std::make_shared<MemoizedMotionValidator>(si.get(), std::move(installed));
   if (installed == current) return;  // nothing to install
@@ -52,6 +61,10 @@ ScopedCertifiedMotions::ScopedCertifiedMotions(const ob::SpaceInformationPtr& si
   original_ = current;
   if (replaces) replaced_ = current;
   si_->setMotionValidator(installed);
+}
+
+void ScopedCertifiedMotions::rejectGrazingMotions() {
+  if (continuous_) continuous_->setGrazingSlack(kGrazingSlack * continuous_->oracle().lengthScale());
 }
 
 ScopedCertifiedMotions::~ScopedCertifiedMotions() {

@@ -3,7 +3,11 @@
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/SpaceInformation.h>
 
+#include <memory>
+
 namespace rmpd {
+
+class ContinuousMotionValidator;
 
 /** The motion validator that proves motions free on `si`'s scene, with the clearance margin of
  * `si`'s CountingValidityChecker: a ContinuousMotionValidator when the scene has a ClearanceOracle,
@@ -33,12 +37,24 @@ class ScopedCertifiedMotions {
   /** The validator that was installed before, when this scope replaced it (the planning validator,
    * whose discrete check a planner's path has passed); nullptr when nothing was replaced. */
   const ompl::base::MotionValidatorPtr& replaced() const { return replaced_; }
+  /** Whether a piece of a motion valid in this scope is valid too (isPieceOf): true under the
+   * ContinuousMotionValidator, whose proof keeps a reserve of slack along every valid motion. */
+  bool piecesOfValidMotionsAreValid() const { return piecesAreValid_; }
+
+  /** From now on, rejects a new motion that the proof finds passing within 0.5 % of the robot's
+   * radius (the oracle's length scale) of the obstacles, beyond the margin
+   * (ContinuousMotionValidator::setGrazingSlack); motions already valid stay valid. For the motions
+   * post-processing's operators make, once the planner's own are proved: see CertifiedMotions.cpp.
+   * Nothing changes where motions are not proved by distance (bitmaps, sampled scenes). */
+  void rejectGrazingMotions();
 
  private:
   ompl::base::SpaceInformationPtr si_;
   ompl::base::MotionValidatorPtr original_;  // restored at the end of the scope
   ompl::base::MotionValidatorPtr replaced_;  // original_, when the proof replaced it
+  std::shared_ptr<ContinuousMotionValidator> continuous_;  // the proof, when it is by distance
   bool certifying_ = false;
+  bool piecesAreValid_ = false;
 };
 
 }  // namespace rmpd

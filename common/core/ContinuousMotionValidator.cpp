@@ -39,6 +39,10 @@ const ContinuousMotionValidator::Settings& checked(const ContinuousMotionValidat
     throw std::invalid_argument("ContinuousMotionValidator: the query distance must exceed the contact tolerance");
   if (settings.maxDepth == 0 || settings.maxDepth > 60)
     throw std::invalid_argument("ContinuousMotionValidator: the bisection depth must be in 1..60");
+  // A query asks for more than the grazing slack, and no query asks for more than maxQueryDistance.
+  if (!(settings.grazingSlack >= 0.0) || !(settings.grazingSlack <= 0.5 * settings.maxQueryDistance))
+    throw std::invalid_argument(
+        "ContinuousMotionValidator: the grazing slack must be in 0 .. half the largest query distance");
   return settings;
 }
 
@@ -53,14 +57,22 @@ ContinuousMotionValidator::ContinuousMotionValidator(ob::SpaceInformation* si, c
       // A query never asks for more than maxQueryDistance, so no certificate holds more.
       certificates_(si, oracle, settings_.maxQueryDistance) {}
 
+void ContinuousMotionValidator::setGrazingSlack(double slack) {
+  Settings settings = settings_;
+  settings.grazingSlack = slack;
+  settings_ = checked(settings);
+}
+
 double ContinuousMotionValidator::slack(const ob::State* state, double need) const {
   if (!si_->satisfiesBounds(state)) return 0.0;
+  // A state must have more than the rejection slack to keep its motion, whatever its stretch needs.
   // Ask for a little more than is needed, so that a state that has it proves the stretch outright.
+  const double reject = rejectionSlack();
+  need = std::max(need, reject);
   const double cap = std::clamp(need + 2.0 * settings_.contactTolerance, 2.0 * settings_.contactTolerance,
                                 settings_.maxQueryDistance);
   const SafetyCertificates::Bound known = certificates_.lowerBound(state);
-  if (known.exact || (known.slack > settings_.contactTolerance && known.slack >= std::min(need, cap)))
-    return known.slack;
+  if (known.exact || (known.slack > reject && known.slack >= std::min(need, cap))) return known.slack;
   queries_.fetch_add(1, std::memory_order_relaxed);
   if (counter_ != nullptr) counter_->countCheck();
   const double distance = oracle_.distanceUpTo(state, settings_.margin + cap);
@@ -93,10 +105,11 @@ bool ContinuousMotionValidator::checkMotion(const ob::State* s1, const ob::State
     return false;
   }
   const double sweep = oracle_.sweepBound(s1, s2);
-  const double tolerance = settings_.contactTolerance;
+  const double reserve = settings_.contactTolerance;
+  const double reject = rejectionSlack();
   const double slack1 = slack(s1, 0.5 * sweep);
-  const double slack2 = slack1 > tolerance ? slack(s2, 0.5 * sweep) : 0.0;
-  bool valid = slack1 > tolerance && slack2 > tolerance;
+  const double slack2 = slack1 > reject ? slack(s2, 0.5 * sweep) : 0.0;
+  bool valid = slack1 > reject && slack2 > reject;
   if (valid) {
     ob::State* work = si_->allocState();
     std::deque<Stretch> todo{{0.0, 1.0, slack1, slack2, 0}};
@@ -104,7 +117,8 @@ bool ContinuousMotionValidator::checkMotion(const ob::State* s1, const ob::State
       const Stretch s = todo.front();
       todo.pop_front();
       const double travel = (s.b - s.a) * sweep;
-      if (travel < s.slackA + s.slackB) continue;  // proved free
+      // Proved free with a reserve: every state of the stretch keeps more than half the tolerance.
+      if (travel + reserve < s.slackA + s.slackB) continue;
       if (s.depth >= settings_.maxDepth) {
         valid = false;
         break;
@@ -113,7 +127,7 @@ bool ContinuousMotionValidator::checkMotion(const ob::State* s1, const ob::State
       si_->getStateSpace()->interpolate(s1, s2, middle, work);
       // The slack at the middle that proves both halves at once.
       const double slackMiddle = slack(work, 0.5 * travel - std::min(s.slackA, s.slackB));
-      if (slackMiddle <= tolerance) {
+      if (slackMiddle <= reject) {
         valid = false;
         break;
       }
@@ -129,7 +143,7 @@ bool ContinuousMotionValidator::checkMotion(const ob::State* s1, const ob::State
 bool ContinuousMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
                                             std::pair<ob::State*, double>& lastValid) const {
   const double sweep = oracle_.sweepBound(s1, s2);
-  const double tolerance = settings_.contactTolerance;
+  const double tolerance = rejectionSlack();
   const double smallestStep = std::ldexp(1.0, -static_cast<int>(settings_.maxDepth));
   ob::State* work = si_->allocState();
   double t = 0.0;

@@ -2,6 +2,7 @@
 
 #include <ompl/base/MotionValidator.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -20,7 +21,10 @@ class CountingValidityChecker;
  * dynamic collision checking for single and multiple articulated robots in complex environments",
  * T-RO 2005): when the robot is at distance d_a at fraction a of the motion and d_b at fraction b,
  * and no robot point travels more than (b - a) * S between them (S = the oracle's sweep bound), the
- * stretch [a, b] is free whenever (b - a) * S < (d_a - margin) + (d_b - margin). Where the distances
+ * stretch [a, b] is free whenever (b - a) * S + contactTolerance < (d_a - margin) + (d_b - margin), and
+ * then every state of it keeps more than contactTolerance / 2 beyond the margin: a reserve that
+ * makes a piece of a valid motion, interpolated anew from two of its states, valid too (isPieceOf;
+ * the rounding moves no robot point by anything near it). Where the distances
  * do not add up to that, the stretch is split at its middle and each half is proved alone, breadth
  * first, so that a blocked motion is found blocked near its middle first, as with the middle-out
  * discrete check.
@@ -46,6 +50,10 @@ class ContinuousMotionValidator : public ompl::base::MotionValidator {
     double contactTolerance = 0.0;  ///< slack below which a distance proves nothing; > 0
     double maxQueryDistance = 0.0;  ///< the largest cap asked of the oracle; > 0
     unsigned maxDepth = 20;         ///< bisection depth at most, 2^-maxDepth of a motion
+    /// A motion where the proof measures a slack at or below this (when above contactTolerance) is
+    /// rejected as grazing an obstacle, though it might be proved with more queries; at most half
+    /// of maxQueryDistance; see setGrazingSlack().
+    double grazingSlack = 0.0;
     /// Screen each motion with the discrete check at the planning resolution before proving it.
     bool screen = true;
   };
@@ -61,7 +69,8 @@ class ContinuousMotionValidator : public ompl::base::MotionValidator {
 
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
   /** Conservative advancement from s1: the last valid state is the last one proved to be at more than
-   * the margin, and every state before it along the motion is proved free too. */
+   * the margin, and every state before it along the motion is proved free too (each step ends at a
+   * state with more than the tolerance, so the states it spans keep half of it, as above). */
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
                    std::pair<ompl::base::State*, double>& lastValid) const override;
 
@@ -71,13 +80,23 @@ class ContinuousMotionValidator : public ompl::base::MotionValidator {
    * bounds is a slack of 0. */
   double slack(const ompl::base::State* state, double need) const;
 
+  /** Sets Settings::grazingSlack (throws std::invalid_argument outside 0 .. half of
+   * maxQueryDistance, as the constructor does). Post-processing raises it for the motions its
+   * operators make once the planner's own motions are proved: a shortcut that passes a wall closely
+   * takes many queries to prove and leaves no room to execute it, while a planner's motion that
+   * cannot be proved needs a detour. Not for a validator another thread checks with at the time. */
+  void setGrazingSlack(double slack);
+
   const Settings& settings() const { return settings_; }
+  const ClearanceOracle& oracle() const { return oracle_; }
   /// Distance queries made so far.
   std::uint64_t queries() const { return queries_.load(std::memory_order_relaxed); }
   const SafetyCertificates& certificates() const { return certificates_; }
 
  private:
   bool isKnownFreeOrValid(const ompl::base::State* state) const;
+  /// The slack at or below which a measured state rejects the motion.
+  double rejectionSlack() const { return std::max(settings_.contactTolerance, settings_.grazingSlack); }
   bool passesScreen(const ompl::base::State* s1, const ompl::base::State* s2) const;
 
   const ClearanceOracle& oracle_;

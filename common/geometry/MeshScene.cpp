@@ -1,6 +1,7 @@
 #include "common/geometry/MeshScene.h"
 
 #include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/detail/primitive_shape_algorithm/triangle_distance.h>
 #include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
@@ -122,12 +123,42 @@ Eigen::Vector3d MeshScene::robotPoint(const ompl::base::State* state) const {
 
 double MeshScene::distanceUpTo(const Eigen::Isometry3d& pose, double cap) const {
   if (!pose.matrix().allFinite() || !(cap > 0.0)) return 0.0;
+  // The closest pair of this thread's last query that found one. Keyed by the scene's address only: a
+  // later scene at the same address gets a pair of its own triangles (the indices are checked), which
+  // is still a true distance, only a worse start.
+  struct ClosestPair {
+    const MeshScene* scene = nullptr;
+    std::size_t robotTriangle = 0;
+    std::size_t environmentTriangle = 0;
+  };
+  thread_local ClosestPair last;
+  const double start =
+      last.scene == this ? std::min(cap, triangleDistance(pose, last.robotTriangle, last.environmentTriangle)) : cap;
+
   const fcl::DistanceRequestd request;  // exact: no relative or absolute error allowed
   fcl::DistanceResultd result;
-  result.min_distance = cap;  // FCL only lowers it, and prunes whatever lies beyond it
+  result.min_distance = start;  // FCL only lowers it, and prunes whatever lies beyond it
   fcl::distance(robot_.get(), fcl::Transform3d(pose.matrix()), environment_.get(), fcl::Transform3d::Identity(),
                 request, result);
+  if (result.min_distance < start && result.b1 >= 0 && result.b2 >= 0)
+    last = {this, static_cast<std::size_t>(result.b1), static_cast<std::size_t>(result.b2)};
   return std::clamp(result.min_distance, 0.0, cap);
+}
+
+double MeshScene::triangleDistance(const Eigen::Isometry3d& pose, std::size_t robotTriangle,
+                                   std::size_t environmentTriangle) const {
+  if (robotTriangle >= static_cast<std::size_t>(robot_->num_tris) ||
+      environmentTriangle >= static_cast<std::size_t>(environment_->num_tris))
+    return std::numeric_limits<double>::infinity();
+  const fcl::Triangle& r = robot_->tri_indices[robotTriangle];
+  const fcl::Triangle& e = environment_->tri_indices[environmentTriangle];
+  const fcl::Vector3d robot[3] = {pose * robot_->vertices[r[0]], pose * robot_->vertices[r[1]],
+                                  pose * robot_->vertices[r[2]]};
+  const fcl::Vector3d environment[3] = {environment_->vertices[e[0]], environment_->vertices[e[1]],
+                                        environment_->vertices[e[2]]};
+  fcl::Vector3d onRobot;
+  fcl::Vector3d onEnvironment;
+  return fcl::detail::TriangleDistanced::triDistance(robot, environment, onRobot, onEnvironment);
 }
 
 double MeshScene::signedClearance(const Eigen::Isometry3d& pose) const {

@@ -69,7 +69,10 @@ class MeshScene : public Scene, public ClearanceOracle {
    * `cap`; 0 when they touch or cross, and for a pose that is not finite. FCL's BVH distance
    * traversal skips every pair of bounding volumes farther apart than the smallest distance found so
    * far; starting that distance at `cap` instead of infinity makes it skip everything beyond the
-   * cap, so a small cap costs about what a collision check costs. */
+   * cap, so a small cap costs about what a collision check costs. It starts lower still when it can:
+   * at the distance, at this pose, of the pair of triangles that was closest in the calling thread's
+   * last query of this scene (a true distance of one pair, so never below the answer; consecutive
+   * queries of a proof are at nearby poses, whose closest pair is usually the same or next to it). */
   double distanceUpTo(const Eigen::Isometry3d& pose, double cap) const;
 
   SpaceKind space() const { return space_; }
@@ -82,6 +85,11 @@ class MeshScene : public Scene, public ClearanceOracle {
   double robotPlanarRadius() const { return planarRadius_; }
 
  private:
+  /** The distance at `pose` between robot triangle `robotTriangle` and environment triangle
+   * `environmentTriangle`; infinity when either index is out of range. */
+  double triangleDistance(const Eigen::Isometry3d& pose, std::size_t robotTriangle,
+                          std::size_t environmentTriangle) const;
+
   SpaceKind space_;
   std::shared_ptr<const BvhModel> environment_;
   std::shared_ptr<const BvhModel> robot_;

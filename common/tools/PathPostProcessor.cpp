@@ -122,11 +122,13 @@ PathPostProcessor::Result PathPostProcessor::process(const og::PathGeometric& ra
                                                      const ob::PlannerTerminationCondition& ptc) const {
   // Everything below proves motions, and remembers each motion's outcome: an operator's accepted
   // motions are then free to re-check.
-  const ScopedCertifiedMotions proof(si_, /*remember=*/true);
+  ScopedCertifiedMotions proof(si_, /*remember=*/true);
   Result result = certifyInScope(raw, proof, ptc);
   if (!result.valid || ptc) return result;
+  // Every new motion from here on is an operator's: one that grazes a wall is not worth proving.
+  proof.rejectGrazingMotions();
   const og::PathGeometric certified(result.path);
-  PathValidityLedger ledger(si_);
+  PathValidityLedger ledger(si_, proof.piecesOfValidMotionsAreValid());
   ledger.trust(certified);
   SeededPathSimplifier simplifier(si_, seed_);
 

@@ -1,6 +1,7 @@
 add_executable(test_core
   MemoizedMotionValidatorTest.cpp
   MiddleOutOrderTest.cpp
+  MotionPieceTest.cpp
   SceneDescriptionTest.cpp
   SeededStateSamplerTest.cpp
 )

@@ -47,7 +47,7 @@ TEST_F(PathValidityLedgerTest, TrustsTheInputsStatesAndLeavesMotionsToTheMemoize
   // As post-processing runs it: motions go through a MemoizedMotionValidator (ScopedCertifiedMotions).
   si_->setMotionValidator(std::make_shared<rmpd::MemoizedMotionValidator>(si_.get(), si_->getMotionValidator()));
   si_->setup();
-  rmpd::PathValidityLedger ledger(si_);
+  rmpd::PathValidityLedger ledger(si_, /*piecesAreValid=*/false);
   const auto input = path({{0.1, 0.1}, {0.1, 0.9}, {0.5, 0.95}, {0.9, 0.9}, {0.9, 0.1}});
   ledger.trust(input);
   EXPECT_TRUE(ledger.check(input));
@@ -65,13 +65,34 @@ TEST_F(PathValidityLedgerTest, TrustsTheInputsStatesAndLeavesMotionsToTheMemoize
 }
 
 TEST_F(PathValidityLedgerTest, RejectsANewMotionOrStateInCollision) {
-  rmpd::PathValidityLedger ledger(si_);
+  rmpd::PathValidityLedger ledger(si_, /*piecesAreValid=*/false);
   const auto input = path({{0.1, 0.1}, {0.1, 0.9}, {0.9, 0.9}, {0.9, 0.1}});
   ledger.trust(input);
   EXPECT_FALSE(ledger.check(path({{0.1, 0.1}, {0.9, 0.1}})));              // through the wall
   EXPECT_FALSE(ledger.check(path({{0.1, 0.1}, {0.5, 0.5}, {0.9, 0.1}})));  // a state in it
   EXPECT_FALSE(ledger.check(path({{0.1, 0.1}, {1.5, 0.9}})));              // out of bounds
   EXPECT_FALSE(ledger.check(og::PathGeometric(si_)));
+}
+
+TEST_F(PathValidityLedgerTest, APieceOfAnAcceptedMotionCostsNoCheckOnlyWhenPiecesAreValid) {
+  // A split of the accepted motion (0.1, 0.9) -> (0.9, 0.9) at 0.25 and 0.75, as shortcutting makes.
+  const auto input = path({{0.1, 0.1}, {0.1, 0.9}, {0.9, 0.9}});
+  const auto split = path({{0.1, 0.1}, {0.1, 0.9}, {0.3, 0.9}, {0.7, 0.9}, {0.9, 0.9}});
+  for (const bool piecesAreValid : {true, false}) {
+    rmpd::PathValidityLedger ledger(si_, piecesAreValid);
+    ledger.trust(input);
+    checks_ = 0;
+    EXPECT_TRUE(ledger.check(split));
+    // Two new states either way; the three pieces' motions only when pieces are not taken as valid.
+    if (piecesAreValid)
+      EXPECT_EQ(checks_, 2);
+    else
+      EXPECT_GT(checks_, 2);
+  }
+  // Not a piece: a motion that leaves the accepted one is checked, and one through the wall fails.
+  rmpd::PathValidityLedger ledger(si_, /*piecesAreValid=*/true);
+  ledger.trust(input);
+  EXPECT_FALSE(ledger.check(path({{0.1, 0.1}, {0.1, 0.9}, {0.3, 0.9}, {0.7, 0.1}})));
 }
 
 }  // namespace
