@@ -199,8 +199,10 @@ class Client::Impl {
     return version;
   }
 
-  PendingPlan submit(msg::PlanRequest request) {
+  PendingPlan submit(msg::PlanRequest request, FeedbackCallback onFeedback) {
     waitForServers(std::chrono::duration<double>(options_.discoveryTimeout));
+    request.streamFeedback = static_cast<bool>(onFeedback);
+    if (request.streamFeedback) subscribeToFeedback();
     request.clientId = clientId_;
     request.requestId = nextRequestId_.fetch_add(1);
     if (request.server.empty() && options_.spreadLoad) request.server = pickServer(request);
@@ -217,6 +219,7 @@ class Client::Impl {
           Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(wait));
       pending.key.clientId = clientId_;
       pending.key.requestId = request.requestId;
+      pending.onFeedback = std::move(onFeedback);
       out.result = pending.promise.get_future();
       ++stats_.submitted;
     }
@@ -246,12 +249,50 @@ class Client::Impl {
   static constexpr dds::WaitToken kResultToken = 1;
   static constexpr dds::WaitToken kStatusToken = 2;
   static constexpr dds::WaitToken kWakeToken = 3;
+  static constexpr dds::WaitToken kFeedbackToken = 4;
 
   struct Pending {
     std::promise<msg::PlanResult> promise;
     Clock::time_point deadline;
     msg::PlanRequest key;  ///< for unregistering the request's instance once answered
+    FeedbackCallback onFeedback;
   };
+
+  /** Creates the feedback reader on the first streaming request: a client that never streams does
+   * not subscribe. */
+  void subscribeToFeedback() {
+    const std::lock_guard lock(feedbackMutex_);
+    if (feedbackOn_.load(std::memory_order_acquire)) return;
+    feedbackTopic_ = std::make_unique<dds::Topic<msg::PlanFeedback>>(participant_);
+    feedbackReader_ = std::make_unique<dds::Reader<msg::PlanFeedback>>(
+        participant_, *feedbackTopic_, dds::ReaderOptions{.partition = dds::resultPartition(clientId_), .ignoreLocal = false});
+    feedbackReady_ = std::make_unique<dds::ReadCondition>(*feedbackReader_);
+    waitSet_.attach(feedbackReady_->handle(), kFeedbackToken);
+    feedbackOn_.store(true, std::memory_order_release);
+  }
+
+  /** Hands each feedback sample to its pending request's callback, outside the lock. */
+  void takeFeedback() {
+    if (!feedbackOn_.load(std::memory_order_acquire)) return;
+    for (auto samples = feedbackReader_->take(); !samples.empty(); samples = feedbackReader_->take()) {
+      for (auto& sample : samples) {
+        if (!sample.validData || !sample.error.empty()) continue;
+        FeedbackCallback callback;
+        {
+          std::lock_guard lock(mutex_);
+          const auto it = pending_.find(sample.message.requestId);
+          if (sample.message.clientId != clientId_ || it == pending_.end()) continue;  // answered already
+          callback = it->second.onFeedback;
+        }
+        if (!callback) continue;
+        try {
+          callback(sample.message);
+        } catch (...) {
+          // The caller's callback failed; the request and the loop go on.
+        }
+      }
+    }
+  }
 
   struct ServerEntry {
     msg::ServerStatus status;
@@ -321,6 +362,7 @@ class Client::Impl {
         waitSet_.wait(kPollPeriod);
         wake_.take();
         takeStatus();
+        takeFeedback();
         takeResults();
         expire();
       } catch (const std::exception&) {
@@ -439,6 +481,11 @@ class Client::Impl {
   dds::ReadCondition resultsReady_;
   dds::ReadCondition statusReady_;
 
+  std::mutex feedbackMutex_;  // creating the feedback subscription
+  std::atomic<bool> feedbackOn_{false};
+  std::unique_ptr<dds::Topic<msg::PlanFeedback>> feedbackTopic_;
+  std::unique_ptr<dds::Reader<msg::PlanFeedback>> feedbackReader_;
+  std::unique_ptr<dds::ReadCondition> feedbackReady_;
   std::mutex sceneMutex_;
   std::unique_ptr<dds::Topic<msg::Scene>> sceneTopic_;    // with sceneWriter_, on the first upload
   std::unique_ptr<dds::Writer<msg::Scene>> sceneWriter_;
@@ -482,8 +529,8 @@ msg::ServerStatus Client::waitForScene(const std::string& name, std::uint64_t ve
 std::uint64_t Client::nextSceneVersion(const std::string& name) const {
   return impl_->nextSceneVersion(name);
 }
-Client::PendingPlan Client::submit(msg::PlanRequest request) {
-  return impl_->submit(std::move(request));
+Client::PendingPlan Client::submit(msg::PlanRequest request, FeedbackCallback onFeedback) {
+  return impl_->submit(std::move(request), std::move(onFeedback));
 }
 void Client::cancel(std::uint64_t requestId) {
   impl_->cancel(requestId);

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <future>
 #include <memory>
 #include <stdexcept>
@@ -107,10 +108,19 @@ class Client {
    * versions stay readable as dates. */
   std::uint64_t nextSceneVersion(const std::string& name) const;
 
+  /** Told each PlanFeedback event of a streaming request while it is planned: on the client's
+   * receive thread, in order, never after the request's result; it should return quickly and not
+   * wait on this client. */
+  using FeedbackCallback = std::function<void(const msg::PlanFeedback&)>;
+
   /** Sends `request` with this client's id and the next request id (both overwritten). Waits for a
-   * server first; throws ServiceUnavailable when none appears. */
-  PendingPlan submit(msg::PlanRequest request);
-  std::future<msg::PlanResult> plan(msg::PlanRequest request) { return submit(std::move(request)).result; }
+   * server first; throws ServiceUnavailable when none appears. With `onFeedback`, the request asks
+   * for streaming (streamFeedback) and the client subscribes to its feedback on first use: events
+   * published before that subscription is discovered are missed (rmpd.idl), the result never is. */
+  PendingPlan submit(msg::PlanRequest request, FeedbackCallback onFeedback = {});
+  std::future<msg::PlanResult> plan(msg::PlanRequest request, FeedbackCallback onFeedback = {}) {
+    return submit(std::move(request), std::move(onFeedback)).result;
+  }
 
   /** Asks the servers to stop request `requestId` of this client; its future then completes with
    * CANCELLED (or with the result it had already reached). Unknown ids are ignored by the server. */

@@ -78,4 +78,37 @@ msg::PlanResult resultOf(const msg::PlanRequest& request, const PlanOutcome& out
   return result;
 }
 
+msg::PlanFeedback feedbackOf(const msg::PlanRequest& request, const PlanEvent& event, double elapsed,
+                             std::uint64_t sequence) {
+  msg::PlanFeedback feedback;
+  feedback.clientId = request.clientId;
+  feedback.requestId = request.requestId;
+  feedback.sequence = sequence;
+  feedback.instance = event.instance;
+  switch (event.kind) {
+    case PlanEvent::Kind::FIRST_SOLUTION:
+      feedback.event = msg::PlanFeedback::Event::FIRST_SOLUTION;
+      break;
+    case PlanEvent::Kind::STAGE_DONE:
+      feedback.event = msg::PlanFeedback::Event::STAGE_DONE;
+      break;
+    case PlanEvent::Kind::INSTANCE_FINISHED:
+      feedback.event = msg::PlanFeedback::Event::INSTANCE_FINISHED;
+      break;
+    case PlanEvent::Kind::INSTANCE_FAILED:
+      feedback.event = msg::PlanFeedback::Event::INSTANCE_FAILED;
+      break;
+  }
+  feedback.stage = event.stage;
+  feedback.message = event.message;
+  feedback.elapsed = elapsed;
+  feedback.collisionChecks = event.collisionChecks;
+  feedback.instancesSolved = event.instancesSolved;
+  feedback.instances = event.instances;
+  feedback.path = event.path;
+  feedback.length = event.length;
+  feedback.qsmt = event.qsmt;
+  return feedback;
+}
+
 }  // namespace rmpd

@@ -5,6 +5,7 @@
 
 #include "common/core/Query.h"
 #include "common/tools/ParallelPlanner.h"
+#include "common/tools/PlanEvent.h"
 #include "idl/Messages.h"
 #include "idl/RequestFailure.h"
 
@@ -29,5 +30,10 @@ msg::PlanResult resultOf(const msg::PlanRequest& request, const StatusReport& re
 
 /** A result for `request` from the planner's outcome: status via statusOf(outcome), path and metrics. */
 msg::PlanResult resultOf(const msg::PlanRequest& request, const PlanOutcome& outcome);
+
+/** The feedback sample for one planner event of `request`; `elapsed` is the event's time since the
+ * server received the request, `sequence` its number (1, 2, ...). */
+msg::PlanFeedback feedbackOf(const msg::PlanRequest& request, const PlanEvent& event, double elapsed,
+                             std::uint64_t sequence);
 
 }  // namespace rmpd

@@ -79,6 +79,7 @@ std::vector<Sample<M>> Reader<M>::take(std::size_t maxSamples) {
 template class Reader<msg::Scene>;
 template class Reader<msg::PlanRequest>;
 template class Reader<msg::PlanResult>;
+template class Reader<msg::PlanFeedback>;
 template class Reader<msg::Cancel>;
 template class Reader<msg::Claim>;
 template class Reader<msg::ServerStatus>;

@@ -67,6 +67,7 @@ bool Writer<M>::waitForReaders(int count, std::chrono::nanoseconds timeout) cons
 template class Writer<msg::Scene>;
 template class Writer<msg::PlanRequest>;
 template class Writer<msg::PlanResult>;
+template class Writer<msg::PlanFeedback>;
 template class Writer<msg::Cancel>;
 template class Writer<msg::Claim>;
 template class Writer<msg::ServerStatus>;

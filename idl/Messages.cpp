@@ -36,6 +36,20 @@ std::optional<PlanStatus> planStatusFromString(std::string_view text) {
   return std::nullopt;
 }
 
+std::string toString(PlanFeedback::Event event) {
+  switch (event) {
+    case PlanFeedback::Event::FIRST_SOLUTION:
+      return "first solution";
+    case PlanFeedback::Event::STAGE_DONE:
+      return "stage done";
+    case PlanFeedback::Event::INSTANCE_FINISHED:
+      return "instance finished";
+    case PlanFeedback::Event::INSTANCE_FAILED:
+      return "instance failed";
+  }
+  return "unknown event";
+}
+
 std::string toString(Objective objective) {
   return objective == Objective::SMOOTHNESS ? "smoothness" : "length";
 }

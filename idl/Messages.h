@@ -9,7 +9,7 @@
 #include "common/core/SceneDescription.h"
 #include "common/tools/Objective.h"
 
-/** The C++ view of the six rmpd topics (idl/rmpd.idl): plain value types that server and client use
+/** The C++ view of the seven rmpd topics (idl/rmpd.idl): plain value types that server and client use
  * instead of the generated C structs. The Dds*<M> readers and writers convert on the way in and out;
  * field meanings are documented once, in rmpd.idl. */
 namespace rmpd::msg {
@@ -62,6 +62,7 @@ struct PlanRequest {
   /** Robot padding: planning and post-processing keep at least this distance from the obstacles.
    * 0 = none; must be finite and >= 0, and needs a scene with distance queries (not a bitmap). */
   double clearanceMargin = 0.0;
+  bool streamFeedback = false;  ///< publish PlanFeedback while planning it
 };
 
 /** Topic "rmpd_PlanResult", key: (clientId, requestId), partition resultPartition(clientId). */
@@ -84,6 +85,30 @@ struct PlanResult {
   double clearance = -1.0;  ///< the path's smallest distance to the obstacles (pathClearance); -1 = unknown
   std::uint64_t postProcessingChecks = 0;  ///< the part of collisionChecks spent post-processing
 };
+
+/** Topic "rmpd_PlanFeedback", key: (clientId, requestId), partition resultPartition(clientId): one
+ * event of one planner instance while the request is planned (rmpd.idl). */
+struct PlanFeedback {
+  enum class Event { FIRST_SOLUTION, STAGE_DONE, INSTANCE_FINISHED, INSTANCE_FAILED };
+  std::string clientId;
+  std::uint64_t requestId = 0;
+  std::uint64_t sequence = 0;  ///< 1, 2, ... per request
+  unsigned instance = 0;
+  Event event = Event::FIRST_SOLUTION;
+  std::string stage;
+  std::string message;
+  double elapsed = 0.0;  ///< seconds since the server received the request
+  std::uint64_t collisionChecks = 0;
+  unsigned instancesSolved = 0;
+  unsigned instances = 0;
+  std::vector<std::vector<double>> path;  ///< a new best proved path, or empty
+  double length = 0.0;
+  double qsmt = 0.0;
+  std::string serverId;
+};
+
+/** "first solution", "stage done", "instance finished", "instance failed". */
+std::string toString(PlanFeedback::Event event);
 
 /** Topic "rmpd_Cancel", key: (clientId, requestId) of the request to stop. */
 struct Cancel {

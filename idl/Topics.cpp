@@ -29,6 +29,10 @@ const char* topicName<msg::PlanResult>() {
   return "rmpd_PlanResult";
 }
 template <>
+const char* topicName<msg::PlanFeedback>() {
+  return "rmpd_PlanFeedback";
+}
+template <>
 const char* topicName<msg::Cancel>() {
   return "rmpd_Cancel";
 }
@@ -54,6 +58,11 @@ template <>
 Qos topicQos<msg::PlanResult>() {
   return std::move(Qos().xcdr2().reliable(DDS_SECS(1)).volatileDurability().keepAll());
 }
+// The latest events of a request: a slow reader loses old progress, never the writer's time.
+template <>
+Qos topicQos<msg::PlanFeedback>() {
+  return std::move(Qos().xcdr2().reliable(DDS_SECS(1)).volatileDurability().keepLast(16));
+}
 template <>
 Qos topicQos<msg::Cancel>() {
   return std::move(Qos().xcdr2().reliable(DDS_SECS(1)).volatileDurability().keepAll());
@@ -76,6 +85,7 @@ Topic<M>::Topic(const Participant& participant)
 template class Topic<msg::Scene>;
 template class Topic<msg::PlanRequest>;
 template class Topic<msg::PlanResult>;
+template class Topic<msg::PlanFeedback>;
 template class Topic<msg::Cancel>;
 template class Topic<msg::Claim>;
 template class Topic<msg::ServerStatus>;

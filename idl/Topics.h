@@ -42,6 +42,8 @@
  *                      its first write. Exactly one server plans each request (rmpd.idl, "Fleet").
  *   rmpd_PlanResult    RELIABLE, VOLATILE, KEEP_ALL, in partition resultPartition(clientId) only:
  *                      a client's subscriber joins its own partition and so never receives others'.
+ *   rmpd_PlanFeedback  RELIABLE, VOLATILE, KEEP_LAST 16, in the same partition as the results: the
+ *                      events of a request planned with stream_feedback.
  *   rmpd_Cancel        RELIABLE, VOLATILE, KEEP_ALL.
  *   rmpd_Claim         RELIABLE, VOLATILE, KEEP_ALL: which server plans a request (server to server).
  *   rmpd_ServerStatus  RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1, liveliness MANUAL_BY_TOPIC with a
@@ -67,7 +69,7 @@ template <class M>
 Qos topicQos();
 
 /** One topic of the participant, typed by its message. M is one of msg::Scene, msg::PlanRequest,
- * msg::PlanResult, msg::Cancel, msg::Claim, msg::ServerStatus. */
+ * msg::PlanResult, msg::PlanFeedback, msg::Cancel, msg::Claim, msg::ServerStatus. */
 template <class M>
 class Topic {
  public:

@@ -201,6 +201,7 @@ msg::PlanRequest Traits<msg::PlanRequest>::fromWire(const Wire& wire) {
   request.seed = wire.seed;
   request.postProcess = wire.post_process;
   request.clearanceMargin = wire.clearance_margin;
+  request.streamFeedback = wire.stream_feedback;
   return request;
 }
 
@@ -219,6 +220,7 @@ Traits<msg::PlanRequest>::OwnedWire::OwnedWire(const msg::PlanRequest& r) {
   wire_.post_process = r.postProcess;
   wire_.server = lend(r.server);
   wire_.clearance_margin = r.clearanceMargin;
+  wire_.stream_feedback = r.streamFeedback;
 }
 
 // ---- PlanResult ----
@@ -289,6 +291,63 @@ Traits<msg::PlanResult>::OwnedWire::OwnedWire(const msg::PlanResult& r) {
   wire_.server_id = lend(r.serverId);
   wire_.clearance = r.clearance;
   wire_.post_processing_checks = r.postProcessingChecks;
+}
+
+// ---- PlanFeedback ----
+
+msg::PlanFeedback Traits<msg::PlanFeedback>::keyOf(const Wire& wire) {
+  msg::PlanFeedback feedback;
+  feedback.clientId = text(wire.client_id);
+  feedback.requestId = wire.request_id;
+  return feedback;
+}
+
+msg::PlanFeedback Traits<msg::PlanFeedback>::fromWire(const Wire& wire) {
+  msg::PlanFeedback f = keyOf(wire);
+  if (wire.event < rmpd_wire_FEEDBACK_FIRST_SOLUTION || wire.event > rmpd_wire_FEEDBACK_INSTANCE_FAILED)
+    throw std::invalid_argument("unknown feedback event " + std::to_string(static_cast<int>(wire.event)));
+  f.event = static_cast<msg::PlanFeedback::Event>(wire.event);
+  f.sequence = wire.event_number;
+  f.instance = wire.instance;
+  f.stage = text(wire.stage);
+  f.message = text(wire.message);
+  f.elapsed = wire.elapsed_s;
+  f.collisionChecks = wire.collision_checks;
+  f.instancesSolved = wire.instances_solved;
+  f.instances = wire.instances;
+  if (wire.path._length > kMaxPathStates)
+    throw std::invalid_argument("path of " + std::to_string(wire.path._length) + " states exceeds the limit");
+  f.path.reserve(wire.path._length);
+  for (std::uint32_t i = 0; i < wire.path._length; ++i) f.path.push_back(copied<double>(wire.path._buffer[i].values));
+  f.length = wire.length;
+  f.qsmt = wire.qsmt;
+  f.serverId = text(wire.server_id);
+  return f;
+}
+
+static_assert(static_cast<int>(msg::PlanFeedback::Event::FIRST_SOLUTION) == rmpd_wire_FEEDBACK_FIRST_SOLUTION);
+static_assert(static_cast<int>(msg::PlanFeedback::Event::STAGE_DONE) == rmpd_wire_FEEDBACK_STAGE_DONE);
+static_assert(static_cast<int>(msg::PlanFeedback::Event::INSTANCE_FINISHED) == rmpd_wire_FEEDBACK_INSTANCE_FINISHED);
+static_assert(static_cast<int>(msg::PlanFeedback::Event::INSTANCE_FAILED) == rmpd_wire_FEEDBACK_INSTANCE_FAILED);
+
+Traits<msg::PlanFeedback>::OwnedWire::OwnedWire(const msg::PlanFeedback& f) {
+  wire_.client_id = lend(f.clientId);
+  wire_.request_id = f.requestId;
+  wire_.event_number = f.sequence;
+  wire_.instance = f.instance;
+  wire_.event = static_cast<rmpd_wire_FeedbackEvent>(f.event);
+  wire_.stage = lend(f.stage);
+  wire_.message = lend(f.message);
+  wire_.elapsed_s = f.elapsed;
+  wire_.collision_checks = f.collisionChecks;
+  wire_.instances_solved = f.instancesSolved;
+  wire_.instances = f.instances;
+  path_.resize(f.path.size());
+  for (std::size_t i = 0; i < f.path.size(); ++i) lend(path_[i].values, f.path[i], "path state");
+  lend(wire_.path, path_, "path");
+  wire_.length = f.length;
+  wire_.qsmt = f.qsmt;
+  wire_.server_id = lend(f.serverId);
 }
 
 // ---- Cancel ----

@@ -92,6 +92,25 @@ struct Traits<msg::PlanResult> {
 };
 
 template <>
+struct Traits<msg::PlanFeedback> {
+  using Wire = rmpd_wire_PlanFeedback;
+  static const dds_topic_descriptor_t* descriptor() { return &rmpd_wire_PlanFeedback_desc; }
+  static msg::PlanFeedback fromWire(const Wire& wire);
+  static msg::PlanFeedback keyOf(const Wire& wire);
+  class OwnedWire {
+   public:
+    explicit OwnedWire(const msg::PlanFeedback& feedback);
+    OwnedWire(const OwnedWire&) = delete;
+    OwnedWire& operator=(const OwnedWire&) = delete;
+    const Wire* get() const { return &wire_; }
+
+   private:
+    std::vector<rmpd_wire_State> path_;
+    Wire wire_{};
+  };
+};
+
+template <>
 struct Traits<msg::Cancel> {
   using Wire = rmpd_wire_Cancel;
   static const dds_topic_descriptor_t* descriptor() { return &rmpd_wire_Cancel_desc; }

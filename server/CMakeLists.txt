@@ -10,6 +10,7 @@ add_library(rmpd_server
   ClaimBook.cpp
   ClaimPublisher.cpp
   CoreBudget.cpp
+  FeedbackPublisher.cpp
   FleetView.cpp
   PendingRequest.cpp
   PlanService.cpp

@@ -22,8 +22,8 @@ std::string stopMessage(const PendingRequest& pending) {
 
 }  // namespace
 
-PlanService::PlanService(const SceneStore& scenes, RequestLimits limits)
-    : scenes_(scenes), limits_(limits), cores_(limits.cores) {}
+PlanService::PlanService(const SceneStore& scenes, RequestLimits limits, FeedbackSink* feedback)
+    : scenes_(scenes), limits_(limits), feedback_(feedback), cores_(limits.cores) {}
 
 msg::PlanResult PlanService::execute(PendingRequest& pending) const {
   std::uint64_t sceneVersion = 0;
@@ -67,9 +67,17 @@ msg::PlanResult PlanService::plan(PendingRequest& pending, std::uint64_t& sceneV
   options.instances = grant.cores();
   options.timeLimit = seconds(remaining);
 
+  // The observer is called one event at a time (PlanEventStream), so the sequence needs no lock.
+  std::uint64_t sequence = 0;
+  if (request.streamFeedback && feedback_ != nullptr)
+    options.observer = [this, &request, &pending, &sequence](const PlanEvent& event) {
+      feedback_->publish(feedbackOf(request, event, seconds(Clock::now() - pending.received()), ++sequence));
+    };
+
   // Read from every planner thread: RequestControl's flags are atomics.
   const ompl::base::PlannerTerminationCondition stop([&control] { return control.stopRequested(); });
   const PlanOutcome outcome = planParallel(*snapshot.problem, query, options, stop);
+  if (sequence > 0) feedback_->end(request.clientId, request.requestId);
   msg::PlanResult result = resultOf(request, outcome);
   if (grant.cores() < instances)
     result.message += "; " + std::to_string(instances) + " instances asked, " + std::to_string(grant.cores()) +

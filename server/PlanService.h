@@ -2,6 +2,7 @@
 
 #include "idl/Messages.h"
 #include "server/CoreBudget.h"
+#include "server/FeedbackSink.h"
 #include "server/PendingRequest.h"
 #include "server/RequestValidator.h"
 #include "server/SceneStore.h"
@@ -13,10 +14,12 @@ namespace rmpd {
  * parallel best-of-N planner within what is left of the end-to-end budget (one instance per core
  * the CoreBudget grants: as many as asked and free, at least one), and turn the outcome —
  * or whatever failed — into the PlanResult. A Cancel (or shutdown) stops the planners through their
- * termination condition. */
+ * termination condition. A request with streamFeedback has each planner event published as it
+ * happens (FeedbackSink), until planning ends. */
 class PlanService {
  public:
-  PlanService(const SceneStore& scenes, RequestLimits limits);
+  /** `feedback` (may be null: no streaming) receives the PlanFeedback of requests that ask for it. */
+  PlanService(const SceneStore& scenes, RequestLimits limits, FeedbackSink* feedback = nullptr);
 
   /** Never throws: every failure becomes the result's status and message (statusOf). */
   msg::PlanResult execute(PendingRequest& pending) const;
@@ -29,6 +32,7 @@ class PlanService {
 
   const SceneStore& scenes_;
   RequestLimits limits_;
+  FeedbackSink* feedback_;
   mutable CoreBudget cores_;
 };
 

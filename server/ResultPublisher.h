@@ -2,22 +2,17 @@
 
 #include <chrono>
 #include <cstddef>
-#include <list>
-#include <map>
-#include <memory>
-#include <mutex>
 #include <string>
 
-#include "idl/DdsWriter.h"
+#include "server/ClientWriters.h"
 #include "server/ResultSink.h"
 
 namespace rmpd {
 
-/** Publishes PlanResults, each in its client's own partition (dds::resultPartition), so that a
- * client's reader matches only the writer of its partition and never receives other clients'
- * results. One writer per client, created on the client's first request (prepare(), called when the
- * request arrives, so that discovery runs while the request is planned), kept in a bounded LRU cache.
- * Thread safe. */
+/** Publishes PlanResults, each in its client's own partition (ClientWriters), so that a client never
+ * receives other clients' results. The client's writer is created on its first request (prepare(),
+ * called when the request arrives, so that discovery runs while the request is planned). Thread
+ * safe. */
 class ResultPublisher : public ResultSink {
  public:
   ResultPublisher(const dds::Participant& participant, std::size_t maxClients = 256);
@@ -34,20 +29,7 @@ class ResultPublisher : public ResultSink {
   static constexpr std::chrono::seconds kMatchTimeout{2};
 
  private:
-  using ResultWriter = dds::Writer<msg::PlanResult>;
-  struct Client {
-    std::shared_ptr<ResultWriter> writer;
-    std::list<std::string>::iterator lru;
-  };
-
-  std::shared_ptr<ResultWriter> writerFor(const std::string& clientId);
-
-  const dds::Participant& participant_;
-  dds::Topic<msg::PlanResult> topic_;
-  std::size_t maxClients_;
-  std::mutex mutex_;
-  std::map<std::string, Client> clients_;
-  std::list<std::string> lru_;  // most recently used first
+  ClientWriters<msg::PlanResult> writers_;
 };
 
 }  // namespace rmpd

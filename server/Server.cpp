@@ -94,6 +94,7 @@ Server::Server(const ServerOptions& options)
       sceneWriter_(options.republishScenes ? std::make_unique<dds::Writer<msg::Scene>>(participant_, sceneTopic_)
                                            : nullptr),
       results_(participant_),
+      feedback_(participant_, serverId_),
       claimPublisher_(participant_, serverId_, results_),
       fleet_(fleetTiming()),
       claims_(serverId_, ClaimBook::Timing{}),
@@ -107,7 +108,7 @@ Server::Server(const ServerOptions& options)
                                      status_.poke();
                                    }},
              SceneStore::Limits{options.maxTriangles, options.maxScenes}),
-      service_(store_, requestLimits(options)),
+      service_(store_, requestLimits(options), &feedback_),
       pool_(options.threads, queue_, service_),
       waitSet_(participant_),
       scenesReady_(sceneReader_),
@@ -248,6 +249,7 @@ void Server::takeRequests() {
     }
     claimPublisher_.planning(key);
     results_.prepare(key.clientId);
+    if (sample.message.streamFeedback) feedback_.prepare(key.clientId);
     PendingRequest pending(std::move(sample.message), received, std::move(control), context_);
     if (!sample.error.empty()) {
       pending.answer(resultOf(pending.request(), {msg::PlanStatus::BAD_REQUEST, "malformed request: " + sample.error}));
@@ -293,6 +295,7 @@ void Server::takeOverLostRequests() {
     if (!tracker_.admit(key, control)) continue;  // it reached this server again meanwhile
     claimPublisher_.planning(key);
     results_.prepare(key.clientId);
+    if (takeOver.request.streamFeedback) feedback_.prepare(key.clientId);
     const std::string& named = takeOver.request.server;
     const bool neverSeen = !named.empty() && takeOver.lost.front() == named && !fleet_.lostFor(named, now) &&
                            !fleet_.isLive(named, now);

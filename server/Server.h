@@ -11,6 +11,7 @@
 #include "idl/DdsWriter.h"
 #include "server/ClaimBook.h"
 #include "server/ClaimPublisher.h"
+#include "server/FeedbackPublisher.h"
 #include "server/FleetView.h"
 #include "server/PlanService.h"
 #include "server/RequestQueue.h"
@@ -79,6 +80,7 @@ class Server {
   std::mutex sceneWriterMutex_;
   std::unique_ptr<dds::Writer<msg::Scene>> sceneWriter_;  // only with options.republishScenes
   ResultPublisher results_;
+  FeedbackPublisher feedback_;
   ClaimPublisher claimPublisher_;
   FleetView fleet_;
   ClaimBook claims_;

@@ -6,6 +6,7 @@ add_library(rmpd_cli
   JsonWriter.cpp
   PathFile.cpp
   PlanCommand.cpp
+  ProgressPrinter.cpp
   ResultJson.cpp
   ScenePutCommand.cpp
   SceneSource.cpp

@@ -128,6 +128,8 @@ void parsePlan(ArgumentCursor& cursor, CliArguments& out) {
     } else if (arg == "--server") {
       out.server = cursor.value(arg);
       if (out.server.empty()) throw UsageError("--server needs a server id (see rmpd status)");
+    } else if (arg == "--progress") {
+      out.progress = true;
     } else if (arg == "--json") {
       out.json = true;
     } else if (arg == "--out") {
@@ -209,6 +211,7 @@ std::string cliUsage() {
   rmpd --domain N plan --scene NAME [--start "v1 v2 ..."] [--goal "..."] [--planner NAME]
        [--instances K] [--time T] [--objective length|smoothness] [--seed S] [--json]
        [--out FILE.path] [--scene-version V] [--no-post-process] [--margin M] [--server ID]
+       [--progress]   (live progress on stderr: elapsed, instances solved, best length so far)
   rmpd --domain N status [--json]
 common options: --domain N (DDS domain, default 0), --wait S (seconds to wait for a server, default 10),
                 --config FILE (a Cyclone XML, e.g. deploy/cyclonedds-lan.xml; default: CYCLONEDDS_URI),

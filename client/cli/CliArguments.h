@@ -19,7 +19,7 @@ class UsageError : public std::invalid_argument {
  *   rmpd --domain N scene put (FILE.cfg | FILE.pbtxt | builtin:NAME) [--name NAME] [--version V]
  *   rmpd --domain N plan --scene NAME [--start "v1 v2 ..."] [--goal "..."] [--planner NAME]
  *        [--instances K] [--time T] [--objective length|smoothness] [--seed S] [--json] [--out FILE.path]
- *        [--scene-version V] [--no-post-process]
+ *        [--scene-version V] [--no-post-process] [--margin M] [--server ID] [--progress]
  *   rmpd --domain N status [--json]
  * and on every command `--wait S`: how long to wait for a server (and, for `scene put`, for a
  * server to report the scene ready), and `--config FILE`: a Cyclone XML file (deploy/) instead of
@@ -56,6 +56,7 @@ struct CliArguments {
   bool postProcess = true;
   double clearanceMargin = 0.0;  ///< --margin: robot padding kept by planning and post-processing
   std::string server;            ///< --server: the server that is to plan it; empty = the less loaded
+  bool progress = false;         ///< --progress: stream feedback, a live progress line on stderr
   std::string outFile;
 };
 

@@ -1,12 +1,16 @@
+#include <unistd.h>
+
 #include <atomic>
 #include <chrono>
 #include <csignal>
 #include <iomanip>
+#include <iostream>
 #include <ostream>
 
 #include "client/Client.h"
 #include "client/cli/CliCommands.h"
 #include "client/cli/PathFile.h"
+#include "client/cli/ProgressPrinter.h"
 #include "client/cli/ResultJson.h"
 
 namespace rmpd {
@@ -75,14 +79,20 @@ void printText(const msg::PlanResult& r, double roundTrip, std::ostream& out) {
 }  // namespace
 
 int runPlan(const CliArguments& args, std::ostream& out, std::ostream& err) {
+  // Declared before the client: its receive thread, which shows progress, ends first.
+  ProgressPrinter progress(err, &err == &std::cerr && isatty(STDERR_FILENO) == 1);
   Client client(clientOptions(args));
   const auto sent = std::chrono::steady_clock::now();
   Client::PendingPlan pending;
   msg::PlanResult result;
   try {
-    pending = client.submit(toRequest(args));
+    Client::FeedbackCallback onFeedback;
+    if (args.progress) onFeedback = [&progress](const msg::PlanFeedback& f) { progress.show(f); };
+    pending = client.submit(toRequest(args), std::move(onFeedback));
     result = awaitResult(client, pending, err);
+    progress.finish();
   } catch (const ServiceUnavailable& e) {
+    progress.finish();
     if (args.json) out << planFailureJson("UNAVAILABLE", e.what()) << '\n';
     err << "rmpd: " << e.what() << '\n';
     return CLI_UNAVAILABLE;

@@ -103,9 +103,12 @@ OverheadFigures LoadGenerator::measureOverhead() {
   std::vector<double> overhead;
   std::vector<double> transport;
   std::vector<double> roundTrip;
+  std::atomic<std::uint64_t> events{0};
+  Client::FeedbackCallback onFeedback;
+  if (options_.streamOverhead) onFeedback = [&events](const msg::PlanFeedback&) { events.fetch_add(1); };
   for (unsigned i = 0; i < options_.overheadRequests; ++i) {
     const auto start = Clock::now();
-    const msg::PlanResult result = client.plan(trivialRequest(i)).get();
+    const msg::PlanResult result = client.plan(trivialRequest(i), onFeedback).get();
     const double rtt = millisecondsSince(start);
     if (result.status != msg::PlanStatus::SOLVED) ++figures.notSolved;
     ++figures.statuses[msg::toString(result.status)];
@@ -114,6 +117,7 @@ OverheadFigures LoadGenerator::measureOverhead() {
     transport.push_back(rtt - result.serverTime * 1000.0);
   }
   figures.requests = options_.overheadRequests;
+  figures.feedbackEvents = events.load();
   figures.overhead = Percentiles::of(overhead);
   figures.transport = Percentiles::of(transport);
   figures.roundTrip = Percentiles::of(roundTrip);
@@ -134,6 +138,46 @@ ThroughputFigures LoadGenerator::measureCpuBound() {
     request.seed = i;
     return request;
   });
+}
+
+StreamingFigures LoadGenerator::measureStreaming() {
+  const SceneDescription scene = loadScene(options_.streamScene);
+  measureUpload(scene);
+  Client client(clientOptions());
+  client.waitForServers(std::chrono::duration<double>(options_.client.discoveryTimeout));
+  StreamingFigures figures;
+  for (unsigned i = 0; i < options_.streamRuns; ++i) {
+    msg::PlanRequest request;
+    request.scene = scene.name;
+    request.instances = options_.streamInstances;
+    request.timeBudget = options_.streamBudget;
+    request.seed = 1000 + i;
+    std::mutex mutex;
+    double firstPath = -1.0;
+    unsigned events = 0;
+    const auto start = Clock::now();
+    const msg::PlanResult result = client
+                                       .plan(request,
+                                             [&](const msg::PlanFeedback& feedback) {
+                                               const std::lock_guard lock(mutex);
+                                               ++events;
+                                               if (firstPath < 0.0 && !feedback.path.empty())
+                                                 firstPath = millisecondsSince(start) / 1000.0;
+                                             })
+                                       .get();
+    const double total = millisecondsSince(start) / 1000.0;
+    const std::lock_guard lock(mutex);
+    ++figures.requests;
+    if (result.status != msg::PlanStatus::SOLVED) continue;
+    ++figures.solved;
+    figures.result.push_back(total);
+    figures.eventsPerRequest.push_back(events);
+    if (firstPath >= 0.0) {
+      ++figures.withPath;
+      figures.firstPath.push_back(firstPath);
+    }
+  }
+  return figures;
 }
 
 ThroughputFigures LoadGenerator::closedLoop(unsigned clients, double seconds,

@@ -37,6 +37,25 @@ struct LoadOptions {
   double soakSeconds = 0.0;
   int soakServerPid = 0;
   double soakSampleSeconds = 10.0;
+  /// The overhead's trivial requests ask for streamed feedback (each gets at least one event).
+  bool streamOverhead = false;
+  /// Streaming: requests on this scene (a built-in name or a file loadScene() reads, uploaded first)
+  /// with feedback, timing the first streamed path against the final result; empty = skip.
+  std::string streamScene;
+  unsigned streamRuns = 10;
+  unsigned streamInstances = 2;
+  double streamBudget = 60.0;
+};
+
+/** The streaming measurement: per request, seconds from sending it to the first feedback event that
+ * carries a path, and to its result (client side). */
+struct StreamingFigures {
+  unsigned requests = 0;
+  unsigned solved = 0;
+  unsigned withPath = 0;   ///< requests whose feedback brought at least one path
+  std::vector<double> firstPath;
+  std::vector<double> result;
+  std::vector<double> eventsPerRequest;
 };
 
 /** One RSS sample of the soak, in MB. */
@@ -63,6 +82,7 @@ struct Percentiles {
 
 struct OverheadFigures {
   unsigned requests = 0;
+  std::uint64_t feedbackEvents = 0;  ///< with LoadOptions::streamOverhead
   Percentiles overhead;   ///< client round trip minus the planners' own time (PlanResult.planning_time_s)
   Percentiles transport;  ///< client round trip minus the server's receipt-to-publication time
   Percentiles roundTrip;
@@ -111,6 +131,8 @@ class LoadGenerator {
   IntegrityFigures checkIntegrity();
   /** Closed-loop requests on options.cpuScene (uploaded first) for options.cpuSeconds. */
   ThroughputFigures measureCpuBound();
+  /** LoadOptions::streamRuns streaming requests on LoadOptions::streamScene, one at a time. */
+  StreamingFigures measureStreaming();
   /** The soak of LoadOptions::soakSeconds. */
   SoakFigures soak();
   /** Seconds from publishing the scene to a server reporting it ready. */

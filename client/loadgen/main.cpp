@@ -34,6 +34,9 @@ constexpr const char* kUsage = R"(usage: rmpd-loadgen [--domain N] [--config FIL
                     [--kill-pid PID [--kill-at FRACTION]]
                     [--cpu-scene BUILTIN [--cpu-clients K] [--cpu-seconds S]]
                     [--soak-seconds S [--soak-server-pid PID] [--soak-sample-seconds S]]
+                    [--stream] [--stream-scene SCENE [--stream-runs N] [--stream-instances K]]
+  --stream: the overhead's trivial requests ask for streamed feedback; --stream-scene (builtin:NAME
+  or FILE.cfg): time to the first streamed path against time to the result, one request at a time
 )";
 
 unsigned toUnsigned(const std::string& text, const std::string& option) {
@@ -114,6 +117,14 @@ int main(int argc, char** argv) {
         options.cpuClients = std::max(1u, toUnsigned(value(), a));
       else if (a == "--cpu-seconds")
         options.cpuSeconds = std::stod(value());
+      else if (a == "--stream")
+        options.streamOverhead = true;
+      else if (a == "--stream-scene")
+        options.streamScene = value();
+      else if (a == "--stream-runs")
+        options.streamRuns = std::max(1u, toUnsigned(value(), a));
+      else if (a == "--stream-instances")
+        options.streamInstances = std::max(1u, toUnsigned(value(), a));
       else if (a == "--skip")
         skip = split(value());
       else if (a == "--throughput-clients") {
@@ -157,6 +168,8 @@ int main(int argc, char** argv) {
       print("round trip minus server time (transport)", f.transport);
       print("round trip", f.roundTrip);
       if (f.notSolved > 0) printCounts("statuses", f.statuses);
+      if (options.streamOverhead)
+        std::printf("  with streamed feedback: %llu events\n", static_cast<unsigned long long>(f.feedbackEvents));
     }
     if (!skipped("throughput")) {
       std::printf("throughput, closed loop, one request in flight per client, %.1f s each:\n",
@@ -199,6 +212,20 @@ int main(int argc, char** argv) {
       std::printf("CPU-bound throughput, %u closed-loop clients on %s, %.1f s: %.2f requests/s (%llu answered, %u not SOLVED)\n",
                   f.clients, options.cpuScene.c_str(), f.seconds, f.requestsPerSecond,
                   static_cast<unsigned long long>(f.answered), f.notSolved);
+    }
+    if (!options.streamScene.empty()) {
+      const auto f = generator.measureStreaming();
+      const auto median = [](std::vector<double> v) {
+        if (v.empty()) return -1.0;
+        std::sort(v.begin(), v.end());
+        return v[v.size() / 2];
+      };
+      const auto slowest = [](const std::vector<double>& v) { return v.empty() ? -1.0 : *std::max_element(v.begin(), v.end()); };
+      std::printf("streaming, %u requests on %s with %u instances (%u solved, %u with a streamed path):\n", f.requests,
+                  options.streamScene.c_str(), options.streamInstances, f.solved, f.withPath);
+      std::printf("  first streamed path: median %.3f s, slowest %.3f s\n", median(f.firstPath), slowest(f.firstPath));
+      std::printf("  result:              median %.3f s, slowest %.3f s\n", median(f.result), slowest(f.result));
+      std::printf("  feedback events per request: median %.0f\n", median(f.eventsPerRequest));
     }
     if (options.soakSeconds > 0.0) {
       const auto f = generator.soak();

@@ -6,6 +6,7 @@ add_library(rmpd_tools
   PathMetrics.cpp
   PathPostProcessor.cpp
   PathValidityLedger.cpp
+  PlanEventStream.cpp
   SpdlogOutputHandler.cpp
 )
 add_library(rmpd::tools ALIAS rmpd_tools)

@@ -19,6 +19,7 @@
 #include "common/tools/PathClearance.h"
 #include "common/tools/PathMetrics.h"
 #include "common/tools/PathPostProcessor.h"
+#include "common/tools/PlanEventStream.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -94,12 +95,25 @@ class RaceDeadline {
   std::atomic<Clock::rep> deadline_{kNone};
 };
 
-void runInstance(Instance& instance, const Problem& problem, const PlanOptions& options,
+std::vector<std::vector<double>> pathValues(const Problem& problem, const ob::SpaceInformationPtr& si,
+                                            const og::PathGeometric& path) {
+  std::vector<std::vector<double>> values;
+  values.reserve(path.getStateCount());
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) values.push_back(problem.toValues(si, path.getState(i)));
+  return values;
+}
+
+void runInstance(unsigned index, Instance& instance, const Problem& problem, const PlanOptions& options,
                  const std::string& name, const ob::PlannerTerminationCondition& planPtc,
-                 const ob::PlannerTerminationCondition& finishPtc, RaceDeadline& race) {
+                 const ob::PlannerTerminationCondition& finishPtc, RaceDeadline& race, PlanEventStream& events) {
   const auto begin = Clock::now();
   InstanceOutcome& out = instance.outcome;
   std::uint64_t planningChecks = 0;  // set once planning is over and post-processing starts
+  const auto stageDone = [&](const std::string& stage, const og::PathGeometric& path) {
+    if (events.active())
+      events.stageDone(index, stage, pathValues(problem, instance.si, path), pathLength(path), smoothnessQsmt(path),
+                       collisionChecks(*instance.si));
+  };
   try {
     instance.planner->setup();
     out.status = instance.planner->solve(planPtc);
@@ -110,8 +124,10 @@ void runInstance(Instance& instance, const Problem& problem, const PlanOptions& 
                                         SeededSamplerAllocator::deriveSeed(out.seed, kPostProcessSeedIndex));
       og::PathGeometric path(*solution);
       planningChecks = collisionChecks(*instance.si);
-      const PathPostProcessor::Result processed =
-          options.postProcess ? processor.process(path, finishPtc) : processor.certify(path, finishPtc);
+      events.firstSolution(index, planningChecks);
+      const PathPostProcessor::Result processed = options.postProcess ? processor.process(path, finishPtc, stageDone)
+                                                                : processor.certify(path, finishPtc);
+      if (!options.postProcess && processed.valid) stageDone("proved", processed.path);
       const bool valid = processed.valid;
       out.stage = processed.stage;
       path = processed.path;
@@ -119,9 +135,7 @@ void runInstance(Instance& instance, const Problem& problem, const PlanOptions& 
         out.solved = true;
         out.length = pathLength(path);
         out.qsmt = smoothnessQsmt(path);
-        out.path.reserve(path.getStateCount());
-        for (const ob::State* state : path.getStates())
-          out.path.push_back(problem.toValues(instance.si, state));
+        out.path = pathValues(problem, instance.si, path);
         instance.path = path;
         race.finished();
       } else {
@@ -141,6 +155,14 @@ void runInstance(Instance& instance, const Problem& problem, const PlanOptions& 
   }
   out.stoppedByRace = !out.solved && race.over();
   out.collisionChecks = collisionChecks(*instance.si);
+  if (out.solved)
+    events.finished(index, out.collisionChecks);
+  else
+    events.failed(index,
+                  !out.message.empty()  ? out.message
+                  : out.stoppedByRace   ? "stopped by the race"
+                                        : statusName(out.status),
+                  out.collisionChecks);
   if (planningChecks > 0) out.postProcessingChecks = out.collisionChecks - planningChecks;
   out.time = secondsSince(begin);
 }
@@ -217,6 +239,7 @@ PlanOutcome planParallel(const Problem& problem, const Query& query, const PlanO
                                 : finalDeadline;
   std::atomic<bool> cancelled{false};
   RaceDeadline race(begin, options.raceGrace);
+  PlanEventStream events(options.observer, options.objective, options.instances, begin);
   // Once seen, a cancel stays seen: the caller's condition need not be latching.
   auto isCancelled = [&] {
     if (cancelled.load()) return true;
@@ -227,15 +250,16 @@ PlanOutcome planParallel(const Problem& problem, const Query& query, const PlanO
 
   std::vector<std::thread> threads;
   threads.reserve(instances.size());
-  for (auto& instance : instances) {
+  for (unsigned index = 0; index < instances.size(); ++index) {
+    Instance& instance = instances[index];
     // One condition object per thread; they share only the atomics and the caller's cancel.
     ob::PlannerTerminationCondition planPtc(
         [&, planDeadline] { return isCancelled() || race.over() || Clock::now() >= planDeadline; });
     ob::PlannerTerminationCondition finishPtc(
         [&, finalDeadline] { return isCancelled() || race.over() || Clock::now() >= finalDeadline; });
     try {
-      threads.emplace_back([&instance, &problem, &options, &name, planPtc, finishPtc, &race] {
-        runInstance(instance, problem, options, name, planPtc, finishPtc, race);
+      threads.emplace_back([index, &instance, &problem, &options, &name, planPtc, finishPtc, &race, &events] {
+        runInstance(index, instance, problem, options, name, planPtc, finishPtc, race, events);
       });
     } catch (const std::system_error& e) {
       instance.outcome.status = ob::PlannerStatus::CRASH;

@@ -11,6 +11,7 @@
 
 #include "common/core/Problem.h"
 #include "common/tools/Objective.h"
+#include "common/tools/PlanEvent.h"
 
 namespace rmpd {
 
@@ -30,6 +31,9 @@ struct PlanOptions {
   /// Robot padding every instance's planning and post-processing keep (CountingValidityChecker).
   double clearanceMargin = 0.0;
   std::map<std::string, std::string> params;  ///< planner parameters (OMPL ParamSet keys)
+  /// Told what each instance does as it happens, with each new best proved path (PlanEvent); empty =
+  /// nobody listens, and nothing is prepared for it.
+  PlanObserver observer;
 };
 
 /** What one instance did: its seed and status, and its post-processed path when it solved. */

@@ -119,11 +119,16 @@ PathPostProcessor::Result PathPostProcessor::certify(const og::PathGeometric& ra
 }
 
 PathPostProcessor::Result PathPostProcessor::process(const og::PathGeometric& raw,
-                                                     const ob::PlannerTerminationCondition& ptc) const {
+                                                     const ob::PlannerTerminationCondition& ptc,
+                                                     const StageObserver& onStage) const {
+  const auto report = [&onStage](const std::string& stage, const og::PathGeometric& path) {
+    if (onStage) onStage(stage, path);
+  };
   // Everything below proves motions, and remembers each motion's outcome: an operator's accepted
   // motions are then free to re-check.
   ScopedCertifiedMotions proof(si_, /*remember=*/true);
   Result result = certifyInScope(raw, proof, ptc);
+  if (result.valid) report("proved", result.path);
   if (!result.valid || ptc) return result;
   // Every new motion from here on is an operator's: one that grazes a wall is not worth proving.
   proof.rejectGrazingMotions();
@@ -153,6 +158,7 @@ PathPostProcessor::Result PathPostProcessor::process(const og::PathGeometric& ra
   if (shortened) {
     result.path = shortcut;
     result.stage = "shortcut";
+    report(result.stage, result.path);
   }
   if (ptc) return result;
 
@@ -182,6 +188,7 @@ PathPostProcessor::Result PathPostProcessor::process(const og::PathGeometric& ra
   if (smoothedAny) {
     result.path = smoothed;
     result.stage = "smoothed";
+    report(result.stage, result.path);
   }
   return result;
 }

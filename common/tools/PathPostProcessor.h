@@ -4,6 +4,7 @@
 #include <ompl/geometric/PathGeometric.h>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 
 namespace rmpd {
@@ -47,11 +48,15 @@ class PathPostProcessor {
    * path always gives the same result; OMPL would seed it from its process-wide generator. */
   explicit PathPostProcessor(ompl::base::SpaceInformationPtr si, std::uint64_t seed = 0);
 
+  /** Called after each stage that leaves a valid path ("proved", then "shortcut" and "smoothed" when
+   * they changed it), with that path: every motion of it proved where the scene allows. */
+  using StageObserver = std::function<void(const std::string& stage, const ompl::geometric::PathGeometric& path)>;
+
   /** Proves the raw path, then shortcuts and smooths it. The proof is not optional: when `ptc` fires
    * before it is complete the result is not valid. Once it is, `ptc` stops the improvement early,
    * keeping the last valid stage. */
-  Result process(const ompl::geometric::PathGeometric& raw,
-                 const ompl::base::PlannerTerminationCondition& ptc) const;
+  Result process(const ompl::geometric::PathGeometric& raw, const ompl::base::PlannerTerminationCondition& ptc,
+                 const StageObserver& onStage = {}) const;
 
   /** The first stage of process() alone: the raw path checked, proved and repaired where needed. */
   Result certify(const ompl::geometric::PathGeometric& raw, const ompl::base::PlannerTerminationCondition& ptc) const;

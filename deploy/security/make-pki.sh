@@ -67,13 +67,13 @@ GRANT
   case "$name" in
     server-*)
       rule publish "" rmpd_ServerStatus rmpd_Claim rmpd_Scene
-      rule publish "rmpd.client.*" rmpd_PlanResult
+      rule publish "rmpd.client.*" rmpd_PlanResult rmpd_PlanFeedback
       rule subscribe "" rmpd_PlanRequest rmpd_Cancel rmpd_Scene rmpd_Claim rmpd_ServerStatus ;;
     *)
       if [ "$name" = operator ]; then rule publish "" rmpd_PlanRequest rmpd_Cancel rmpd_Scene
       else rule publish "" rmpd_PlanRequest rmpd_Cancel; fi
       rule subscribe "" rmpd_ServerStatus
-      rule subscribe "rmpd.client.$name" rmpd_PlanResult ;;
+      rule subscribe "rmpd.client.$name" rmpd_PlanResult rmpd_PlanFeedback ;;
   esac
   cat <<GRANT
       </allow_rule>

@@ -19,10 +19,11 @@ add_executable(test_integration
   ServiceNetnsTest.cpp
   ServiceScenesTest.cpp
   ServiceSecurityTest.cpp
+  ServiceStreamingTest.cpp
   Subprocess.cpp
   WalledOffScene.cpp
 )
-target_link_libraries(test_integration PRIVATE rmpd::client rmpd::cli rmpd::problems GTest::gtest_main rmpd_warnings)
+target_link_libraries(test_integration PRIVATE rmpd::client rmpd::cli rmpd::problems rmpd::benchmarks GTest::gtest_main rmpd_warnings)
 target_compile_definitions(test_integration PRIVATE
   RMPD_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   RMPD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <stdexcept>
+#include <vector>
 
 #include "common/planners/PlannerRegistry.h"
 #include "common/tools/ParallelPlanner.h"
@@ -290,6 +291,52 @@ TEST(ParallelPlanner, AThrowingPlannerIsReportedAsCrash) {
       rmpd::planParallel(problem, *desc.defaultQuery, options("rrtconnect", 2, 1));
   EXPECT_EQ(outcome.status, ob::PlannerStatus::CRASH) << outcome.message;
   EXPECT_NE(outcome.message.find("boom"), std::string::npos) << outcome.message;
+}
+
+// The observer hears every instance: a first solution, its stages, its end; the paths it is given
+// are valid, each shorter than the one before; the last event counts every solved instance.
+TEST(ParallelPlanner, TheObserverHearsEachInstanceAndOnlyImprovingPaths) {
+  std::vector<rmpd::PlanEvent> events;
+  rmpd::PlanOptions o = options("crmpd-rrt", 3, 17);
+  o.observer = [&events](const rmpd::PlanEvent& e) { events.push_back(e); };  // one call at a time
+  const rmpd::PlanOutcome outcome = rmpd::planParallel(narrow2d(), *narrow2d().defaultQuery(), o);
+  expectValidSolution(narrow2d(), outcome);
+  ASSERT_FALSE(events.empty());
+  std::vector<int> firsts(3, 0), ends(3, 0);
+  double lastLength = std::numeric_limits<double>::infinity();
+  double lastElapsed = 0.0;
+  for (const auto& e : events) {
+    ASSERT_LT(e.instance, 3u);
+    EXPECT_EQ(e.instances, 3u);
+    EXPECT_GE(e.elapsed, lastElapsed);
+    lastElapsed = e.elapsed;
+    if (e.kind == rmpd::PlanEvent::Kind::FIRST_SOLUTION) ++firsts[e.instance];
+    if (e.kind == rmpd::PlanEvent::Kind::INSTANCE_FINISHED || e.kind == rmpd::PlanEvent::Kind::INSTANCE_FAILED)
+      ++ends[e.instance];
+    if (e.kind == rmpd::PlanEvent::Kind::STAGE_DONE) {
+      EXPECT_FALSE(e.stage.empty());
+    }
+    if (e.path.empty()) continue;
+    EXPECT_EQ(e.kind, rmpd::PlanEvent::Kind::STAGE_DONE);
+    EXPECT_LT(e.length, lastLength);
+    lastLength = e.length;
+    EXPECT_TRUE(rmpd::test::fineCheck(narrow2d(), e.path, rmpd::test::kCellsPerCheck / 10.0));
+  }
+  for (unsigned i = 0; i < 3; ++i) {
+    EXPECT_EQ(firsts[i], 1) << "instance " << i;
+    EXPECT_EQ(ends[i], 1) << "instance " << i;
+  }
+  EXPECT_EQ(events.back().instancesSolved, outcome.instancesSolved);
+  // The best path streamed is the one returned: every instance finished (no race grace), and
+  // smoothing does not lengthen a path in the plane.
+  EXPECT_NEAR(lastLength, outcome.length, 1e-9 * outcome.length);
+}
+
+// An observer that throws loses its events, not the plan.
+TEST(ParallelPlanner, AThrowingObserverDoesNotStopThePlan) {
+  rmpd::PlanOptions o = options("crmpd-rrt", 2, 5);
+  o.observer = [](const rmpd::PlanEvent&) { throw std::runtime_error("observer failed"); };
+  expectValidSolution(narrow2d(), rmpd::planParallel(narrow2d(), *narrow2d().defaultQuery(), o));
 }
 
 }  // namespace

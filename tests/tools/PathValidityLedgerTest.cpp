@@ -84,10 +84,11 @@ TEST_F(PathValidityLedgerTest, APieceOfAnAcceptedMotionCostsNoCheckOnlyWhenPiece
     checks_ = 0;
     EXPECT_TRUE(ledger.check(split));
     // Two new states either way; the three pieces' motions only when pieces are not taken as valid.
-    if (piecesAreValid)
+    if (piecesAreValid) {
       EXPECT_EQ(checks_, 2);
-    else
+    } else {
       EXPECT_GT(checks_, 2);
+    }
   }
   // Not a piece: a motion that leaves the accepted one is checked, and one through the wall fails.
   rmpd::PathValidityLedger ledger(si_, /*piecesAreValid=*/true);
