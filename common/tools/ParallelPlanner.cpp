@@ -70,7 +70,8 @@ std::string endpointProblem(const ob::SpaceInformation& si, const ob::State* sta
 }
 
 /** The end of the race: no deadline until the first instance has a path, then its time stretched by
- * the grace. Shared by the instances' threads. */
+ * the grace for the instances that are post-processing; those still planning stop at once (decided()).
+ * Shared by the instances' threads. */
 class RaceDeadline {
  public:
   RaceDeadline(Clock::time_point begin, double grace) : begin_(begin), grace_(grace) {}
@@ -87,6 +88,8 @@ class RaceDeadline {
     const Clock::rep deadline = deadline_.load(std::memory_order_relaxed);
     return deadline != kNone && Clock::now().time_since_epoch().count() >= deadline;
   }
+  /// An instance has its path (with a finite grace): planning that has not found one yet stops.
+  bool decided() const { return deadline_.load(std::memory_order_relaxed) != kNone; }
 
  private:
   static constexpr Clock::rep kNone = std::numeric_limits<Clock::rep>::max();
@@ -153,7 +156,7 @@ void runInstance(unsigned index, Instance& instance, const Problem& problem, con
     out.status = ob::PlannerStatus::CRASH;
     out.message = "planner '" + name + "' threw an unknown exception";
   }
-  out.stoppedByRace = !out.solved && race.over();
+  out.stoppedByRace = !out.solved && race.decided();
   out.collisionChecks = collisionChecks(*instance.si);
   if (out.solved)
     events.finished(index, out.collisionChecks);
@@ -254,7 +257,7 @@ PlanOutcome planParallel(const Problem& problem, const Query& query, const PlanO
     Instance& instance = instances[index];
     // One condition object per thread; they share only the atomics and the caller's cancel.
     ob::PlannerTerminationCondition planPtc(
-        [&, planDeadline] { return isCancelled() || race.over() || Clock::now() >= planDeadline; });
+        [&, planDeadline] { return isCancelled() || race.decided() || Clock::now() >= planDeadline; });
     ob::PlannerTerminationCondition finishPtc(
         [&, finalDeadline] { return isCancelled() || race.over() || Clock::now() >= finalDeadline; });
     try {

@@ -20,11 +20,14 @@ struct PlanOptions {
   unsigned instances = 1;
   double timeLimit = 5.0;  ///< seconds, end to end: planning and post-processing
   Objective objective = Objective::LENGTH;
-  /// The instances race: once the first has a post-processed path, after t seconds, the others have
-  /// until (1 + raceGrace) * t to finish theirs (never past the budget), then the best finished path
-  /// wins and the rest stop. So more instances mean a sooner answer (the fastest of N) that is still
-  /// chosen among several. 0: the first path wins; infinity: every instance finishes, and the result
-  /// is reproducible from the seed (with a finite grace, which instances finish depends on timing).
+  /// The instances race: once the first has a post-processed path, after t seconds, the others that
+  /// are post-processing a path have until (1 + raceGrace) * t to finish it (never past the budget),
+  /// then the best finished path wins and the rest stop; the others still planning stop at once (one
+  /// that has no path yet when another is done rarely has a finished one within the grace, and its
+  /// core is better given back). So more instances mean a sooner answer (the fastest of N) that is
+  /// still chosen among several. 0: the first path wins; infinity: every instance finishes, and the
+  /// result is reproducible from the seed (with a finite grace, which instances finish depends on
+  /// timing).
   double raceGrace = 0.5;
   std::uint64_t seed = 0;
   bool postProcess = true;
