@@ -2,7 +2,8 @@
 # The main job, end to end on one machine: installs what is missing, builds, starts an rmpd-server on
 # loopback (its own temporary state dir), uploads the built-in `wallhole` scene, plans through it with
 # 4 parallel cRMPD instances, prints the result, draws the path (out/wallhole.svg: top and side views
-# of the environment, the robot's path and a few of its poses) and stops the server on exit.
+# of the environment, the robot's path and a few of its poses; out/wallhole.html: the same in 3D, the
+# robot animated along it) and stops the server on exit.
 #
 #   ./deploy/demo.sh              # domain 77; RMPD_DEMO_DOMAIN=N to choose another
 #   ./deploy/demo.sh --no-build   # reuse the binaries of $RMPD_BUILD_DIR (default build/)
@@ -77,4 +78,6 @@ echo "== planning on wallhole with 4 parallel instances"
 
 "$bin/rmpd-render" builtin:wallhole "$out/wallhole.path" "$out/wallhole.svg" \
   --title "wallhole: rmpd plan --instances 4 (seed 1)"
-echo "== wrote $out/wallhole.svg (picture of the path) and $out/wallhole.path (OMPL matrix format)"
+"$bin/rmpd" view builtin:wallhole "$out/wallhole.path" --out "$out/wallhole.html"
+echo "== wrote $out/wallhole.svg (picture of the path), $out/wallhole.html (3D viewer: open it in a browser,"
+echo "   no network needed) and $out/wallhole.path (OMPL matrix format)"

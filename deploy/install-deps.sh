@@ -12,7 +12,11 @@ packages=(
   libspdlog-dev libgtest-dev
   ompl-demos
   iproute2
+  chromium
 )
+# The viewer's build needs node and npm; any install of them will do (Debian's, or NodeSource's,
+# which brings npm inside its nodejs package).
+if ! command -v npm > /dev/null; then packages+=(nodejs npm); fi
 
 missing=()
 for p in "${packages[@]}"; do

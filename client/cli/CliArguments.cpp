@@ -158,6 +158,26 @@ void parseStatus(ArgumentCursor& cursor, CliArguments& out) {
   }
 }
 
+void parseView(ArgumentCursor& cursor, CliArguments& out) {
+  while (!cursor.done()) {
+    const std::string arg = cursor.next();
+    if (parseCommonOption(arg, cursor, out)) continue;
+    if (arg == "--out") {
+      out.outFile = cursor.value(arg);
+      if (out.outFile.empty()) throw UsageError("--out needs a file name");
+    } else if (!arg.empty() && arg[0] == '-') {
+      throw UsageError("view: unknown argument '" + arg + "'");
+    } else if (out.sceneSpec.empty()) {
+      out.sceneSpec = arg;
+    } else {
+      out.pathFiles.push_back(arg);
+    }
+  }
+  if (out.sceneSpec.empty()) throw UsageError("view needs a scene: builtin:NAME, FILE.cfg or FILE.pbtxt");
+  if (out.pathFiles.empty()) throw UsageError("view needs at least one path file (OMPL's matrix format)");
+  if (out.outFile.empty()) throw UsageError("view needs --out FILE.html");
+}
+
 }  // namespace
 
 std::vector<double> parseStateValues(const std::string& text, const std::string& option) {
@@ -195,14 +215,19 @@ CliArguments parseCliArguments(const std::vector<std::string>& args) {
       parsePlan(cursor, out);
       return out;
     }
+    if (arg == "view") {
+      out.command = CliArguments::Command::VIEW;
+      parseView(cursor, out);
+      return out;
+    }
     if (arg == "status") {
       out.command = CliArguments::Command::STATUS;
       parseStatus(cursor, out);
       return out;
     }
-    throw UsageError("unknown command '" + arg + "' (known: scene put, plan, status)");
+    throw UsageError("unknown command '" + arg + "' (known: scene put, plan, status, view)");
   }
-  throw UsageError("no command given (known: scene put, plan, status)");
+  throw UsageError("no command given (known: scene put, plan, status, view)");
 }
 
 std::string cliUsage() {
@@ -213,6 +238,8 @@ std::string cliUsage() {
        [--out FILE.path] [--scene-version V] [--no-post-process] [--margin M] [--server ID]
        [--progress]   (live progress on stderr: elapsed, instances solved, best length so far)
   rmpd --domain N status [--json]
+  rmpd view (builtin:NAME | FILE.cfg | FILE.pbtxt) PATH [PATH...] --out FILE.html
+       (a self-contained 3D page: the scene, each path, the robot animated along the chosen one)
 common options: --domain N (DDS domain, default 0), --wait S (seconds to wait for a server, default 10),
                 --config FILE (a Cyclone XML, e.g. deploy/cyclonedds-lan.xml; default: CYCLONEDDS_URI),
                 --security DIR (DDS Security as the identity in DIR, e.g. PKI/client-1: see

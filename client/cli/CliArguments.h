@@ -21,6 +21,7 @@ class UsageError : public std::invalid_argument {
  *        [--instances K] [--time T] [--objective length|smoothness] [--seed S] [--json] [--out FILE.path]
  *        [--scene-version V] [--no-post-process] [--margin M] [--server ID] [--progress]
  *   rmpd --domain N status [--json]
+ *   rmpd view SCENE PATH [PATH...] --out FILE.html
  * and on every command `--wait S`: how long to wait for a server (and, for `scene put`, for a
  * server to report the scene ready), and `--config FILE`: a Cyclone XML file (deploy/) instead of
  * CYCLONEDDS_URI, and `--security DIR`: a DDS Security identity. Options may come in any order after
@@ -30,7 +31,7 @@ class UsageError : public std::invalid_argument {
  * budget, a start of the wrong dimension, NaN) is the server's call, so that there is one place that
  * decides and the CLI shows the server's own message. */
 struct CliArguments {
-  enum class Command { HELP, SCENE_PUT, PLAN, STATUS };
+  enum class Command { HELP, SCENE_PUT, PLAN, STATUS, VIEW };
 
   Command command = Command::HELP;
   int domain = 0;
@@ -57,7 +58,10 @@ struct CliArguments {
   double clearanceMargin = 0.0;  ///< --margin: robot padding kept by planning and post-processing
   std::string server;            ///< --server: the server that is to plan it; empty = the less loaded
   bool progress = false;         ///< --progress: stream feedback, a live progress line on stderr
-  std::string outFile;
+  std::string outFile;  ///< plan: --out FILE.path; view: --out FILE.html
+
+  // view (sceneSpec: builtin:NAME, FILE.cfg or FILE.pbtxt)
+  std::vector<std::string> pathFiles;
 };
 
 /** `args` excludes the program name. Throws UsageError. */

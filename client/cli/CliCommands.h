@@ -22,6 +22,8 @@ Client::Options clientOptions(const CliArguments& args);
 int runScenePut(const CliArguments& args, std::ostream& out, std::ostream& err);
 int runPlan(const CliArguments& args, std::ostream& out, std::ostream& err);
 int runStatus(const CliArguments& args, std::ostream& out, std::ostream& err);
+/** rmpd view: no DDS; the scene and the paths from files. */
+int runView(const CliArguments& args, std::ostream& out, std::ostream& err);
 
 /** Parses argv, runs the command and maps every failure to its exit status and one clear line. */
 int runCli(int argc, char** argv, std::ostream& out, std::ostream& err);

@@ -35,6 +35,8 @@ int runCli(int argc, char** argv, std::ostream& out, std::ostream& err) {
         return runPlan(args, out, err);
       case CliArguments::Command::STATUS:
         return runStatus(args, out, err);
+      case CliArguments::Command::VIEW:
+        return runView(args, out, err);
     }
   } catch (const std::invalid_argument& e) {
     // e.g. a --config file that does not exist, a domain id Cyclone refuses

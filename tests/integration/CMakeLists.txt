@@ -21,9 +21,10 @@ add_executable(test_integration
   ServiceSecurityTest.cpp
   ServiceStreamingTest.cpp
   Subprocess.cpp
+  ViewerTest.cpp
   WalledOffScene.cpp
 )
-target_link_libraries(test_integration PRIVATE rmpd::client rmpd::cli rmpd::problems rmpd::benchmarks GTest::gtest_main rmpd_warnings)
+target_link_libraries(test_integration PRIVATE rmpd::client rmpd::cli rmpd::problems rmpd::benchmarks rmpd::tools GTest::gtest_main rmpd_warnings)
 target_compile_definitions(test_integration PRIVATE
   RMPD_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   RMPD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

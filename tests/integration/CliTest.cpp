@@ -86,6 +86,20 @@ TEST(CliArguments, PassesNonFiniteValuesOnForTheServerToJudge) {
   EXPECT_TRUE(std::isinf(a.goal[0]));
 }
 
+TEST(CliArguments, ParsesViewAndPlanProgress) {
+  const auto v = parseCliArguments({"view", "builtin:wallhole", "a.path", "b.path", "--out", "w.html"});
+  EXPECT_EQ(v.command, CliArguments::Command::VIEW);
+  EXPECT_EQ(v.sceneSpec, "builtin:wallhole");
+  EXPECT_EQ(v.pathFiles, (std::vector<std::string>{"a.path", "b.path"}));
+  EXPECT_EQ(v.outFile, "w.html");
+  EXPECT_TRUE(parseCliArguments({"plan", "--scene", "s", "--progress"}).progress);
+  EXPECT_NE(usageMessage({"view"}).find("needs a scene"), std::string::npos);
+  EXPECT_NE(usageMessage({"view", "builtin:wallhole", "--out", "w.html"}).find("at least one path"), std::string::npos);
+  EXPECT_NE(usageMessage({"view", "builtin:wallhole", "a.path"}).find("--out"), std::string::npos);
+  EXPECT_NE(usageMessage({"view", "builtin:wallhole", "a.path", "--out", "w.html", "--frob"}).find("'--frob'"),
+            std::string::npos);
+}
+
 TEST(CliArguments, NamesTheProblemInEveryUsageError) {
   EXPECT_NE(usageMessage({}).find("no command"), std::string::npos);
   EXPECT_NE(usageMessage({"frobnicate"}).find("unknown command 'frobnicate'"), std::string::npos);

@@ -1,0 +1,139 @@
+#include "client/cli/ViewerPage.h"
+
+#include <cstdint>
+#include <cstring>
+#include <string_view>
+
+#include "client/cli/JsonWriter.h"
+#include "common/core/SpaceKind.h"
+
+namespace rmpd {
+
+// The bundle of viewer/src/viewer.js and three.js, generated at build time (client/cli/CMakeLists.txt).
+extern const char* const kViewerBundle;
+
+namespace {
+
+std::string base64(const void* data, std::size_t size) {
+  static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  std::string out;
+  out.reserve((size + 2) / 3 * 4);
+  for (std::size_t i = 0; i < size; i += 3) {
+    const std::uint32_t chunk = (static_cast<std::uint32_t>(bytes[i]) << 16) |
+                                (i + 1 < size ? static_cast<std::uint32_t>(bytes[i + 1]) << 8 : 0) |
+                                (i + 2 < size ? static_cast<std::uint32_t>(bytes[i + 2]) : 0);
+    out += kAlphabet[(chunk >> 18) & 63];
+    out += kAlphabet[(chunk >> 12) & 63];
+    out += i + 1 < size ? kAlphabet[(chunk >> 6) & 63] : '=';
+    out += i + 2 < size ? kAlphabet[chunk & 63] : '=';
+  }
+  return out;
+}
+
+// Little-endian, as typed arrays read them on every platform the viewer runs on.
+static_assert(sizeof(float) == 4);
+
+void writeMesh(JsonWriter& json, const TriangleMesh& mesh) {
+  std::vector<float> vertices;
+  vertices.reserve(mesh.vertices.size() * 3);
+  for (const auto& v : mesh.vertices)
+    for (int a = 0; a < 3; ++a) vertices.push_back(static_cast<float>(v[a]));
+  std::vector<std::uint32_t> indices;
+  indices.reserve(mesh.triangles.size() * 3);
+  for (const auto& t : mesh.triangles)
+    for (int a = 0; a < 3; ++a) indices.push_back(static_cast<std::uint32_t>(t[a]));
+  json.beginObject();
+  json.key("vertices").value(base64(vertices.data(), vertices.size() * sizeof(float)));
+  json.key("indices").value(base64(indices.data(), indices.size() * sizeof(std::uint32_t)));
+  json.endObject();
+}
+
+std::string sceneJson(const SceneDescription& scene, const std::vector<ViewerPath>& paths) {
+  JsonWriter json;
+  json.beginObject();
+  json.key("name").value(scene.name);
+  json.key("space").value(toString(scene.space));
+  if (scene.space == SpaceKind::R2) {
+    const OccupancyGrid& b = scene.bitmap;
+    json.key("bitmap").beginObject();
+    json.key("width").value(b.width).key("height").value(b.height);
+    json.key("cellSize").value(b.cellSize).key("originX").value(b.originX).key("originY").value(b.originY);
+    json.key("occupied").value(base64(b.occupied.data(), b.occupied.size()));
+    json.endObject();
+  } else {
+    json.key("environment");
+    writeMesh(json, scene.environment);
+    json.key("robot").beginArray();
+    for (const auto& part : scene.robot) writeMesh(json, part);
+    json.endArray();
+  }
+  json.key("paths").beginArray();
+  for (const auto& path : paths) {
+    json.beginObject();
+    json.key("name").value(path.name);
+    json.key("states").beginArray();
+    for (const auto& state : path.states) {
+      json.beginArray();
+      for (double v : state) json.value(v);
+      json.endArray();
+    }
+    json.endArray();
+    json.key("numbers").beginObject();
+    for (const auto& [key, value] : path.numbers) json.key(key).value(value);
+    json.endObject();
+    json.endObject();
+  }
+  json.endArray();
+  json.endObject();
+  return json.str();
+}
+
+/** Text inside <script> must not end the element: "</script" becomes "<\/script", the same string in
+ * JSON and in a JavaScript string or regular expression (the only places it can stand). */
+std::string scriptSafe(std::string_view text) {
+  constexpr std::string_view kEnd = "</script";
+  std::string out;
+  out.reserve(text.size());
+  std::size_t from = 0;
+  for (std::size_t at = text.find(kEnd); at != std::string_view::npos; at = text.find(kEnd, at + 1)) {
+    out.append(text.substr(from, at + 1 - from));
+    out.push_back('\\');
+    from = at + 1;
+  }
+  out.append(text.substr(from));
+  return out;
+}
+
+constexpr std::string_view kHead = R"(<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>rmpd view</title>
+<style>
+  html, body { margin: 0; height: 100%; font: 13px sans-serif; }
+  #rmpd-canvas { position: absolute; inset: 0; width: 100%; height: 100%; display: block; }
+  #rmpd-panel { position: absolute; top: 8px; left: 8px; background: rgba(255,255,255,0.85); padding: 8px;
+                border-radius: 4px; }
+  #rmpd-info { margin: 6px 0 0; white-space: pre; }
+  #rmpd-scrubber { width: 260px; vertical-align: middle; }
+</style></head>
+<body>
+<canvas id="rmpd-canvas"></canvas>
+<div id="rmpd-panel">
+  <button id="rmpd-play">pause</button>
+  <input id="rmpd-scrubber" type="range" min="0" max="1000" value="0">
+  <select id="rmpd-path"></select>
+  <pre id="rmpd-info"></pre>
+</div>
+<script type="application/json" id="rmpd-data">)";
+
+}  // namespace
+
+std::string viewerHtml(const SceneDescription& scene, const std::vector<ViewerPath>& paths) {
+  std::string html(kHead);
+  html += scriptSafe(sceneJson(scene, paths));
+  html += "</script>\n<script>";
+  html += scriptSafe(kViewerBundle);
+  html += "</script>\n</body></html>\n";
+  return html;
+}
+
+}  // namespace rmpd
