@@ -85,20 +85,15 @@ msg::PlanFeedback feedbackOf(const msg::PlanRequest& request, const PlanEvent& e
   feedback.requestId = request.requestId;
   feedback.sequence = sequence;
   feedback.instance = event.instance;
-  switch (event.kind) {
-    case PlanEvent::Kind::FIRST_SOLUTION:
-      feedback.event = msg::PlanFeedback::Event::FIRST_SOLUTION;
-      break;
-    case PlanEvent::Kind::STAGE_DONE:
-      feedback.event = msg::PlanFeedback::Event::STAGE_DONE;
-      break;
-    case PlanEvent::Kind::INSTANCE_FINISHED:
-      feedback.event = msg::PlanFeedback::Event::INSTANCE_FINISHED;
-      break;
-    case PlanEvent::Kind::INSTANCE_FAILED:
-      feedback.event = msg::PlanFeedback::Event::INSTANCE_FAILED;
-      break;
-  }
+  // PlanEvent::Kind and msg::PlanFeedback::Event list the same events in the same order.
+  static_assert(static_cast<int>(PlanEvent::Kind::FIRST_SOLUTION) ==
+                static_cast<int>(msg::PlanFeedback::Event::FIRST_SOLUTION));
+  static_assert(static_cast<int>(PlanEvent::Kind::STAGE_DONE) == static_cast<int>(msg::PlanFeedback::Event::STAGE_DONE));
+  static_assert(static_cast<int>(PlanEvent::Kind::INSTANCE_FINISHED) ==
+                static_cast<int>(msg::PlanFeedback::Event::INSTANCE_FINISHED));
+  static_assert(static_cast<int>(PlanEvent::Kind::INSTANCE_FAILED) ==
+                static_cast<int>(msg::PlanFeedback::Event::INSTANCE_FAILED));
+  feedback.event = static_cast<msg::PlanFeedback::Event>(event.kind);
   feedback.stage = event.stage;
   feedback.message = event.message;
   feedback.elapsed = elapsed;

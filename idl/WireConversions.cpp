@@ -60,6 +60,24 @@ TriangleMesh meshFromWire(const rmpd_wire_Mesh& wire, const std::string& what) {
   return mesh;
 }
 
+/** A path of the wire (PlanResult, PlanFeedback) as states; throws std::invalid_argument beyond the limit. */
+std::vector<std::vector<double>> pathOf(const dds_sequence_rmpd_wire_State& wire) {
+  if (wire._length > kMaxPathStates)
+    throw std::invalid_argument("path of " + std::to_string(wire._length) + " states exceeds the limit");
+  std::vector<std::vector<double>> path;
+  path.reserve(wire._length);
+  for (std::uint32_t i = 0; i < wire._length; ++i) path.push_back(copied<double>(wire._buffer[i].values));
+  return path;
+}
+
+/** Lends `path` to `wire` through `states`, which holds the per-state sequences and must outlive it. */
+void lendPath(dds_sequence_rmpd_wire_State& wire, std::vector<rmpd_wire_State>& states,
+              const std::vector<std::vector<double>>& path) {
+  states.resize(path.size());
+  for (std::size_t i = 0; i < path.size(); ++i) lend(states[i].values, path[i], "path state");
+  lend(wire, states, "path");
+}
+
 void flatten(const TriangleMesh& mesh, std::vector<double>& vertices, std::vector<std::uint32_t>& indices) {
   vertices.reserve(mesh.vertices.size() * 3);
   for (const auto& v : mesh.vertices) vertices.insert(vertices.end(), {v.x(), v.y(), v.z()});
@@ -239,10 +257,7 @@ msg::PlanResult Traits<msg::PlanResult>::fromWire(const Wire& wire) {
   // The wire enum and msg::PlanStatus list the same values in the same order (static_asserts below).
   r.status = static_cast<msg::PlanStatus>(wire.status);
   r.message = text(wire.message);
-  if (wire.path._length > kMaxPathStates)
-    throw std::invalid_argument("path of " + std::to_string(wire.path._length) + " states exceeds the limit");
-  r.path.reserve(wire.path._length);
-  for (std::uint32_t i = 0; i < wire.path._length; ++i) r.path.push_back(copied<double>(wire.path._buffer[i].values));
+  r.path = pathOf(wire.path);
   r.length = wire.length;
   r.qsmt = wire.qsmt;
   r.collisionChecks = wire.collision_checks;
@@ -276,9 +291,7 @@ Traits<msg::PlanResult>::OwnedWire::OwnedWire(const msg::PlanResult& r) {
   wire_.request_id = r.requestId;
   wire_.status = static_cast<rmpd_wire_PlanStatus>(r.status);
   wire_.message = lend(r.message);
-  path_.resize(r.path.size());
-  for (std::size_t i = 0; i < r.path.size(); ++i) lend(path_[i].values, r.path[i], "path state");
-  lend(wire_.path, path_, "path");
+  lendPath(wire_.path, path_, r.path);
   wire_.length = r.length;
   wire_.qsmt = r.qsmt;
   wire_.collision_checks = r.collisionChecks;
@@ -315,10 +328,7 @@ msg::PlanFeedback Traits<msg::PlanFeedback>::fromWire(const Wire& wire) {
   f.collisionChecks = wire.collision_checks;
   f.instancesSolved = wire.instances_solved;
   f.instances = wire.instances;
-  if (wire.path._length > kMaxPathStates)
-    throw std::invalid_argument("path of " + std::to_string(wire.path._length) + " states exceeds the limit");
-  f.path.reserve(wire.path._length);
-  for (std::uint32_t i = 0; i < wire.path._length; ++i) f.path.push_back(copied<double>(wire.path._buffer[i].values));
+  f.path = pathOf(wire.path);
   f.length = wire.length;
   f.qsmt = wire.qsmt;
   f.serverId = text(wire.server_id);
@@ -342,9 +352,7 @@ Traits<msg::PlanFeedback>::OwnedWire::OwnedWire(const msg::PlanFeedback& f) {
   wire_.collision_checks = f.collisionChecks;
   wire_.instances_solved = f.instancesSolved;
   wire_.instances = f.instances;
-  path_.resize(f.path.size());
-  for (std::size_t i = 0; i < f.path.size(); ++i) lend(path_[i].values, f.path[i], "path state");
-  lend(wire_.path, path_, "path");
+  lendPath(wire_.path, path_, f.path);
   wire_.length = f.length;
   wire_.qsmt = f.qsmt;
   wire_.server_id = lend(f.serverId);

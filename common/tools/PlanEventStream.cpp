@@ -5,6 +5,18 @@
 
 namespace rmpd {
 
+namespace {
+
+PlanEvent eventOf(unsigned instance, PlanEvent::Kind kind, std::uint64_t collisionChecks) {
+  PlanEvent event;
+  event.instance = instance;
+  event.kind = kind;
+  event.collisionChecks = collisionChecks;
+  return event;
+}
+
+}  // namespace
+
 PlanEventStream::PlanEventStream(PlanObserver observer, Objective objective, unsigned instances,
                                  Clock::time_point begin)
     : observer_(std::move(observer)),
@@ -15,10 +27,7 @@ PlanEventStream::PlanEventStream(PlanObserver observer, Objective objective, uns
 
 void PlanEventStream::firstSolution(unsigned instance, std::uint64_t collisionChecks) {
   if (!active()) return;
-  PlanEvent event;
-  event.instance = instance;
-  event.kind = PlanEvent::Kind::FIRST_SOLUTION;
-  event.collisionChecks = collisionChecks;
+  PlanEvent event = eventOf(instance, PlanEvent::Kind::FIRST_SOLUTION, collisionChecks);
   const std::lock_guard lock(mutex_);
   emit(event);
 }
@@ -26,11 +35,8 @@ void PlanEventStream::firstSolution(unsigned instance, std::uint64_t collisionCh
 void PlanEventStream::stageDone(unsigned instance, const std::string& stage, Path path, double length, double qsmt,
                                 std::uint64_t collisionChecks) {
   if (!active()) return;
-  PlanEvent event;
-  event.instance = instance;
-  event.kind = PlanEvent::Kind::STAGE_DONE;
+  PlanEvent event = eventOf(instance, PlanEvent::Kind::STAGE_DONE, collisionChecks);
   event.stage = stage;
-  event.collisionChecks = collisionChecks;
   const std::lock_guard lock(mutex_);
   const double value = objective_ == Objective::SMOOTHNESS ? qsmt : length;
   if (value < best_) {
@@ -44,10 +50,7 @@ void PlanEventStream::stageDone(unsigned instance, const std::string& stage, Pat
 
 void PlanEventStream::finished(unsigned instance, std::uint64_t collisionChecks) {
   if (!active()) return;
-  PlanEvent event;
-  event.instance = instance;
-  event.kind = PlanEvent::Kind::INSTANCE_FINISHED;
-  event.collisionChecks = collisionChecks;
+  PlanEvent event = eventOf(instance, PlanEvent::Kind::INSTANCE_FINISHED, collisionChecks);
   const std::lock_guard lock(mutex_);
   ++solved_;
   emit(event);
@@ -55,11 +58,8 @@ void PlanEventStream::finished(unsigned instance, std::uint64_t collisionChecks)
 
 void PlanEventStream::failed(unsigned instance, const std::string& message, std::uint64_t collisionChecks) {
   if (!active()) return;
-  PlanEvent event;
-  event.instance = instance;
-  event.kind = PlanEvent::Kind::INSTANCE_FAILED;
+  PlanEvent event = eventOf(instance, PlanEvent::Kind::INSTANCE_FAILED, collisionChecks);
   event.message = message;
-  event.collisionChecks = collisionChecks;
   const std::lock_guard lock(mutex_);
   emit(event);
 }

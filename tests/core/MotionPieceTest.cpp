@@ -12,27 +12,21 @@ namespace ob = ompl::base;
 
 namespace {
 
-ob::SpaceInformationPtr makeSpace(bool se3) {
-  ob::StateSpacePtr space;
-  if (se3) {
-    auto s = std::make_shared<ob::SE3StateSpace>();
-    ob::RealVectorBounds bounds(3);
-    bounds.setLow(-100.0);
-    bounds.setHigh(100.0);
-    s->setBounds(bounds);
-    space = s;
-  } else {
-    auto s = std::make_shared<ob::SE2StateSpace>();
-    ob::RealVectorBounds bounds(2);
-    bounds.setLow(-100.0);
-    bounds.setHigh(100.0);
-    s->setBounds(bounds);
-    space = s;
-  }
+template <class Space>
+ob::SpaceInformationPtr makeSpace(unsigned translationDimension) {
+  auto space = std::make_shared<Space>();
+  ob::RealVectorBounds bounds(translationDimension);
+  bounds.setLow(-100.0);
+  bounds.setHigh(100.0);
+  space->setBounds(bounds);
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker([](const ob::State*) { return true; });
   si->setup();
   return si;
+}
+
+ob::SpaceInformationPtr makeSpace(bool se3) {
+  return se3 ? makeSpace<ob::SE3StateSpace>(3) : makeSpace<ob::SE2StateSpace>(2);
 }
 
 // Pieces made as OMPL's operators make them (interpolated at fractions of the motion) are found, in
