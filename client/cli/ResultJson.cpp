@@ -1,6 +1,6 @@
 #include "client/cli/ResultJson.h"
 
-#include "client/cli/JsonWriter.h"
+#include "client/json/JsonWriter.h"
 
 namespace rmpd {
 

@@ -6,7 +6,7 @@
 #include "client/cli/CliCommands.h"
 #include "client/cli/PathFile.h"
 #include "client/cli/SceneSource.h"
-#include "client/cli/ViewerPage.h"
+#include "client/view/ViewerPage.h"
 #include "common/problems/ProblemBuilder.h"
 #include "common/tools/PathMetrics.h"
 

@@ -141,6 +141,8 @@ usage: rmpd-bench --problem NAME|FILE.cfg --planners LIST [options]
   --json FILE             summary: times over every run (unsolved at the limit), path medians over solved runs
   --log FILE              OMPL benchmark log (ompl_benchmark_statistics FILE -d out.db)
   --plot FILE.svg         box plots of time and length; for 2D bitmaps the map with each best path
+                          (FILE.html: the same in a page, and for 3D problems each planner's shortest
+                          path in the 3D viewer)
   --save-paths DIR        every solved post-processed path as DIR/<planner>-<run>.path
   --no-recheck            skip the independent continuous re-check of every solved path (column
                           "clipped": paths with a motion it cannot prove free / paths re-checked)

@@ -8,7 +8,9 @@
 #include <stdexcept>
 #include <vector>
 
+#include "common/problems/SceneLoader.h"
 #include "tests/benchmarks/BenchOptions.h"
+#include "tests/benchmarks/HtmlPlot.h"
 #include "tests/benchmarks/Json.h"
 #include "tests/benchmarks/JsonReport.h"
 #include "tests/benchmarks/PathFile.h"
@@ -152,4 +154,35 @@ TEST(BenchPathFile, RoundTripsExactly) {
   EXPECT_EQ(rb::readPathFile(file), path);
   std::filesystem::remove(file);
   EXPECT_THROW(rb::readPathFile(file), std::runtime_error);
+}
+
+// The HTML plot holds the SVG box plots and, for a 3D problem, the viewer page with each planner's
+// shortest path in a frame's srcdoc (quotes escaped, so the attribute ends where the page does).
+TEST(BenchHtmlPlot, HoldsTheBoxPlotsAndTheViewerWithEachPlannersShortestPath) {
+  const rmpd::SceneDescription scene = rmpd::builtinScene("wallhole");
+  rb::PlotInput input;
+  input.title = "wallhole";
+  input.timeLimit = 10.0;
+  rb::PlannerRuns runs;
+  runs.name = "crmpd-rrt";
+  for (double length : {7.5, 6.9}) {
+    rb::RunRecord run;
+    run.solved = true;
+    run.length = length;
+    run.time = 0.1;
+    run.path = {scene.defaultQuery->start, scene.defaultQuery->goal};
+    runs.runs.push_back(run);
+  }
+  input.planners.push_back(runs);
+  const std::string html = rb::renderHtmlPlot(input, scene);
+  EXPECT_NE(html.find("<svg"), std::string::npos);
+  const std::string open = "<iframe srcdoc=\"";
+  const auto frame = html.find(open);
+  ASSERT_NE(frame, std::string::npos);
+  const auto end = html.find("\"></iframe>", frame + open.size());
+  ASSERT_NE(end, std::string::npos);
+  const std::string srcdoc = html.substr(frame + open.size(), end - frame - open.size());
+  EXPECT_EQ(srcdoc.find('"'), std::string::npos) << "an unescaped quote ends the attribute early";
+  EXPECT_NE(srcdoc.find("crmpd-rrt"), std::string::npos);
+  EXPECT_NE(srcdoc.find("6.9"), std::string::npos) << "the shortest run's length";
 }

@@ -5,6 +5,7 @@ add_library(rmpd_benchmarks
   BenchOptions.cpp
   ContinuousRecheck.cpp
   BenchmarkRunner.cpp
+  HtmlPlot.cpp
   Json.cpp
   JsonReport.cpp
   OmplBenchmarkLog.cpp
@@ -18,7 +19,7 @@ add_library(rmpd::benchmarks ALIAS rmpd_benchmarks)
 target_include_directories(rmpd_benchmarks PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rmpd_benchmarks
   PUBLIC rmpd::core rmpd::planners rmpd::tools rmpd::ompl
-  PRIVATE rmpd::geometry fcl Threads::Threads rmpd_warnings)
+  PRIVATE rmpd::geometry rmpd::view fcl Threads::Threads rmpd_warnings)
 
 add_executable(rmpd-bench main.cpp)
 target_link_libraries(rmpd-bench PRIVATE rmpd::benchmarks rmpd::problems spdlog::spdlog rmpd_warnings)

@@ -28,6 +28,7 @@
 #include "tests/benchmarks/PlannerSummary.h"
 #include "tests/benchmarks/ProgressLine.h"
 #include "tests/benchmarks/ResultTable.h"
+#include "tests/benchmarks/HtmlPlot.h"
 #include "tests/benchmarks/SvgPlot.h"
 
 namespace {
@@ -56,7 +57,8 @@ void writeOutputs(const BenchOptions& options, const SceneDescription& scene, co
     plot.planners = results;
     if (problem.space() == SpaceKind::R2) plot.bitmap = scene.bitmap;
     plot.query = problem.defaultQuery();
-    writeTextFile(options.plotFile, renderSvgPlot(plot));
+    const bool html = options.plotFile.size() >= 5 && options.plotFile.substr(options.plotFile.size() - 5) == ".html";
+    writeTextFile(options.plotFile, html ? renderHtmlPlot(plot, scene) : renderSvgPlot(plot));
   }
 }
 

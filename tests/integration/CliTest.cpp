@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "client/cli/CliArguments.h"
-#include "client/cli/JsonWriter.h"
+#include "client/json/JsonWriter.h"
 #include "client/cli/PathFile.h"
 #include "client/cli/ResultJson.h"
 #include "tests/integration/JsonValue.h"

@@ -2,7 +2,7 @@
 # bundle), split into raw string literals of at most 16,000 characters each.
 file(READ "${IN}" text)
 string(LENGTH "${text}" length)
-set(body "// Generated from ${IN} by client/cli/EmbedText.cmake; do not edit.\nnamespace rmpd {\nextern const char* const ${NAME};\nconst char* const ${NAME} =\n")
+set(body "// Generated from ${IN} by client/view/EmbedText.cmake; do not edit.\nnamespace rmpd {\nextern const char* const ${NAME};\nconst char* const ${NAME} =\n")
 set(offset 0)
 while(offset LESS length)
   string(SUBSTRING "${text}" ${offset} 16000 chunk)

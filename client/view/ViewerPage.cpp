@@ -1,15 +1,15 @@
-#include "client/cli/ViewerPage.h"
+#include "client/view/ViewerPage.h"
 
 #include <cstdint>
 #include <cstring>
 #include <string_view>
 
-#include "client/cli/JsonWriter.h"
+#include "client/json/JsonWriter.h"
 #include "common/core/SpaceKind.h"
 
 namespace rmpd {
 
-// The bundle of viewer/src/viewer.js and three.js, generated at build time (client/cli/CMakeLists.txt).
+// The bundle of viewer/src/viewer.js and three.js, generated at build time (client/view/CMakeLists.txt).
 extern const char* const kViewerBundle;
 
 namespace {

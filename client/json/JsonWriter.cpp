@@ -1,4 +1,4 @@
-#include "client/cli/JsonWriter.h"
+#include "client/json/JsonWriter.h"
 
 #include <charconv>
 #include <cmath>
