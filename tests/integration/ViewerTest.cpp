@@ -1,7 +1,8 @@
 // `rmpd view` in a real browser: headless Chromium (software WebGL) opens the page the CLI wrote for
 // wallhole and Apartment, and the page's own probe says what it drew: pixels that are not background,
 // pixels that changed between two scrubber positions (the robot moved), the console's errors, the
-// time a frame takes. A screenshot of each is left in the test's work directory.
+// time a frame takes (real time: the probe runs while the page loads, with no virtual clock). A
+// screenshot of each is left in the test's work directory.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -26,7 +27,7 @@ const char* const kChromium = "/usr/bin/chromium";
 std::vector<std::string> chromium(const std::string& workDir, std::vector<std::string> args) {
   std::vector<std::string> argv = {kChromium, "--headless=new", "--no-sandbox", "--use-angle=swiftshader",
                                    "--enable-unsafe-swiftshader", "--window-size=1000,700",
-                                   "--user-data-dir=" + workDir + "/chromium", "--virtual-time-budget=10000"};
+                                   "--user-data-dir=" + workDir + "/chromium"};
   argv.insert(argv.end(), args.begin(), args.end());
   return argv;
 }
@@ -68,7 +69,10 @@ void viewInBrowser(const std::string& spec, const std::string& name) {
               probe.at("changed").number, probe.at("frameMs").number);
 
   const std::string png = work + "/" + name + ".png";
-  const auto shot = rmpd::test::runCommand(chromium(work, {"--screenshot=" + png, "file://" + html + "#t=0.4"}), {{"HOME", work}}, 120.0);
+  // The screenshot waits for a few frames of virtual time: the page draws on animation frames.
+  const auto shot = rmpd::test::runCommand(
+      chromium(work, {"--virtual-time-budget=5000", "--screenshot=" + png, "file://" + html + "#t=0.4"}), {{"HOME", work}},
+      120.0);
   EXPECT_EQ(shot.exitCode, 0) << shot.err;
   EXPECT_TRUE(fs::exists(png) && fs::file_size(png) > 10000) << png;
   std::printf("[viewer] screenshot %s\n", png.c_str());

@@ -60,7 +60,9 @@ function bitmapPlane(bitmap) {
 function main() {
   const data = JSON.parse(document.getElementById('rmpd-data').textContent);
   const canvas = document.getElementById('rmpd-canvas');
-  const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+  // No antialiasing and Lambert shading: where WebGL runs in software (SwiftShader, a headless browser,
+  // a machine without a GPU) they make a large scene's frame several times cheaper (README, Viewer).
+  const renderer = new THREE.WebGLRenderer({ canvas, antialias: false });
   renderer.setPixelRatio(window.devicePixelRatio);
   const scene = new THREE.Scene();
   scene.background = new THREE.Color(0xffffff);
@@ -76,7 +78,7 @@ function main() {
     box.expandByObject(plane);
   } else {
     const environment = new THREE.Mesh(meshGeometry(data.environment),
-      new THREE.MeshStandardMaterial({ color: 0xb8bcc4, roughness: 0.9, side: THREE.DoubleSide }));
+      new THREE.MeshLambertMaterial({ color: 0xb8bcc4, side: THREE.DoubleSide }));
     scene.add(environment);
     box.expandByObject(environment);
   }
@@ -86,7 +88,7 @@ function main() {
     robot.add(new THREE.Mesh(new THREE.CircleGeometry(size, 24), new THREE.MeshBasicMaterial({ color: 0xff6600 })));
   } else {
     for (const part of data.robot)
-      robot.add(new THREE.Mesh(meshGeometry(part), new THREE.MeshStandardMaterial({ color: 0xff6600, roughness: 0.5 })));
+      robot.add(new THREE.Mesh(meshGeometry(part), new THREE.MeshLambertMaterial({ color: 0xff6600 })));
   }
   scene.add(robot);
 
@@ -213,11 +215,14 @@ function main() {
         if (a[i] !== b[i] || a[i + 1] !== b[i + 1] || a[i + 2] !== b[i + 2]) ++changed;
         if (a[i] < 250 || a[i + 1] < 250 || a[i + 2] < 250) ++drawn;
       }
+      // A frame's time until its pixels can be read back: gl.finish() does not wait in Chromium,
+      // a read of one pixel does.
+      const pixel = new Uint8Array(4);
       const times = [];
       for (let k = 0; k < 20; ++k) {
         const begin = performance.now();
         renderer.render(scene, camera);
-        gl.finish();
+        gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
         times.push(performance.now() - begin);
       }
       times.sort((x, y) => x - y);
@@ -229,17 +234,16 @@ function main() {
   placeRobot();
   requestAnimationFrame(frame);
 
-  // #probe: run the probe once the page has drawn and put its result in the page, for a headless
-  // browser's --dump-dom (the viewer test).
+  // #probe: run the probe at once and put its result in the page, for a headless browser's
+  // --dump-dom (the viewer test). At once, before the load event, so that it needs no virtual time
+  // budget: its frame times are then on the real clock.
   if (/probe/.test(window.location.hash)) {
-    requestAnimationFrame(() => requestAnimationFrame(() => {
-      const result = window.rmpdViewer.probe(0.1, 0.9);
-      result.errors = errors;
-      const out = document.createElement('pre');
-      out.id = 'rmpd-probe';
-      out.textContent = JSON.stringify(result);
-      document.body.appendChild(out);
-    }));
+    const result = window.rmpdViewer.probe(0.1, 0.9);
+    result.errors = errors;
+    const out = document.createElement('pre');
+    out.id = 'rmpd-probe';
+    out.textContent = JSON.stringify(result);
+    document.body.appendChild(out);
   }
 }
 
