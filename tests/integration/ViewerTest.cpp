@@ -80,6 +80,8 @@ void viewInBrowser(const std::string& spec, const std::string& name) {
 
 TEST(Viewer, WallholeInHeadlessChromium) { viewInBrowser("builtin:wallhole", "wallhole"); }
 
+TEST(Viewer, Narrow2dBitmapDrawnFlatInHeadlessChromium) { viewInBrowser("builtin:narrow2d", "narrow2d"); }
+
 TEST(Viewer, ApartmentInHeadlessChromium) {
   const std::string cfg = Service::sharedDir() + "/omplapp/3D/Apartment.cfg";
   if (!fs::exists(cfg)) GTEST_SKIP() << "shared OMPL.app problems not found at " << cfg << " (set RMPD_SHARED_DIR)";
