@@ -29,7 +29,12 @@ target_compile_definitions(test_integration PRIVATE
   RMPD_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   RMPD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RMPD_SHARED_DIR="${RMPD_SHARED_DIR}")
+# A client built from the wire contract before PlanFeedback: today's servers must still answer it.
+idlc_generate(TARGET rmpd_old_idl_types FILES compat/rmpd_before_feedback.idl BASE_DIR ${PROJECT_SOURCE_DIR})
+add_executable(rmpd-test-old-client OldClient.cpp)
+target_include_directories(rmpd-test-old-client SYSTEM PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(rmpd-test-old-client PRIVATE rmpd_old_idl_types CycloneDDS::ddsc)
 # The tests run the binaries: build them with the test.
-add_dependencies(test_integration rmpd_cli_main rmpd-server)
+add_dependencies(test_integration rmpd_cli_main rmpd-server rmpd-test-old-client)
 # Each test starts its own server; TIMEOUT bounds a hung one. Twistycooler plans for up to 60 s.
 gtest_discover_tests(test_integration DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 240)

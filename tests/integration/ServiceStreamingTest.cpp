@@ -14,6 +14,7 @@
 #include "common/problems/SceneLoader.h"
 #include "tests/benchmarks/ContinuousRecheck.h"
 #include "tests/integration/Service.h"
+#include "tests/integration/Subprocess.h"
 
 namespace {
 
@@ -108,6 +109,19 @@ TEST(ServiceStreaming, StreamsProvedPathsThatOnlyImproveAndTheResultStaysTheAnsw
   rmpd::Client plain(clientOptions(service));
   const rmpd::msg::PlanResult result = plain.plan(request("wallhole", 1, 4)).get();
   EXPECT_EQ(result.status, rmpd::msg::PlanStatus::SOLVED) << result.message;
+}
+
+// A client built from the IDL before PlanFeedback (its PlanRequest has no stream_feedback): the
+// types are @appendable, so today's server reads its request and answers it, and streams nothing.
+TEST(ServiceStreaming, AClientBuiltBeforeFeedbackIsStillAnswered) {
+  Service service(196, "streaming-old-client");
+  service.startServer(2);
+  ASSERT_EQ(service.cli({"scene", "put", "builtin:wallhole"}).exitCode, 0) << service.serverLog();
+  const auto old = rmpd::test::runCommand(
+      {Service::binary("rmpd-test-old-client"), std::to_string(service.domain()), "old-client-1", "wallhole"}, service.env(),
+      90.0);
+  EXPECT_EQ(old.exitCode, 0) << old.err << service.serverLog();
+  EXPECT_EQ(old.out, "status 0\n") << "status 0 is STATUS_SOLVED\n" << service.serverLog();
 }
 
 TEST(ServiceStreaming, ACancelMidStreamEndsTheStreamWithCancelled) {
