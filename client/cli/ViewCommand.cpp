@@ -1,7 +1,6 @@
 #include <filesystem>
 #include <fstream>
 #include <ostream>
-#include <sstream>
 
 #include "client/cli/CliCommands.h"
 #include "client/cli/PathFile.h"
@@ -14,12 +13,6 @@ namespace rmpd {
 
 namespace {
 
-std::string shortNumber(double value) {
-  std::ostringstream text;
-  text.precision(6);
-  text << value;
-  return text.str();
-}
 
 /** The path file's states, with its length and q_smt measured here (the file holds states only). */
 ViewerPath viewerPath(const Problem& problem, const std::string& file) {
@@ -30,8 +23,8 @@ ViewerPath viewerPath(const Problem& problem, const std::string& file) {
   ompl::geometric::PathGeometric geometric(si);
   for (std::size_t i = 0; i < path.states.size(); ++i)
     geometric.append(problem.toState(si, path.states[i], file + ": state " + std::to_string(i + 1)).get());
-  path.numbers["length"] = shortNumber(pathLength(geometric));
-  path.numbers["q_smt"] = shortNumber(smoothnessQsmt(geometric));
+  path.numbers["length"] = viewerNumber(pathLength(geometric));
+  path.numbers["q_smt"] = viewerNumber(smoothnessQsmt(geometric));
   path.numbers["states"] = std::to_string(path.states.size());
   return path;
 }

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <sstream>
 #include <string_view>
 
 #include "client/json/JsonWriter.h"
@@ -126,6 +127,13 @@ constexpr std::string_view kHead = R"(<!DOCTYPE html>
 <script type="application/json" id="rmpd-data">)";
 
 }  // namespace
+
+std::string viewerNumber(double value) {
+  std::ostringstream text;
+  text.precision(6);
+  text << value;
+  return text.str();
+}
 
 std::string viewerHtml(const SceneDescription& scene, const std::vector<ViewerPath>& paths) {
   std::string html(kHead);

@@ -23,4 +23,7 @@ struct ViewerPath {
  * with the robot as a dot. `#t=F` in the URL opens it paused at fraction F of the path. */
 std::string viewerHtml(const SceneDescription& scene, const std::vector<ViewerPath>& paths);
 
+/** A number as the viewer shows it beside a path: 6 significant digits. */
+std::string viewerNumber(double value);
+
 }  // namespace rmpd

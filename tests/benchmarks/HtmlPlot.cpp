@@ -8,12 +8,6 @@ namespace rmpd::bench {
 
 namespace {
 
-std::string number(double value) {
-  std::ostringstream text;
-  text.precision(6);
-  text << value;
-  return text.str();
-}
 
 /** `text` as an HTML attribute value in double quotes. */
 std::string attribute(const std::string& text) {
@@ -41,9 +35,9 @@ std::vector<ViewerPath> bestPaths(const std::vector<PlannerRuns>& planners) {
     ViewerPath path;
     path.name = planner.name;
     path.states = best->path;
-    path.numbers["length"] = number(best->length);
-    path.numbers["q_smt"] = number(best->qsmt);
-    path.numbers["time (s)"] = number(best->time);
+    path.numbers["length"] = viewerNumber(best->length);
+    path.numbers["q_smt"] = viewerNumber(best->qsmt);
+    path.numbers["time (s)"] = viewerNumber(best->time);
     path.numbers["#CC"] = std::to_string(best->collisionChecks);
     paths.push_back(std::move(path));
   }
