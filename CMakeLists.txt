@@ -15,6 +15,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(RMPD_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RMPD_BUILD_SERVICE "Build the DDS service (idl/, server/, client/)" ON)
 
+option(RMPD_FUZZ "Build the libFuzzer targets of tests/fuzz and nothing else's tests (clang only; deploy/fuzz.sh)" OFF)
 option(RMPD_WERROR "Treat the project's warnings as errors (deploy/test.sh, and so CI, turns it on)" OFF)
 
 # Our own code only: generated IDL and protobuf sources are compiled without it.
@@ -22,6 +23,18 @@ add_library(rmpd_warnings INTERFACE)
 target_compile_options(rmpd_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
 if(RMPD_WERROR)
   target_compile_options(rmpd_warnings INTERFACE -Werror)
+endif()
+
+if(RMPD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "RMPD_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++, as deploy/fuzz.sh does")
+  endif()
+  # Everything of ours is instrumented for coverage and checked by ASan and UBSan; the fuzz targets
+  # link libFuzzer itself (tests/fuzz).
+  add_compile_options(-fsanitize=address,undefined -fsanitize=fuzzer-no-link -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+  set(RMPD_BUILD_TESTS OFF)
 endif()
 
 find_package(ompl REQUIRED)
@@ -49,7 +62,10 @@ if(RMPD_BUILD_SERVICE)
   add_subdirectory(client)
 endif()
 
-if(RMPD_BUILD_TESTS)
+if(RMPD_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+elseif(RMPD_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)

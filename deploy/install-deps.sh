@@ -13,6 +13,7 @@ packages=(
   ompl-demos
   iproute2
   chromium
+  clang libclang-rt-14-dev
 )
 # The viewer's build needs node and npm; any install of them will do (Debian's, or NodeSource's,
 # which brings npm inside its nodejs package).

@@ -21,6 +21,7 @@ target_include_directories(rmpd_idl_proto SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_D
 target_link_libraries(rmpd_idl_proto PUBLIC protobuf::libprotobuf)
 
 add_library(rmpd_idl
+  CdrBounds.cpp
   CoreConversions.cpp
   DdsEntity.cpp
   DdsError.cpp

@@ -2,6 +2,8 @@
 
 #include <dds/dds.h>
 
+struct ddsi_sertype;
+
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -20,6 +22,7 @@ struct Sample {
   bool validData = true;  ///< false: an instance-state change (dispose, writer gone) without data
   InstanceState instanceState = InstanceState::ALIVE;
   std::string error;  ///< why a valid wire sample could not be converted (it is malformed)
+  std::size_t wireBytes = 0;  ///< the valid sample's serialised size, encapsulation header included
   dds_time_t sourceTimestamp = 0;
 };
 
@@ -43,6 +46,7 @@ class Reader {
  private:
   DdsEntity subscriber_;
   DdsEntity reader_;
+  const ddsi_sertype* sampleType_ = nullptr;  ///< of the valid samples taken, to decode invalid ones' keys
 };
 
 }  // namespace rmpd::dds

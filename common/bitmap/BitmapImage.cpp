@@ -94,8 +94,9 @@ std::string readWholeFile(const std::string& path) {
 
 }  // namespace
 
-OccupancyGrid loadBitmapImage(const std::string& path) {
-  const std::string data = readWholeFile(path);
+OccupancyGrid loadBitmapImage(const std::string& path) { return bitmapImageFromBytes(readWholeFile(path), path); }
+
+OccupancyGrid bitmapImageFromBytes(std::string_view data, const std::string& path) {
   if (data.size() < 2 || data[0] != 'P' || data[1] < '1' || data[1] > '6')
     throw std::runtime_error("bitmap '" + path + "': not a PBM/PGM/PPM image (no P1..P6 magic number)");
   const int format = data[1] - '0';
@@ -115,6 +116,19 @@ OccupancyGrid loadBitmapImage(const std::string& path) {
     if (maxValue < 1 || maxValue > 65535)
       reader.fail("maximum value " + std::to_string(maxValue) + " is outside 1..65535");
   }
+
+  // Every sample takes at least one byte (a digit of an ASCII image, P1's without separators; a byte
+  // or two of a binary one), P4 packs eight pixels a byte: a header that promises more than the data
+  // can hold is refused before the grid is allocated, so that a few bytes cannot make us allocate a
+  // quarter gigabyte.
+  const auto pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  const std::size_t bytesPerSample = ascii || maxValue < 256 ? 1 : 2;
+  const std::size_t leastBytes = format == 4 ? static_cast<std::size_t>((width + 7) / 8) * static_cast<std::size_t>(height)
+                                             : pixels * static_cast<std::size_t>(channels) * bytesPerSample;
+  if (data.size() < leastBytes)
+    reader.fail("pixel data is truncated: " + std::to_string(width) + "x" + std::to_string(height) +
+                " pixels need at least " + std::to_string(leastBytes) + " bytes, the image has " +
+                std::to_string(data.size()));
 
   OccupancyGrid grid;
   grid.width = static_cast<int>(width);

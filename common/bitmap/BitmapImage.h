@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "common/core/OccupancyGrid.h"
 
@@ -14,6 +15,9 @@ namespace rmpd {
  * Throws std::runtime_error naming the file and the problem (missing, unreadable, not a Netpbm
  * image, bad header, truncated or out-of-range pixel data, too large). */
 OccupancyGrid loadBitmapImage(const std::string& path);
+
+/** The same from the image's bytes; `path` names the image in errors. */
+OccupancyGrid bitmapImageFromBytes(std::string_view data, const std::string& path);
 
 /** Writes `grid` as a binary 8-bit PGM (P5): obstacles black (0), free cells white (255), top row
  * first, so that loadBitmapImage() reads back the same grid. Throws std::runtime_error naming the

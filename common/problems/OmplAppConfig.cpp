@@ -8,6 +8,7 @@
 #include <fstream>
 #include <map>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 
 #include "common/geometry/MeshLoader.h"
@@ -24,12 +25,8 @@ std::string trim(const std::string& s) {
 }
 
 /// The key = value pairs of the [problem] section (INI syntax as Boost.ProgramOptions reads it).
-std::map<std::string, std::string> readProblemSection(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw std::runtime_error("problem file '" + path + "' does not exist or is not a regular file");
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("problem file '" + path + "' cannot be opened");
+std::map<std::string, std::string> readProblemSection(const std::string& text, const std::string& what) {
+  std::istringstream in(text);
   std::map<std::string, std::string> values;
   std::string section;
   std::string line;
@@ -41,32 +38,31 @@ std::map<std::string, std::string> readProblemSection(const std::string& path) {
     if (line.empty()) continue;
     if (line.front() == '[') {
       if (line.back() != ']')
-        throw std::invalid_argument("problem file '" + path + "', line " + std::to_string(number) +
+        throw std::invalid_argument("problem file " + what + ", line " + std::to_string(number) +
                                     ": malformed section header");
       section = trim(line.substr(1, line.size() - 2));
       continue;
     }
     const auto eq = line.find('=');
     if (eq == std::string::npos)
-      throw std::invalid_argument("problem file '" + path + "', line " + std::to_string(number) +
+      throw std::invalid_argument("problem file " + what + ", line " + std::to_string(number) +
                                   ": expected key = value");
     if (section == "problem") values[trim(line.substr(0, eq))] = trim(line.substr(eq + 1));
   }
-  if (in.bad()) throw std::runtime_error("problem file '" + path + "' could not be read");
   return values;
 }
 
 class Keys {
  public:
-  Keys(std::string path, std::map<std::string, std::string> values)
-      : path_(std::move(path)), values_(std::move(values)) {}
+  Keys(std::string what, std::map<std::string, std::string> values)
+      : what_(std::move(what)), values_(std::move(values)) {}
 
   bool has(const std::string& key) const { return values_.count(key) != 0; }
 
   std::string text(const std::string& key) const {
     const auto it = values_.find(key);
     if (it == values_.end() || it->second.empty())
-      throw std::invalid_argument("problem file '" + path_ + "': [problem] has no '" + key + "'");
+      throw std::invalid_argument("problem file " + what_ + ": [problem] has no '" + key + "'");
     return it->second;
   }
 
@@ -76,17 +72,17 @@ class Keys {
     char* end = nullptr;
     const double x = std::strtod(value.c_str(), &end);
     if (end == value.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(x))
-      throw std::invalid_argument("problem file '" + path_ + "': '" + key + "' is not a finite number: '" +
+      throw std::invalid_argument("problem file " + what_ + ": '" + key + "' is not a finite number: '" +
                                   value + "'");
     return x;
   }
 
   double number(const std::string& key, double fallback) const { return has(key) ? number(key) : fallback; }
 
-  const std::string& path() const { return path_; }
+  const std::string& what() const { return what_; }
 
  private:
-  std::string path_;
+  std::string what_;
   std::map<std::string, std::string> values_;
 };
 
@@ -102,7 +98,7 @@ std::vector<double> readState(const Keys& keys, const std::string& prefix, Space
   Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
   if (theta != 0.0) {
     if (axis.norm() < 1e-12)
-      throw std::invalid_argument("problem file '" + keys.path() + "': " + prefix +
+      throw std::invalid_argument("problem file " + keys.what() + ": " + prefix +
                                   ".theta is not zero but the rotation axis is missing or zero");
     q = Eigen::Quaterniond(Eigen::AngleAxisd(theta, axis.normalized()));
   }
@@ -112,15 +108,28 @@ std::vector<double> readState(const Keys& keys, const std::string& prefix, Space
 }  // namespace
 
 SceneDescription loadOmplAppConfig(const std::string& path) {
-  const Keys keys(path, readProblemSection(path));
-  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw std::runtime_error("problem file '" + path + "' does not exist or is not a regular file");
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("problem file '" + path + "' cannot be opened");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw std::runtime_error("problem file '" + path + "' could not be read");
+  const std::filesystem::path file(path);
+  return omplAppConfigFromText(text.str(), file.parent_path(), "'" + path + "'", file.stem().string());
+}
+
+SceneDescription omplAppConfigFromText(const std::string& text, const std::filesystem::path& baseDir,
+                                       const std::string& what, const std::string& defaultName) {
+  const Keys keys(what, readProblemSection(text, what));
   auto meshPath = [&](const std::string& key) {
     const std::filesystem::path file(keys.text(key));
-    return (file.is_absolute() ? file : dir / file).string();
+    return (file.is_absolute() ? file : baseDir / file).string();
   };
 
   SceneDescription scene;
-  scene.name = keys.has("name") ? keys.text("name") : std::filesystem::path(path).stem().string();
+  scene.name = keys.has("name") ? keys.text("name") : defaultName;
   scene.space = keys.has("start.z") ? SpaceKind::SE3 : SpaceKind::SE2;
 
   scene.environment = loadMesh(meshPath("world"));
@@ -139,8 +148,8 @@ SceneDescription loadOmplAppConfig(const std::string& path) {
   for (std::size_t a = 0; a < dim; ++a)
     given += keys.has(std::string("volume.min.") + axes[a]) + keys.has(std::string("volume.max.") + axes[a]);
   if (given != 0 && given != 2 * dim)
-    throw std::invalid_argument("problem file '" + path +
-                                "': volume.min.* and volume.max.* must be given for all of " +
+    throw std::invalid_argument("problem file " + what +
+                                ": volume.min.* and volume.max.* must be given for all of " +
                                 (dim == 3 ? "x, y and z" : "x and y") + " or not at all");
   if (given != 0) {
     for (std::size_t a = 0; a < dim; ++a) {
@@ -151,7 +160,7 @@ SceneDescription loadOmplAppConfig(const std::string& path) {
   try {
     scene.validate();
   } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument("problem file '" + path + "': " + e.what());
+    throw std::invalid_argument("problem file " + what + ": " + e.what());
   }
   return scene;
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <filesystem>
 #include <string>
 
 #include "common/core/SceneDescription.h"
@@ -21,5 +22,10 @@ namespace rmpd {
  * Throws std::runtime_error naming the file when it (or a mesh) is missing or unreadable, and
  * std::invalid_argument naming the file and the key when a value is missing or malformed. */
 SceneDescription loadOmplAppConfig(const std::string& path);
+
+/** The same from the file's text: meshes are resolved against `baseDir`, `what` names the file in
+ * errors and `defaultName` is the scene's name when [problem] gives none. */
+SceneDescription omplAppConfigFromText(const std::string& text, const std::filesystem::path& baseDir,
+                                       const std::string& what, const std::string& defaultName);
 
 }  // namespace rmpd

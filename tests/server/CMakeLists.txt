@@ -1,6 +1,7 @@
 # rmpd-server's parts without DDS (scene store, queue, tracker, validation, conversions), and the real
 # server process on loopback driven by a minimal client on rmpd::idl.
 add_executable(test_server
+  CdrBoundsTest.cpp
   ConversionsTest.cpp
   CoreBudgetTest.cpp
   FleetAssignmentTest.cpp
@@ -13,7 +14,8 @@ add_executable(test_server
 )
 target_link_libraries(test_server PRIVATE rmpd::server rmpd::idl rmpd_idl_wire rmpd::problems rmpd::planners
                                           rmpd::tools GTest::gtest_main rmpd_warnings)
-target_compile_definitions(test_server PRIVATE RMPD_SHARED_DIR="${RMPD_SHARED_DIR}")
+target_compile_definitions(test_server PRIVATE RMPD_SHARED_DIR="${RMPD_SHARED_DIR}"
+                                               RMPD_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/tests/fuzz/regressions")
 gtest_discover_tests(test_server DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 180)
 
 add_executable(test_server_process

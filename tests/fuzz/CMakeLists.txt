@@ -1,0 +1,60 @@
+# Fuzz targets, one for every parser of outside input (README.md here). Each is one source that
+# defines LLVMFuzzerTestOneInput. In the ordinary build each is linked with CorpusReplayTest, which
+# runs its seeds (corpus/<target>/) and the inputs that once failed (regressions/<target>/) as a
+# GoogleTest; in the fuzz build (RMPD_FUZZ=ON with clang, deploy/fuzz.sh) with libFuzzer, and a
+# CTest test fuzzes it for RMPD_FUZZ_SECONDS.
+
+set(RMPD_FUZZ_SECONDS 30 CACHE STRING "How long each fuzz test of the fuzz build fuzzes its target, seconds")
+
+add_library(rmpd_fuzz_fixtures STATIC FuzzFixtures.cpp)
+target_include_directories(rmpd_fuzz_fixtures PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rmpd_fuzz_fixtures PUBLIC rmpd::bitmap PRIVATE rmpd_warnings)
+
+add_custom_target(rmpd-fuzz-all)
+
+function(rmpd_add_fuzz_target name source)
+  set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+  set(regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
+  if(RMPD_FUZZ)
+    set(target rmpd-fuzz-${name})
+    add_executable(${target} ${source})
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+    add_dependencies(rmpd-fuzz-all ${target})
+    # New inputs go to a corpus of the build's own; the seeds and the regressions are read only.
+    set(work ${CMAKE_BINARY_DIR}/fuzz/corpus/${name})
+    set(findings ${CMAKE_BINARY_DIR}/fuzz/findings)
+    file(MAKE_DIRECTORY ${work} ${findings})
+    set(inputs ${work} ${corpus})
+    if(EXISTS ${regressions})
+      list(APPEND inputs ${regressions})
+    endif()
+    add_test(NAME fuzz.${name}
+             COMMAND ${target} -max_total_time=${RMPD_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
+                     -print_final_stats=1 -artifact_prefix=${findings}/${name}- ${inputs})
+    math(EXPR limit "${RMPD_FUZZ_SECONDS} + 120")
+    set_tests_properties(fuzz.${name} PROPERTIES TIMEOUT ${limit})
+  else()
+    set(target test_fuzz_replay_${name})
+    add_executable(${target} ${source} CorpusReplayTest.cpp)
+    target_link_libraries(${target} PRIVATE GTest::gtest_main)
+    target_compile_definitions(${target} PRIVATE RMPD_FUZZ_CORPUS_DIR="${corpus}"
+                                                 RMPD_FUZZ_REGRESSION_DIR="${regressions}")
+    gtest_discover_tests(${target} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+  endif()
+  target_link_libraries(${target} PRIVATE rmpd_fuzz_fixtures ${ARGN} rmpd_warnings)
+  set(RMPD_LAST_FUZZ_TARGET ${target} PARENT_SCOPE)
+endfunction()
+
+rmpd_add_fuzz_target(bitmap_image BitmapImageFuzzer.cpp rmpd::bitmap)
+rmpd_add_fuzz_target(ompl_app_config OmplAppConfigFuzzer.cpp rmpd::problems)
+rmpd_add_fuzz_target(scene_manifest SceneManifestFuzzer.cpp rmpd::idl)
+rmpd_add_fuzz_target(stored_scene StoredSceneFuzzer.cpp rmpd::idl)
+rmpd_add_fuzz_target(wire_scene WireSceneFuzzer.cpp rmpd::idl rmpd_idl_wire)
+# The server's request checks alone, not the whole rmpd::server (which the fuzz build would compile).
+rmpd_add_fuzz_target(plan_request PlanRequestFuzzer.cpp rmpd::idl rmpd_idl_wire rmpd::problems rmpd::planners)
+target_sources(${RMPD_LAST_FUZZ_TARGET} PRIVATE ${PROJECT_SOURCE_DIR}/server/RequestValidator.cpp)
+
+if(NOT RMPD_FUZZ)
+  add_executable(rmpd-fuzz-seeds SeedWriter.cpp)
+  target_link_libraries(rmpd-fuzz-seeds PRIVATE rmpd::idl rmpd_idl_wire rmpd::problems rmpd_warnings)
+endif()
