@@ -58,7 +58,7 @@ std::size_t SceneStore::loadPersisted() {
   return queued;
 }
 
-SceneStore::Offer SceneStore::offer(msg::Scene scene, std::string* reason) {
+SceneStore::Offer SceneStore::offer(msg::Scene scene, std::string* reason, std::size_t wireBytes) {
   const std::string name = scene.description.name;
   const std::uint64_t version = scene.version;
   std::string why;
@@ -74,6 +74,10 @@ SceneStore::Offer SceneStore::offer(msg::Scene scene, std::string* reason) {
               " scenes, its limit (rmpd-server --max-scenes " + std::to_string(limits_.maxScenes) +
               "); replace one by publishing a new version of it";
     }
+    if (why.empty() && wireBytes > limits_.maxSceneBytes)
+      why = "scene '" + name + "'@" + std::to_string(version) + " is " + std::to_string(wireBytes) +
+            " bytes on the wire, over this server's limit of " + std::to_string(limits_.maxSceneBytes) +
+            " (rmpd-server --max-scene-bytes)";
     std::size_t triangles = scene.description.environment.triangles.size();
     for (const auto& part : scene.description.robot) triangles += part.triangles.size();
     if (why.empty() && triangles > limits_.maxTriangles)

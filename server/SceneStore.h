@@ -17,15 +17,18 @@
 
 namespace rmpd {
 
-/** One version of a scene, built and ready: what a request plans on. The Problem is shared and
- * read-only; a request holding a snapshot keeps its version alive after a newer one replaced it. */
-/** What one SceneStore holds at most (rmpd-server --max-triangles, --max-scenes): beyond them a scene
- * is REJECTED with a reason that names the limit, before anything is built. */
+/** What one SceneStore holds at most (rmpd-server --max-triangles, --max-scenes, --max-scene-bytes):
+ * beyond them a scene is REJECTED with a reason that names the limit, before anything is built. */
 struct SceneStoreLimits {
   std::size_t maxTriangles = 2'000'000;  ///< environment and robot together
   std::size_t maxScenes = 256;           ///< distinct scene names
+  /// One Scene message, serialised: 256 MiB lets through the largest scene maxTriangles allows (6
+  /// million unshared vertices and their indices, 168 MB).
+  std::size_t maxSceneBytes = 256u << 20;
 };
 
+/** One version of a scene, built and ready: what a request plans on. The Problem is shared and
+ * read-only; a request holding a snapshot keeps its version alive after a newer one replaced it. */
 struct SceneSnapshot {
   std::string name;
   std::uint64_t version = 0;
@@ -64,8 +67,8 @@ class SceneStore {
 
   /** A scene received from a client. STALE (ignored) when this version or a newer one is already
    * held; REJECTED (recorded in rejections(), reason in *reason) when it is malformed or beyond the
-   * Limits. */
-  Offer offer(msg::Scene scene, std::string* reason = nullptr);
+   * Limits. `wireBytes`: the size of the message it came in (0: not from the wire). */
+  Offer offer(msg::Scene scene, std::string* reason = nullptr, std::size_t wireBytes = 0);
 
   /** Records a rejection decided elsewhere (a wire sample that could not even be converted). */
   void reject(const std::string& name, std::uint64_t version, const std::string& reason);

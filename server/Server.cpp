@@ -107,7 +107,7 @@ Server::Server(const ServerOptions& options)
                                      selfChanged_ = true;
                                      status_.poke();
                                    }},
-             SceneStore::Limits{options.maxTriangles, options.maxScenes}),
+             SceneStore::Limits{options.maxTriangles, options.maxScenes, options.maxSceneBytes}),
       service_(store_, requestLimits(options), &feedback_),
       pool_(options.threads, queue_, service_),
       waitSet_(participant_),
@@ -163,7 +163,7 @@ void Server::takeScenes() {
     }
     const std::size_t count = triangles(sample.message.description);
     std::string reason;
-    switch (store_.offer(std::move(sample.message), &reason)) {
+    switch (store_.offer(std::move(sample.message), &reason, sample.wireBytes)) {
       case SceneStore::Offer::ACCEPTED:
         spdlog::info("scene '{}'@{} received ({} triangles), building", name, version, count);
         break;

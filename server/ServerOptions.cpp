@@ -30,7 +30,7 @@ T parseNumber(std::string_view option, std::string_view text, T min, T max) {
 std::string serverUsage() {
   return "usage: rmpd-server --domain N --threads T --state-dir DIR [--config FILE] [--security DIR] [--server-id ID]\n"
          "                   [--queue-capacity Q] [--default-instances K] [--max-instances K]\n"
-         "                   [--max-budget SECONDS] [--max-triangles N] [--max-scenes N] [--max-client-requests N]\n"
+         "                   [--max-budget SECONDS] [--max-triangles N] [--max-scene-bytes N] [--max-scenes N] [--max-client-requests N]\n"
          "                   [--no-republish] [--log-level trace|debug|info|warn|error]\n"
          "  --domain N          DDS domain id (0..232)\n"
          "  --threads T         worker threads: requests planned at once (default 2)\n"
@@ -47,6 +47,7 @@ std::string serverUsage() {
          std::to_string(machineCores()) + ")\n"
          "  --max-triangles N   a scene with more triangles (environment and robot) is rejected (default and\n"
          "                      most 2000000)\n"
+         "  --max-scene-bytes N a Scene message of more bytes is rejected (default 268435456, 256 MiB)\n"
          "  --max-scenes N      scene names held at most; a new one beyond is rejected (default 256)\n"
          "  --max-client-requests N\n"
          "                      one client's requests in flight here at most; more are OVERLOADED (default 1024)\n"
@@ -99,6 +100,8 @@ ServerOptions parseServerOptions(int argc, const char* const* argv) {
       options.maxBudget = budget;
     } else if (option == "--max-triangles") {
       options.maxTriangles = parseNumber<std::size_t>(option, value(), 1, 2'000'000);
+    } else if (option == "--max-scene-bytes") {
+      options.maxSceneBytes = parseNumber<std::size_t>(option, value(), 1, 2'147'483'647);
     } else if (option == "--max-scenes") {
       options.maxScenes = parseNumber<std::size_t>(option, value(), 1, 100'000);
     } else if (option == "--max-client-requests") {

@@ -21,6 +21,7 @@ struct ServerOptions {
   unsigned cores = 0;
   double maxBudget = 3600.0;    ///< seconds; a longer time budget is BAD_REQUEST
   std::size_t maxTriangles = 2'000'000;  ///< per scene, environment and robot; more is rejected
+  std::size_t maxSceneBytes = 256u << 20;  ///< per Scene message, serialised; more is rejected
   std::size_t maxScenes = 256;           ///< distinct scene names held; a new one beyond is rejected
   unsigned maxClientRequests = 1024;     ///< one client's requests in flight here; more are OVERLOADED
   bool republishScenes = true;  ///< offer the scenes held to late joiners on the Scene topic
