@@ -4,6 +4,7 @@
 #   geometry/  meshes via assimp, FCL collision, the signed distance field
 #   problems/  scene loaders (OMPL.app .cfg, built-in scenes) and buildProblem()
 #   planners/  RMPD, cRMPD and the complete cRMPD variant, and the planner registry
+#   arms/      URDF arms: kinematics and collision checks
 #   tools/     post-processing, path metrics, the parallel best-of-N runner, OMPL-to-spdlog logging
 add_subdirectory(core)
 add_subdirectory(bitmap)
@@ -11,3 +12,4 @@ add_subdirectory(geometry)
 add_subdirectory(problems)
 add_subdirectory(planners)
 add_subdirectory(tools)
+add_subdirectory(arms)

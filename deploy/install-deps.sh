@@ -14,6 +14,7 @@ packages=(
   iproute2
   chromium
   clang libclang-rt-14-dev
+  liburdfdom-dev
 )
 # The viewer's build needs node and npm; any install of them will do (Debian's, or NodeSource's,
 # which brings npm inside its nodejs package).

@@ -1,0 +1,157 @@
+#include "common/arms/UrdfLoader.h"
+
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "common/geometry/FclModel.h"
+#include "common/geometry/MeshLoader.h"
+
+namespace rmpd {
+
+namespace {
+
+Eigen::Isometry3d isometryOf(const urdf::Pose& pose) {
+  double x = 0, y = 0, z = 0, w = 1;
+  pose.rotation.getQuaternion(x, y, z, w);
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.translate(Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z));
+  out.rotate(Eigen::Quaterniond(w, x, y, z).normalized());
+  return out;
+}
+
+class Builder {
+ public:
+  Builder(const std::filesystem::path& baseDir, std::string what) : baseDir_(baseDir), what_(std::move(what)) {}
+
+  [[noreturn]] void fail(const std::string& problem) const {
+    throw std::invalid_argument("URDF " + what_ + ": " + problem);
+  }
+
+  /** Appends `link` (reached through `joint`, null for the root) and everything below it. */
+  void add(const urdf::Link& link, const urdf::Joint* joint, int parent) {
+    ArmLink out;
+    out.name = link.name;
+    out.parent = parent;
+    const int index = static_cast<int>(links_.size());
+    if (joint != nullptr) {
+      out.parentToJoint = isometryOf(joint->parent_to_joint_origin_transform);
+      if (joint->mimic) fail("joint '" + joint->name + "' mimics another joint, which is not supported");
+      switch (joint->type) {
+        case urdf::Joint::FIXED:
+          break;
+        case urdf::Joint::REVOLUTE:
+        case urdf::Joint::CONTINUOUS:
+        case urdf::Joint::PRISMATIC:
+          out.joint = static_cast<int>(joints_.size());
+          joints_.push_back(variableJoint(*joint, index));
+          break;
+        default:
+          fail("joint '" + joint->name + "' is floating or planar; an arm's joints are revolute, continuous, "
+               "prismatic or fixed");
+      }
+    }
+    std::vector<urdf::CollisionSharedPtr> collisions = link.collision_array;
+    if (collisions.empty() && link.collision) collisions.push_back(link.collision);
+    for (const auto& collision : collisions)
+      if (collision && collision->geometry) out.shapes.push_back({shapeOf(*collision->geometry, link.name), isometryOf(collision->origin)});
+    links_.push_back(std::move(out));
+    for (const auto& child : link.child_joints) {
+      const auto childLink = std::find_if(link.child_links.begin(), link.child_links.end(),
+                                          [&child](const urdf::LinkSharedPtr& l) { return l->name == child->child_link_name; });
+      if (childLink == link.child_links.end()) fail("joint '" + child->name + "' has no child link");
+      add(**childLink, child.get(), index);
+    }
+  }
+
+  std::vector<ArmLink> links() { return std::move(links_); }
+  std::vector<ArmJoint> joints() { return std::move(joints_); }
+
+ private:
+  ArmJoint variableJoint(const urdf::Joint& joint, int link) const {
+    ArmJoint out;
+    out.name = joint.name;
+    out.link = link;
+    const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
+    if (!(axis.norm() > 1e-12)) fail("joint '" + joint.name + "' has a zero axis");
+    out.axis = axis.normalized();
+    if (joint.type == urdf::Joint::CONTINUOUS) {
+      out.type = ArmJointType::CONTINUOUS;
+      out.lower = -M_PI;
+      out.upper = M_PI;
+      return out;
+    }
+    out.type = joint.type == urdf::Joint::PRISMATIC ? ArmJointType::PRISMATIC : ArmJointType::REVOLUTE;
+    if (!joint.limits || !std::isfinite(joint.limits->lower) || !std::isfinite(joint.limits->upper) ||
+        joint.limits->lower > joint.limits->upper)
+      fail("joint '" + joint.name + "' needs finite limits with lower <= upper");
+    out.lower = joint.limits->lower;
+    out.upper = joint.limits->upper;
+    return out;
+  }
+
+  std::shared_ptr<const fcl::CollisionGeometryd> shapeOf(const urdf::Geometry& geometry, const std::string& linkName) const {
+    switch (geometry.type) {
+      case urdf::Geometry::SPHERE: {
+        const auto& sphere = static_cast<const urdf::Sphere&>(geometry);
+        if (!(sphere.radius > 0.0)) fail("link '" + linkName + "' has a sphere of radius <= 0");
+        return std::make_shared<fcl::Sphered>(sphere.radius);
+      }
+      case urdf::Geometry::BOX: {
+        const auto& box = static_cast<const urdf::Box&>(geometry);
+        if (!(box.dim.x > 0.0 && box.dim.y > 0.0 && box.dim.z > 0.0)) fail("link '" + linkName + "' has a box with a side <= 0");
+        return std::make_shared<fcl::Boxd>(box.dim.x, box.dim.y, box.dim.z);
+      }
+      case urdf::Geometry::CYLINDER: {
+        const auto& cylinder = static_cast<const urdf::Cylinder&>(geometry);
+        if (!(cylinder.radius > 0.0 && cylinder.length > 0.0))
+          fail("link '" + linkName + "' has a cylinder of radius or length <= 0");
+        return std::make_shared<fcl::Cylinderd>(cylinder.radius, cylinder.length);
+      }
+      case urdf::Geometry::MESH:
+        return meshShape(static_cast<const urdf::Mesh&>(geometry), linkName);
+    }
+    fail("link '" + linkName + "' has a geometry of unknown type");
+  }
+
+  std::shared_ptr<const fcl::CollisionGeometryd> meshShape(const urdf::Mesh& mesh, const std::string& linkName) const {
+    std::string file = mesh.filename;
+    if (file.rfind("package://", 0) == 0)
+      fail("link '" + linkName + "' names the mesh '" + file +
+           "': package:// needs a ROS package path; give the file relative to the URDF instead");
+    if (file.rfind("file://", 0) == 0) file = file.substr(7);
+    const std::filesystem::path path(file);
+    TriangleMesh triangles;
+    try {
+      triangles = loadMesh((path.is_absolute() ? path : baseDir_ / path).string());
+    } catch (const std::exception& e) {
+      fail("link '" + linkName + "': " + e.what());
+    }
+    const Eigen::Vector3d scale(mesh.scale.x, mesh.scale.y, mesh.scale.z);
+    for (auto& v : triangles.vertices) v = v.cwiseProduct(scale);
+    return makeBvhModel(triangles);
+  }
+
+  const std::filesystem::path baseDir_;
+  const std::string what_;
+  std::vector<ArmLink> links_;
+  std::vector<ArmJoint> joints_;
+};
+
+}  // namespace
+
+ArmModel armFromUrdf(const std::string& xml, const std::filesystem::path& baseDir, const std::string& what) {
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
+  if (!model || !model->getRoot())
+    throw std::invalid_argument("URDF " + what + " could not be parsed (urdfdom's message is above)");
+  Builder builder(baseDir, what);
+  builder.add(*model->getRoot(), nullptr, -1);
+  return ArmModel(model->getName(), builder.links(), builder.joints());
+}
+
+}  // namespace rmpd

@@ -1,0 +1,7 @@
+add_executable(test_arms
+  ArmCollisionCheckerTest.cpp
+  ArmModelTest.cpp
+  UrdfLoaderTest.cpp
+)
+target_link_libraries(test_arms PRIVATE rmpd::arms GTest::gtest_main rmpd_warnings)
+gtest_discover_tests(test_arms DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
