@@ -3,7 +3,6 @@
 add_library(rmpd_cli
   CliArguments.cpp
   CliMain.cpp
-  PathFile.cpp
   PlanCommand.cpp
   ProgressPrinter.cpp
   ResultJson.cpp

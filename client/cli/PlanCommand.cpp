@@ -9,7 +9,7 @@
 
 #include "client/Client.h"
 #include "client/cli/CliCommands.h"
-#include "client/cli/PathFile.h"
+#include "common/tools/MatrixPathFile.h"
 #include "client/cli/ProgressPrinter.h"
 #include "client/cli/ResultJson.h"
 

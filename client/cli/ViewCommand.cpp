@@ -3,7 +3,7 @@
 #include <ostream>
 
 #include "client/cli/CliCommands.h"
-#include "client/cli/PathFile.h"
+#include "common/tools/MatrixPathFile.h"
 #include "client/cli/SceneSource.h"
 #include "client/view/ViewerPage.h"
 #include "common/problems/ProblemBuilder.h"

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "client/cli/PathFile.h"
+#include "common/tools/MatrixPathFile.h"
 #include "client/cli/SceneSource.h"
 #include "client/render/PathSvg.h"
 

@@ -13,7 +13,7 @@
 #include "tests/benchmarks/HtmlPlot.h"
 #include "tests/benchmarks/Json.h"
 #include "tests/benchmarks/JsonReport.h"
-#include "tests/benchmarks/PathFile.h"
+#include "common/tools/MatrixPathFile.h"
 #include "tests/benchmarks/PlannerSummary.h"
 
 namespace rb = rmpd::bench;
@@ -150,10 +150,10 @@ TEST(BenchPathFile, RoundTripsExactly) {
   const std::vector<std::vector<double>> path = {{0.1, -2.5, 1e-12, 0.0, 0.0, 0.7071067811865476, 0.7071067811865476},
                                                  {1.0 / 3.0, 2.0, 3.0, 0.0, 0.0, 0.0, 1.0}};
   const auto file = (std::filesystem::path(testing::TempDir()) / "rmpd-bench-roundtrip.path").string();
-  rb::writePathFile(file, path);
-  EXPECT_EQ(rb::readPathFile(file), path);
+  rmpd::writeMatrixPath(file, path);
+  EXPECT_EQ(rmpd::readMatrixPath(file), path);
   std::filesystem::remove(file);
-  EXPECT_THROW(rb::readPathFile(file), std::runtime_error);
+  EXPECT_THROW(rmpd::readMatrixPath(file), std::runtime_error);
 }
 
 // The HTML plot holds the SVG box plots and, for a 3D problem, the viewer page with each planner's

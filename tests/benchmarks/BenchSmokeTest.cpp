@@ -26,7 +26,7 @@
 #include "tests/benchmarks/BenchmarkRunner.h"
 #include "tests/benchmarks/ContinuousRecheck.h"
 #include "tests/benchmarks/Json.h"
-#include "tests/benchmarks/PathFile.h"
+#include "common/tools/MatrixPathFile.h"
 
 namespace fs = std::filesystem;
 namespace rb = rmpd::bench;
@@ -206,7 +206,7 @@ TEST_P(BenchSmoke, WritesTheReportLogPlotAndValidPaths) {
       if (!fs::exists(file)) continue;
       ++saved;
       if (sampledBaseline) continue;
-      validatePath(*problem, recheck, rb::readPathFile(file.string()), file.filename().string());
+      validatePath(*problem, recheck, rmpd::readMatrixPath(file.string()), file.filename().string());
       ++pathsChecked;
     }
     EXPECT_EQ(saved, solved) << name << ": one .path file per solved run";

@@ -9,7 +9,6 @@ add_library(rmpd_benchmarks
   Json.cpp
   JsonReport.cpp
   OmplBenchmarkLog.cpp
-  PathFile.cpp
   PlannerSummary.cpp
   ProgressLine.cpp
   ResultTable.cpp

@@ -24,7 +24,7 @@
 #include "tests/benchmarks/ContinuousRecheck.h"
 #include "tests/benchmarks/JsonReport.h"
 #include "tests/benchmarks/OmplBenchmarkLog.h"
-#include "tests/benchmarks/PathFile.h"
+#include "common/tools/MatrixPathFile.h"
 #include "tests/benchmarks/PlannerSummary.h"
 #include "tests/benchmarks/ProgressLine.h"
 #include "tests/benchmarks/ResultTable.h"
@@ -127,7 +127,7 @@ int runBenchmark(const BenchOptions& options) {
                                   " at " + std::to_string(outcome.failure->fraction);
       }
       if (record.solved && !options.savePathsDir.empty())
-        writePathFile((std::filesystem::path(options.savePathsDir) / (name + "-" + std::to_string(i) + ".path")).string(),
+        writeMatrixPath((std::filesystem::path(options.savePathsDir) / (name + "-" + std::to_string(i) + ".path")).string(),
                       record.path);
       planner.runs.push_back(std::move(record));
     }

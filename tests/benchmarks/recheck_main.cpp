@@ -10,7 +10,7 @@
 #include "common/problems/ProblemBuilder.h"
 #include "common/problems/SceneLoader.h"
 #include "tests/benchmarks/ContinuousRecheck.h"
-#include "tests/benchmarks/PathFile.h"
+#include "common/tools/MatrixPathFile.h"
 
 int main(int argc, char** argv) {
   std::string problemSpec;
@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
     const rmpd::bench::ContinuousRecheck recheck(scene, rmpd::buildProblem(scene));
     int failed = 0;
     for (const auto& file : files) {
-      const auto outcome = recheck.check(rmpd::bench::readPathFile(file));
+      const auto outcome = recheck.check(rmpd::readMatrixPath(file));
       if (!outcome.checked) {
         std::printf("%s: not checked (a bitmap scene: its motion check is exact)\n", file.c_str());
       } else if (outcome.failure) {

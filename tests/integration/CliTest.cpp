@@ -8,7 +8,7 @@
 
 #include "client/cli/CliArguments.h"
 #include "client/json/JsonWriter.h"
-#include "client/cli/PathFile.h"
+#include "common/tools/MatrixPathFile.h"
 #include "client/cli/ResultJson.h"
 #include "tests/integration/JsonValue.h"
 

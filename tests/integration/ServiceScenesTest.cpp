@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "client/cli/PathFile.h"
+#include "common/tools/MatrixPathFile.h"
 #include "client/cli/SceneSource.h"
 #include "common/problems/ProblemBuilder.h"
 #include "common/problems/SceneLoader.h"

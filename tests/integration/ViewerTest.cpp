@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <limits>
 
-#include "client/cli/PathFile.h"
+#include "common/tools/MatrixPathFile.h"
 #include "common/problems/ProblemBuilder.h"
 #include "common/problems/SceneLoader.h"
 #include "common/tools/ParallelPlanner.h"

@@ -1,4 +1,4 @@
-#include "client/cli/PathFile.h"
+#include "common/tools/MatrixPathFile.h"
 
 #include <cerrno>
 #include <charconv>
