@@ -42,6 +42,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(fcl REQUIRED)
 find_package(assimp REQUIRED)
 find_package(spdlog REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 
 # OMPL 1.5's CMake config exports variables, not a target: wrap it once here.

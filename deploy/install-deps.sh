@@ -15,6 +15,7 @@ packages=(
   chromium
   clang libclang-rt-14-dev
   liburdfdom-dev
+  nlohmann-json3-dev
 )
 # The viewer's build needs node and npm; any install of them will do (Debian's, or NodeSource's,
 # which brings npm inside its nodejs package).

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -11,12 +13,12 @@
 #include "common/problems/SceneLoader.h"
 #include "tests/benchmarks/BenchOptions.h"
 #include "tests/benchmarks/HtmlPlot.h"
-#include "tests/benchmarks/Json.h"
 #include "tests/benchmarks/JsonReport.h"
 #include "common/tools/MatrixPathFile.h"
 #include "tests/benchmarks/PlannerSummary.h"
 
 namespace rb = rmpd::bench;
+using Json = nlohmann::ordered_json;
 
 namespace {
 
@@ -36,44 +38,31 @@ std::string parseError(std::vector<const char*> args) {
 
 }  // namespace
 
-TEST(BenchJson, KeepsRealsRealAndIntegersInteger) {
-  rb::JsonValue value;
-  value.set("int", 30);
-  value.set("whole real", 12.0);
-  value.set("nan", std::numeric_limits<double>::quiet_NaN());
-  value.set("text", "a \"quoted\"\nline");
-  const std::string text = value.dump();
-  EXPECT_NE(text.find("\"whole real\": 12.0"), std::string::npos) << text;
-  const auto back = rb::JsonValue::parse(text);
-  EXPECT_EQ(back.find("int")->type(), rb::JsonValue::Type::INTEGER);
-  EXPECT_EQ(back.find("int")->asInteger(), 30);
-  EXPECT_EQ(back.find("whole real")->type(), rb::JsonValue::Type::REAL);
-  EXPECT_TRUE(back.find("nan")->isNull());
-  EXPECT_EQ(back.find("text")->asString(), "a \"quoted\"\nline");
-}
-
-TEST(BenchJson, RejectsMalformedDocumentsWithTheOffset) {
-  EXPECT_THROW(rb::JsonValue::parse("{\"a\": }"), std::invalid_argument);
-  EXPECT_THROW(rb::JsonValue::parse("[1, 2"), std::invalid_argument);
-  EXPECT_THROW(rb::JsonValue::parse("01"), std::invalid_argument);
-  EXPECT_THROW(rb::JsonValue::parse("{} x"), std::invalid_argument);
-  try {
-    rb::JsonValue::parse("[1, tru]");
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("offset 4"), std::string::npos) << e.what();
-  }
-}
-
 TEST(BenchJson, ReportHasNullMediansWithoutSolvedRuns) {
   rb::PlannerSummary none;
   none.name = "rrt";
   none.runs = 3;
-  const auto report = rb::JsonValue::parse(rb::makeJsonReport("narrow2d", 3, 0.5, {none}).dump());
-  const auto& planner = report.find("planners")->asArray().at(0);
-  EXPECT_EQ(planner.find("solved")->asInteger(), 0);
+  const auto report = Json::parse(rb::makeJsonReport("narrow2d", 3, 0.5, {none}).dump());
+  const auto& planner = report.at("planners").at(0);
+  EXPECT_EQ(planner.at("solved").get<std::int64_t>(), 0);
   for (const char* key : {"time_median_s", "time_mean_s", "length_median", "qsmt_median", "cc_median"})
-    EXPECT_TRUE(planner.find(key)->isNull()) << key;
-  EXPECT_EQ(report.find("time_limit")->type(), rb::JsonValue::Type::REAL);
+    EXPECT_TRUE(planner.at(key).is_null()) << key;
+  EXPECT_TRUE(report.at("time_limit").is_number_float());
+}
+
+TEST(BenchJson, WritesRealsWithAPointSoThatReadersTypeThemAsFloats) {
+  rb::PlannerSummary one;
+  one.name = "rrt";
+  one.runs = 30;
+  one.solved = 30;
+  one.timeMedian = 12.0;
+  one.timeMean = std::numeric_limits<double>::quiet_NaN();
+  const std::string text = rb::makeJsonReport("narrow2d", 30, 30.0, {one}).dump(2);
+  EXPECT_NE(text.find("\"time_limit\": 30.0"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"runs\": 30,"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"time_median_s\": 12.0"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"time_mean_s\": null"), std::string::npos) << "JSON has no NaN: " << text;
+  EXPECT_LT(text.find("\"problem\""), text.find("\"planners\"")) << "keys in the schema's order";
 }
 
 TEST(BenchOptions, ParsesTheFlags) {

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <ompl/base/ScopedState.h>
 
 #include <algorithm>
@@ -25,12 +27,11 @@
 #include "common/problems/SceneLoader.h"
 #include "tests/benchmarks/BenchmarkRunner.h"
 #include "tests/benchmarks/ContinuousRecheck.h"
-#include "tests/benchmarks/Json.h"
 #include "common/tools/MatrixPathFile.h"
 
 namespace fs = std::filesystem;
 namespace rb = rmpd::bench;
-using Type = rb::JsonValue::Type;
+using Json = nlohmann::ordered_json;
 
 namespace {
 
@@ -91,12 +92,12 @@ class BenchSmoke : public ::testing::TestWithParam<SmokeCase> {
   fs::path dir_;
 };
 
-void expectKeys(const rb::JsonValue& object, const std::set<std::string>& keys, const std::string& what) {
-  ASSERT_EQ(object.type(), Type::OBJECT) << what;
+void expectKeys(const Json& object, const std::set<std::string>& keys, const std::string& what) {
+  ASSERT_TRUE(object.is_object()) << what;
   std::set<std::string> seen;
-  for (const auto& member : object.asObject()) {
-    EXPECT_TRUE(keys.count(member.first)) << what << " has an unexpected key '" << member.first << "'";
-    EXPECT_TRUE(seen.insert(member.first).second) << what << " repeats '" << member.first << "'";
+  for (const auto& member : object.items()) {
+    EXPECT_TRUE(keys.count(member.key())) << what << " has an unexpected key '" << member.key() << "'";
+    EXPECT_TRUE(seen.insert(member.key()).second) << what << " repeats '" << member.key() << "'";
   }
   for (const auto& key : keys) EXPECT_TRUE(seen.count(key)) << what << " lacks '" << key << "'";
 }
@@ -137,15 +138,15 @@ TEST_P(BenchSmoke, WritesTheReportLogPlotAndValidPaths) {
   ASSERT_EQ(runBench(), 0) << readFile(dir_ / "stderr.txt");
 
   // The JSON schema of the benchmark issue, key for key and type for type.
-  const auto report = rb::JsonValue::parse(readFile(dir_ / "report.json"));
+  const auto report = Json::parse(readFile(dir_ / "report.json"));
   expectKeys(report, {"problem", "runs", "time_limit", "planners"}, "report");
   ASSERT_FALSE(HasFailure());
-  EXPECT_EQ(report.find("problem")->asString(), problemName);
-  ASSERT_EQ(report.find("runs")->type(), Type::INTEGER);
-  EXPECT_EQ(report.find("runs")->asInteger(), kRuns);
-  ASSERT_EQ(report.find("time_limit")->type(), Type::REAL);
-  EXPECT_DOUBLE_EQ(report.find("time_limit")->asNumber(), timeLimit);
-  const auto& planners = report.find("planners")->asArray();
+  EXPECT_EQ(report.at("problem").get<std::string>(), problemName);
+  ASSERT_TRUE(report.at("runs").is_number_integer());
+  EXPECT_EQ(report.at("runs").get<std::int64_t>(), kRuns);
+  ASSERT_TRUE(report.at("time_limit").is_number_float());
+  EXPECT_DOUBLE_EQ(report.at("time_limit").get<double>(), timeLimit);
+  const auto& planners = report.at("planners");
   ASSERT_EQ(planners.size(), plannerCount());
 
   const auto description = rmpd::loadScene(problemName);
@@ -158,45 +159,45 @@ TEST_P(BenchSmoke, WritesTheReportLogPlotAndValidPaths) {
                          "paths_failing_recheck"},
                "planner entry");
     ASSERT_FALSE(HasFailure());
-    ASSERT_EQ(planner.find("name")->type(), Type::STRING);
-    const std::string name = planner.find("name")->asString();
-    ASSERT_EQ(planner.find("runs")->type(), Type::INTEGER) << name;
-    ASSERT_EQ(planner.find("solved")->type(), Type::INTEGER) << name;
-    EXPECT_EQ(planner.find("runs")->asInteger(), kRuns) << name;
-    const auto solved = planner.find("solved")->asInteger();
+    ASSERT_TRUE(planner.at("name").is_string());
+    const std::string name = planner.at("name").get<std::string>();
+    ASSERT_TRUE(planner.at("runs").is_number_integer()) << name;
+    ASSERT_TRUE(planner.at("solved").is_number_integer()) << name;
+    EXPECT_EQ(planner.at("runs").get<std::int64_t>(), kRuns) << name;
+    const auto solved = planner.at("solved").get<std::int64_t>();
     EXPECT_GE(solved, 0) << name;
     EXPECT_LE(solved, kRuns) << name;
     // Times count every run (an unsolved one at the limit), so they are there even without a solution.
     for (const char* key : {"time_median_s", "time_mean_s", "time_slowest_s"}) {
-      ASSERT_EQ(planner.find(key)->type(), Type::REAL) << name << "." << key;
-      EXPECT_GT(planner.find(key)->asNumber(), 0.0) << name << "." << key;
+      ASSERT_TRUE(planner.at(key).is_number_float()) << name << "." << key;
+      EXPECT_GT(planner.at(key).get<double>(), 0.0) << name << "." << key;
     }
     // Bitmaps have no distance queries, so no clearance; the mesh scenes always do.
     const bool hasDistances = problemName != "narrow2d";
     if (solved > 0 && hasDistances) {
-      ASSERT_EQ(planner.find("clearance_min_median")->type(), Type::REAL) << name;
-      EXPECT_GT(planner.find("clearance_min_median")->asNumber(), 0.0) << name << ": a proved path keeps off the walls";
+      ASSERT_TRUE(planner.at("clearance_min_median").is_number_float()) << name;
+      EXPECT_GT(planner.at("clearance_min_median").get<double>(), 0.0) << name << ": a proved path keeps off the walls";
     } else {
-      EXPECT_TRUE(planner.find("clearance_min_median")->isNull()) << name;
+      EXPECT_TRUE(planner.at("clearance_min_median").is_null()) << name;
     }
     for (const char* key : {"length_median", "qsmt_median", "cc_median", "cc_post_median", "cc_proof_median"}) {
-      const auto* value = planner.find(key);
+      const auto* value = &planner.at(key);
       if (solved == 0) {
-        EXPECT_TRUE(value->isNull()) << name << "." << key << " must be null without a solved run";
+        EXPECT_TRUE(value->is_null()) << name << "." << key << " must be null without a solved run";
       } else {
-        ASSERT_EQ(value->type(), Type::REAL) << name << "." << key;
-        EXPECT_TRUE(std::isfinite(value->asNumber())) << name << "." << key;
-        EXPECT_GE(value->asNumber(), 0.0) << name << "." << key;
+        ASSERT_TRUE(value->is_number_float()) << name << "." << key;
+        EXPECT_TRUE(std::isfinite(value->get<double>())) << name << "." << key;
+        EXPECT_GE(value->get<double>(), 0.0) << name << "." << key;
       }
     }
     // The bench re-checks every solved mesh path itself; only OMPL.app's sampled paths may fail it.
     const bool sampledBaseline = name == "ompl-rrtconnect";
-    EXPECT_EQ(planner.find("paths_rechecked")->asInteger(), hasDistances ? solved : 0) << name;
+    EXPECT_EQ(planner.at("paths_rechecked").get<std::int64_t>(), hasDistances ? solved : 0) << name;
     if (!sampledBaseline) {
-      EXPECT_EQ(planner.find("paths_failing_recheck")->asInteger(), 0) << name;
+      EXPECT_EQ(planner.at("paths_failing_recheck").get<std::int64_t>(), 0) << name;
     }
     if (solved > 0) {
-      EXPECT_GE(planner.find("cc_median")->asNumber(), 1.0) << name;
+      EXPECT_GE(planner.at("cc_median").get<double>(), 1.0) << name;
     }
 
     // One saved path per solved run, and each one valid.

@@ -6,7 +6,6 @@ add_library(rmpd_benchmarks
   ContinuousRecheck.cpp
   BenchmarkRunner.cpp
   HtmlPlot.cpp
-  Json.cpp
   JsonReport.cpp
   OmplBenchmarkLog.cpp
   PlannerSummary.cpp
@@ -17,7 +16,7 @@ add_library(rmpd_benchmarks
 add_library(rmpd::benchmarks ALIAS rmpd_benchmarks)
 target_include_directories(rmpd_benchmarks PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rmpd_benchmarks
-  PUBLIC rmpd::core rmpd::planners rmpd::tools rmpd::ompl
+  PUBLIC rmpd::core rmpd::planners rmpd::tools rmpd::ompl nlohmann_json::nlohmann_json
   PRIVATE rmpd::geometry rmpd::view fcl Threads::Threads rmpd_warnings)
 
 add_executable(rmpd-bench main.cpp)

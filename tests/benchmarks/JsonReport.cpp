@@ -8,36 +8,36 @@ namespace rmpd::bench {
 
 namespace {
 
-JsonValue orNull(const std::optional<double>& value) { return value ? JsonValue(*value) : JsonValue(nullptr); }
+Json orNull(const std::optional<double>& value) { return value ? Json(*value) : Json(nullptr); }
 
 }  // namespace
 
-JsonValue makeJsonReport(const std::string& problem, unsigned runs, double timeLimit,
+Json makeJsonReport(const std::string& problem, unsigned runs, double timeLimit,
                          const std::vector<PlannerSummary>& planners) {
-  JsonValue report;
-  report.set("problem", problem);
-  report.set("runs", runs);
-  report.set("time_limit", timeLimit);
-  JsonValue::Array entries;
+  Json report;
+  report["problem"] = problem;
+  report["runs"] = runs;
+  report["time_limit"] = timeLimit;
+  Json entries = Json::array();
   for (const auto& planner : planners) {
-    JsonValue entry;
-    entry.set("name", planner.name);
-    entry.set("runs", planner.runs);
-    entry.set("solved", planner.solved);
-    entry.set("time_median_s", orNull(planner.timeMedian));
-    entry.set("time_mean_s", orNull(planner.timeMean));
-    entry.set("time_slowest_s", orNull(planner.timeSlowest));
-    entry.set("length_median", orNull(planner.lengthMedian));
-    entry.set("qsmt_median", orNull(planner.qsmtMedian));
-    entry.set("cc_median", orNull(planner.ccMedian));
-    entry.set("cc_post_median", orNull(planner.postCcMedian));
-    entry.set("cc_proof_median", orNull(planner.proofCcMedian));
-    entry.set("clearance_min_median", orNull(planner.clearanceMedian));
-    entry.set("paths_rechecked", planner.rechecked);
-    entry.set("paths_failing_recheck", planner.recheckFailures);
+    Json entry;
+    entry["name"] = planner.name;
+    entry["runs"] = planner.runs;
+    entry["solved"] = planner.solved;
+    entry["time_median_s"] = orNull(planner.timeMedian);
+    entry["time_mean_s"] = orNull(planner.timeMean);
+    entry["time_slowest_s"] = orNull(planner.timeSlowest);
+    entry["length_median"] = orNull(planner.lengthMedian);
+    entry["qsmt_median"] = orNull(planner.qsmtMedian);
+    entry["cc_median"] = orNull(planner.ccMedian);
+    entry["cc_post_median"] = orNull(planner.postCcMedian);
+    entry["cc_proof_median"] = orNull(planner.proofCcMedian);
+    entry["clearance_min_median"] = orNull(planner.clearanceMedian);
+    entry["paths_rechecked"] = planner.rechecked;
+    entry["paths_failing_recheck"] = planner.recheckFailures;
     entries.push_back(std::move(entry));
   }
-  report.set("planners", std::move(entries));
+  report["planners"] = std::move(entries);
   return report;
 }
 

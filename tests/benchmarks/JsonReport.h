@@ -3,17 +3,21 @@
 #include <string>
 #include <vector>
 
-#include "tests/benchmarks/Json.h"
+#include <nlohmann/json.hpp>
+
 #include "tests/benchmarks/PlannerSummary.h"
 
 namespace rmpd::bench {
 
-/** The --json report, exactly the keys the benchmark issue specifies:
+/** The --json report (nlohmann's ordered_json, so that its keys come in this order; reals are written
+ * with a point, so that readers such as Python's json module type "30.0" as a float):
  * {"problem": str, "runs": int, "time_limit": float, "planners": [{"name": str, "runs": int,
- *  "solved": int, "time_median_s": float|null, "time_mean_s": float|null, "length_median": float|null,
- *  "qsmt_median": float|null, "cc_median": float|null}]}
+ *  "solved": int, "time_median_s", "time_mean_s", "time_slowest_s", "length_median", "qsmt_median",
+ *  "cc_median", "cc_post_median", "cc_proof_median", "clearance_min_median": float|null,
+ *  "paths_rechecked": int, "paths_failing_recheck": int}]}
  * `problem` is the --problem argument as given, so the report names what to re-run. */
-JsonValue makeJsonReport(const std::string& problem, unsigned runs, double timeLimit,
+using Json = nlohmann::ordered_json;
+Json makeJsonReport(const std::string& problem, unsigned runs, double timeLimit,
                          const std::vector<PlannerSummary>& planners);
 
 /** Throws std::runtime_error naming the file when it cannot be written. */

@@ -48,7 +48,7 @@ void writeOutputs(const BenchOptions& options, const SceneDescription& scene, co
   std::vector<PlannerSummary> summaries;
   for (const auto& planner : results) summaries.push_back(summarize(planner));
   if (!options.jsonFile.empty())
-    writeTextFile(options.jsonFile, makeJsonReport(options.problem, options.runs, timeLimit, summaries).dump());
+    writeTextFile(options.jsonFile, makeJsonReport(options.problem, options.runs, timeLimit, summaries).dump(2));
   if (!options.logFile.empty()) writeOmplBenchmarkLog(options.logFile, problem, info, results);
   if (!options.plotFile.empty()) {
     PlotInput plot;
