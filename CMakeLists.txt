@@ -52,8 +52,7 @@ target_link_libraries(rmpd_ompl INTERFACE ${OMPL_LIBRARIES})
 add_library(rmpd::ompl ALIAS rmpd_ompl)
 
 add_subdirectory(common)
-# No DDS in these two: the benchmark's HTML plot uses the viewer too.
-add_subdirectory(client/json)
+# No DDS here: the benchmark's HTML plot uses the viewer too.
 add_subdirectory(client/view)
 if(RMPD_BUILD_SERVICE)
   find_package(CycloneDDS REQUIRED)

@@ -1,5 +1,4 @@
 # rmpd::client — the C++ client library of rmpd servers (rmpd::Client), over rmpd::idl.
-#   json/     the one JSON writer of the CLI and the viewer (added by the top CMakeLists: no DDS)
 #   view/     the 3D viewer's page (three.js bundled from viewer/): `rmpd view`, `rmpd-bench --plot
 #             F.html` (added by the top CMakeLists: no DDS)
 #   cli/      the `rmpd` command-line client

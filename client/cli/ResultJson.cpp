@@ -1,85 +1,65 @@
 #include "client/cli/ResultJson.h"
 
-#include "client/json/JsonWriter.h"
+#include <nlohmann/json.hpp>
 
 namespace rmpd {
 
+namespace {
+
+// Ordered: the keys come in the order the README documents them.
+using Json = nlohmann::ordered_json;
+
+Json planJson(const std::string& status, const std::string& message, const std::vector<std::vector<double>>& path,
+              double length, double qsmt, std::uint64_t collisionChecks, double planningTime, unsigned instances,
+              std::uint64_t sceneVersion, const std::string& server) {
+  Json json;
+  json["status"] = status;
+  json["message"] = message;
+  json["path"] = path.empty() ? Json::array() : Json(path);
+  json["length"] = length;
+  json["qsmt"] = qsmt;
+  json["collision_checks"] = collisionChecks;
+  json["planning_time_s"] = planningTime;
+  json["instances"] = instances;
+  json["scene_version"] = sceneVersion;
+  json["server"] = server;
+  return json;
+}
+
+}  // namespace
+
 std::string planResultJson(const msg::PlanResult& result) {
-  JsonWriter json;
-  json.beginObject();
-  json.key("status").value(msg::toString(result.status));
-  json.key("message").value(result.message);
-  json.key("path").beginArray();
-  for (const auto& state : result.path) {
-    json.beginArray();
-    for (const double v : state) json.value(v);
-    json.endArray();
-  }
-  json.endArray();
-  json.key("length").value(result.length);
-  json.key("qsmt").value(result.qsmt);
-  json.key("collision_checks").value(result.collisionChecks);
-  json.key("planning_time_s").value(result.planningTime);
-  json.key("instances").value(result.instancesRun);
-  json.key("scene_version").value(result.sceneVersion);
-  json.key("server").value(result.serverId);
-  json.endObject();
-  return json.str();
+  return planJson(msg::toString(result.status), result.message, result.path, result.length, result.qsmt,
+                  result.collisionChecks, result.planningTime, result.instancesRun, result.sceneVersion,
+                  result.serverId)
+      .dump();
 }
 
 std::string planFailureJson(const std::string& status, const std::string& message) {
-  JsonWriter json;
-  json.beginObject();
-  json.key("status").value(status);
-  json.key("message").value(message);
-  json.key("path").beginArray().endArray();
-  json.key("length").value(0.0);
-  json.key("qsmt").value(0.0);
-  json.key("collision_checks").value(0);
-  json.key("planning_time_s").value(0.0);
-  json.key("instances").value(0);
-  json.key("scene_version").value(0);
-  json.key("server").value("");
-  json.endObject();
-  return json.str();
+  return planJson(status, message, {}, 0.0, 0.0, 0, 0.0, 0, 0, "").dump();
 }
 
 std::string serversJson(const std::vector<msg::ServerStatus>& servers) {
-  JsonWriter json;
-  json.beginObject();
-  json.key("servers").beginArray();
+  Json list = Json::array();
   for (const auto& server : servers) {
-    json.beginObject();
-    json.key("server_id").value(server.serverId);
-    json.key("threads").value(server.threads);
-    json.key("cores").value(server.cores);
-    json.key("queue_depth").value(server.queueDepth);
-    json.key("queue_capacity").value(server.queueCapacity);
-    json.key("active_requests").value(server.activeRequests);
-    json.key("requests_served").value(server.requestsServed);
-    json.key("scenes").beginArray();
-    for (const auto& scene : server.scenes) {
-      json.beginObject();
-      json.key("name").value(scene.name);
-      json.key("version").value(scene.version);
-      json.key("ready").value(scene.ready);
-      json.endObject();
-    }
-    json.endArray();
-    json.key("rejected_scenes").beginArray();
-    for (const auto& rejection : server.rejectedScenes) {
-      json.beginObject();
-      json.key("name").value(rejection.name);
-      json.key("version").value(rejection.version);
-      json.key("reason").value(rejection.reason);
-      json.endObject();
-    }
-    json.endArray();
-    json.endObject();
+    Json entry;
+    entry["server_id"] = server.serverId;
+    entry["threads"] = server.threads;
+    entry["cores"] = server.cores;
+    entry["queue_depth"] = server.queueDepth;
+    entry["queue_capacity"] = server.queueCapacity;
+    entry["active_requests"] = server.activeRequests;
+    entry["requests_served"] = server.requestsServed;
+    entry["scenes"] = Json::array();
+    for (const auto& scene : server.scenes)
+      entry["scenes"].push_back(Json{{"name", scene.name}, {"version", scene.version}, {"ready", scene.ready}});
+    entry["rejected_scenes"] = Json::array();
+    for (const auto& rejection : server.rejectedScenes)
+      entry["rejected_scenes"].push_back(
+          Json{{"name", rejection.name}, {"version", rejection.version}, {"reason", rejection.reason}});
+    list.push_back(std::move(entry));
   }
-  json.endArray();
-  json.endObject();
-  return json.str();
+  return Json{{"servers", std::move(list)}}.dump();
 }
 
 }  // namespace rmpd

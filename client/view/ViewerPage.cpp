@@ -5,7 +5,8 @@
 #include <sstream>
 #include <string_view>
 
-#include "client/json/JsonWriter.h"
+#include <nlohmann/json.hpp>
+
 #include "common/core/SpaceKind.h"
 
 namespace rmpd {
@@ -14,6 +15,8 @@ namespace rmpd {
 extern const char* const kViewerBundle;
 
 namespace {
+
+using Json = nlohmann::ordered_json;
 
 std::string base64(const void* data, std::size_t size) {
   static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -35,7 +38,7 @@ std::string base64(const void* data, std::size_t size) {
 // Little-endian, as typed arrays read them on every platform the viewer runs on.
 static_assert(sizeof(float) == 4);
 
-void writeMesh(JsonWriter& json, const TriangleMesh& mesh) {
+Json meshJson(const TriangleMesh& mesh) {
   std::vector<float> vertices;
   vertices.reserve(mesh.vertices.size() * 3);
   for (const auto& v : mesh.vertices)
@@ -44,50 +47,32 @@ void writeMesh(JsonWriter& json, const TriangleMesh& mesh) {
   indices.reserve(mesh.triangles.size() * 3);
   for (const auto& t : mesh.triangles)
     for (int a = 0; a < 3; ++a) indices.push_back(static_cast<std::uint32_t>(t[a]));
-  json.beginObject();
-  json.key("vertices").value(base64(vertices.data(), vertices.size() * sizeof(float)));
-  json.key("indices").value(base64(indices.data(), indices.size() * sizeof(std::uint32_t)));
-  json.endObject();
+  return Json{{"vertices", base64(vertices.data(), vertices.size() * sizeof(float))},
+              {"indices", base64(indices.data(), indices.size() * sizeof(std::uint32_t))}};
 }
 
 std::string sceneJson(const SceneDescription& scene, const std::vector<ViewerPath>& paths) {
-  JsonWriter json;
-  json.beginObject();
-  json.key("name").value(scene.name);
-  json.key("space").value(toString(scene.space));
+  Json json;
+  json["name"] = scene.name;
+  json["space"] = toString(scene.space);
   if (scene.space == SpaceKind::R2) {
     const OccupancyGrid& b = scene.bitmap;
-    json.key("bitmap").beginObject();
-    json.key("width").value(b.width).key("height").value(b.height);
-    json.key("cellSize").value(b.cellSize).key("originX").value(b.originX).key("originY").value(b.originY);
-    json.key("occupied").value(base64(b.occupied.data(), b.occupied.size()));
-    json.endObject();
+    json["bitmap"] = Json{{"width", b.width},     {"height", b.height},   {"cellSize", b.cellSize},
+                          {"originX", b.originX}, {"originY", b.originY}, {"occupied", base64(b.occupied.data(), b.occupied.size())}};
   } else {
-    json.key("environment");
-    writeMesh(json, scene.environment);
-    json.key("robot").beginArray();
-    for (const auto& part : scene.robot) writeMesh(json, part);
-    json.endArray();
+    json["environment"] = meshJson(scene.environment);
+    json["robot"] = Json::array();
+    for (const auto& part : scene.robot) json["robot"].push_back(meshJson(part));
   }
-  json.key("paths").beginArray();
+  json["paths"] = Json::array();
   for (const auto& path : paths) {
-    json.beginObject();
-    json.key("name").value(path.name);
-    json.key("states").beginArray();
-    for (const auto& state : path.states) {
-      json.beginArray();
-      for (double v : state) json.value(v);
-      json.endArray();
-    }
-    json.endArray();
-    json.key("numbers").beginObject();
-    for (const auto& [key, value] : path.numbers) json.key(key).value(value);
-    json.endObject();
-    json.endObject();
+    Json numbers = Json::object();
+    for (const auto& [key, value] : path.numbers) numbers[key] = value;
+    json["paths"].push_back(Json{{"name", path.name},
+                                 {"states", path.states.empty() ? Json::array() : Json(path.states)},
+                                 {"numbers", std::move(numbers)}});
   }
-  json.endArray();
-  json.endObject();
-  return json.str();
+  return json.dump();
 }
 
 /** Text inside <script> must not end the element: "</script" becomes "<\/script", the same string in

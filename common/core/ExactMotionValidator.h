@@ -5,8 +5,8 @@
 namespace rmpd {
 
 /** A motion validator whose answer does not depend on a resolution (e.g. a cell traversal on a
- * bitmap). Refining it would only repeat checks it has made, so RefinedMotionValidator leaves it
- * alone. */
+ * bitmap). Proving its motions again would only repeat checks it has made, so
+ * ScopedCertifiedMotions keeps it in place of the continuous proof (CertifiedMotions.cpp). */
 class ExactMotionValidator : public ompl::base::MotionValidator {
  public:
   using MotionValidator::MotionValidator;

@@ -3,13 +3,11 @@
 # other test run on the machine. Plus the CLI's parsing and output (no DDS, fast).
 add_executable(test_cli
   CliTest.cpp
-  JsonValue.cpp
 )
-target_link_libraries(test_cli PRIVATE rmpd::cli GTest::gtest_main rmpd_warnings)
+target_link_libraries(test_cli PRIVATE rmpd::cli nlohmann_json::nlohmann_json GTest::gtest_main rmpd_warnings)
 gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
 
 add_executable(test_integration
-  JsonValue.cpp
   PathCheck.cpp
   Service.cpp
   ServiceBadInputTest.cpp
@@ -24,7 +22,7 @@ add_executable(test_integration
   ViewerTest.cpp
   WalledOffScene.cpp
 )
-target_link_libraries(test_integration PRIVATE rmpd::client rmpd::cli rmpd::problems rmpd::benchmarks rmpd::tools GTest::gtest_main rmpd_warnings)
+target_link_libraries(test_integration PRIVATE rmpd::client rmpd::cli rmpd::problems rmpd::benchmarks rmpd::tools nlohmann_json::nlohmann_json GTest::gtest_main rmpd_warnings)
 target_compile_definitions(test_integration PRIVATE
   RMPD_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   RMPD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -7,17 +7,16 @@
 #include <limits>
 
 #include "client/cli/CliArguments.h"
-#include "client/json/JsonWriter.h"
 #include "common/tools/MatrixPathFile.h"
 #include "client/cli/ResultJson.h"
-#include "tests/integration/JsonValue.h"
+#include "tests/integration/Json.h"
 
 namespace {
 
 using rmpd::CliArguments;
 using rmpd::parseCliArguments;
 using rmpd::UsageError;
-using rmpd::test::JsonValue;
+using rmpd::test::Json;
 using rmpd::test::parseJson;
 
 std::string usageMessage(const std::vector<std::string>& args) {
@@ -120,31 +119,6 @@ TEST(CliArguments, NamesTheProblemInEveryUsageError) {
   EXPECT_NE(usageMessage({"plan", "--scene", "s", "--bogus"}).find("'--bogus'"), std::string::npos);
 }
 
-TEST(JsonWriter, EscapesAndKeepsNumbersExact) {
-  rmpd::JsonWriter json;
-  json.beginObject();
-  json.key("s").value("a\"b\\c\n\x01");
-  json.key("x").value(0.1);
-  json.key("i").value(std::uint64_t{18446744073709551615u});
-  json.key("one").value(1.0);
-  json.key("nan").value(std::numeric_limits<double>::quiet_NaN());
-  json.key("a").beginArray().value(true).value(false).endArray();
-  json.endObject();
-  EXPECT_EQ(json.str(),
-            R"({"s": "a\"b\\c\n\u0001", "x": 0.1, "i": 18446744073709551615, "one": 1.0, "nan": null, )"
-            R"("a": [true, false]})");
-  const JsonValue v = parseJson(json.str());
-  EXPECT_EQ(v.at("s").text, "a\"b\\c\n\x01");
-  EXPECT_EQ(v.at("x").number, 0.1);
-}
-
-TEST(JsonWriter, RejectsMisuse) {
-  rmpd::JsonWriter json;
-  json.beginObject();
-  EXPECT_THROW(json.value(1), std::logic_error);
-  EXPECT_THROW(json.str(), std::logic_error);
-}
-
 TEST(ResultJson, HasExactlyTheAcceptanceKeysWithTheirTypes) {
   rmpd::msg::PlanResult r;
   r.status = rmpd::msg::PlanStatus::SOLVED;
@@ -157,23 +131,23 @@ TEST(ResultJson, HasExactlyTheAcceptanceKeysWithTheirTypes) {
   r.instancesRun = 4;
   r.sceneVersion = 1765000000000;
   r.serverId = "srv-1";
-  const JsonValue v = parseJson(rmpd::planResultJson(r));
-  EXPECT_EQ(v.keys(),
+  const Json v = parseJson(rmpd::planResultJson(r));
+  EXPECT_EQ(rmpd::test::keysOf(v),
             (std::vector<std::string>{"collision_checks", "instances", "length", "message", "path",
                                       "planning_time_s", "qsmt", "scene_version", "server", "status"}));
-  EXPECT_EQ(v.at("status").text, "SOLVED");
-  ASSERT_EQ(v.at("path").kind, JsonValue::Kind::ARRAY);
-  ASSERT_EQ(v.at("path").array->size(), 2u);
-  EXPECT_EQ((*(*v.at("path").array)[1].array)[1].number, 0.5);
-  EXPECT_EQ(v.at("length").kind, JsonValue::Kind::REAL);
-  EXPECT_EQ(v.at("qsmt").kind, JsonValue::Kind::REAL);
-  EXPECT_EQ(v.at("planning_time_s").kind, JsonValue::Kind::REAL);
-  EXPECT_EQ(v.at("collision_checks").kind, JsonValue::Kind::INTEGER);
-  EXPECT_EQ(v.at("instances").kind, JsonValue::Kind::INTEGER);
-  EXPECT_EQ(v.at("scene_version").kind, JsonValue::Kind::INTEGER);
-  EXPECT_EQ(v.at("scene_version").number, 1765000000000.0);
-  EXPECT_EQ(v.at("server").text, "srv-1");
-  EXPECT_EQ(parseJson(rmpd::planFailureJson("UNAVAILABLE", "no server")).keys(), v.keys());
+  EXPECT_EQ(v.at("status").get<std::string>(), "SOLVED");
+  ASSERT_TRUE(v.at("path").is_array());
+  ASSERT_EQ(v.at("path").size(), 2u);
+  EXPECT_EQ(v.at("path")[1][1].get<double>(), 0.5);
+  EXPECT_TRUE(v.at("length").is_number_float());
+  EXPECT_TRUE(v.at("qsmt").is_number_float());
+  EXPECT_TRUE(v.at("planning_time_s").is_number_float());
+  EXPECT_TRUE(v.at("collision_checks").is_number_integer());
+  EXPECT_TRUE(v.at("instances").is_number_integer());
+  EXPECT_TRUE(v.at("scene_version").is_number_integer());
+  EXPECT_EQ(v.at("scene_version").get<double>(), 1765000000000.0);
+  EXPECT_EQ(v.at("server").get<std::string>(), "srv-1");
+  EXPECT_EQ(rmpd::test::keysOf(parseJson(rmpd::planFailureJson("UNAVAILABLE", "no server"))), rmpd::test::keysOf(v));
 }
 
 TEST(ResultJson, ListsServersAndScenes) {
@@ -181,12 +155,12 @@ TEST(ResultJson, ListsServersAndScenes) {
   s.serverId = "a";
   s.scenes = {{"wallhole", 5, true}};
   s.rejectedScenes = {{"broken", 2, "environment has no triangles"}};
-  const JsonValue v = parseJson(rmpd::serversJson({s}));
-  const JsonValue& server = (*v.at("servers").array)[0];
-  EXPECT_EQ(server.at("server_id").text, "a");
-  EXPECT_EQ((*server.at("scenes").array)[0].at("version").number, 5.0);
-  EXPECT_TRUE((*server.at("scenes").array)[0].at("ready").boolean);
-  EXPECT_EQ((*server.at("rejected_scenes").array)[0].at("reason").text, "environment has no triangles");
+  const Json v = parseJson(rmpd::serversJson({s}));
+  const Json& server = v.at("servers")[0];
+  EXPECT_EQ(server.at("server_id").get<std::string>(), "a");
+  EXPECT_EQ(server.at("scenes")[0].at("version").get<double>(), 5.0);
+  EXPECT_TRUE(server.at("scenes")[0].at("ready").get<bool>());
+  EXPECT_EQ(server.at("rejected_scenes")[0].at("reason").get<std::string>(), "environment has no triangles");
 }
 
 TEST(PathFile, RoundTripsAtFullPrecision) {

@@ -1,5 +1,7 @@
 #include "tests/integration/Service.h"
 
+#include "tests/integration/Json.h"
+
 #include <unistd.h>
 
 #include <chrono>
@@ -13,6 +15,22 @@
 namespace rmpd::test {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+/** Whether `rmpd status --json` output lists the server `id`. */
+bool listsServer(const std::string& statusJson, const std::string& id) {
+  try {
+    const Json status = parseJson(statusJson);
+    for (const auto& server : status.at("servers"))
+      if (server.at("server_id").get<std::string>() == id) return true;
+  } catch (const std::exception&) {
+    // not (yet) a status document
+  }
+  return false;
+}
+
+}  // namespace
 
 Service::Service(int domain, const std::string& testName) : domain_(domain) {
   std::string pattern = (fs::temp_directory_path() / ("rmpd-it-" + testName + "-XXXXXX")).string();
@@ -84,13 +102,15 @@ void Service::startFleetServer(const std::string& id, int threads, const std::ve
   argv.insert(argv.end(), extraArgs.begin(), extraArgs.end());
   fleet_[id] = std::make_unique<ChildProcess>(argv, env_, workDir_ + "/" + id + ".log");
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  CommandResult status;
   while (std::chrono::steady_clock::now() < deadline && fleet_[id]->running()) {
-    const CommandResult status = cli({"status", "--json", "--wait", "10"}, 20.0);
-    if (status.exitCode == 0 && status.out.find("\"server_id\": \"" + id + "\"") != std::string::npos) return;
+    status = cli({"status", "--json", "--wait", "10"}, 20.0);
+    if (status.exitCode == 0 && listsServer(status.out, id)) return;
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
   throw std::runtime_error("rmpd-server " + id + " did not come up on domain " + std::to_string(domain_) +
-                           "; its log:\n" + fleetServerLog(id));
+                           "; the last `rmpd status --json` said:\n" + status.out + status.err + "its log:\n" +
+                           fleetServerLog(id));
 }
 
 void Service::stopFleetServer(const std::string& id) {

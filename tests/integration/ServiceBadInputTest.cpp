@@ -220,7 +220,7 @@ TEST_F(ServiceBadInput, MalformedScenesAreRejectedAndTheServerGoesOn) {
 TEST_F(ServiceBadInput, TheCliShowsTheServersVerdict) {
   const auto unknown = service_->cli({"plan", "--scene", "nowhere", "--json"});
   EXPECT_EQ(unknown.exitCode, 1);
-  EXPECT_NE(unknown.out.find("\"status\": \"UNKNOWN_SCENE\""), std::string::npos) << unknown.out;
+  EXPECT_NE(unknown.out.find("\"status\":\"UNKNOWN_SCENE\""), std::string::npos) << unknown.out;
   const auto dimension = service_->cli({"plan", "--scene", "wallhole", "--start", "0 0", "--goal", "1 1"});
   EXPECT_EQ(dimension.exitCode, 1);
   EXPECT_NE(dimension.out.find("BAD_REQUEST"), std::string::npos) << dimension.out;

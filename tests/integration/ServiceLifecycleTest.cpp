@@ -9,7 +9,7 @@
 #include <thread>
 
 #include "client/Client.h"
-#include "tests/integration/JsonValue.h"
+#include "tests/integration/Json.h"
 #include "tests/integration/Service.h"
 #include "tests/integration/Subprocess.h"
 #include "tests/integration/WalledOffScene.h"
@@ -71,7 +71,7 @@ TEST(ServiceLifecycle, ACancelStopsARunningRequestPromptly) {
   std::ifstream in(out);
   std::stringstream text;
   text << in.rdbuf();
-  EXPECT_NE(text.str().find("\"status\": \"CANCELLED\""), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("\"status\":\"CANCELLED\""), std::string::npos) << text.str();
 }
 
 TEST(ServiceLifecycle, AServerStartedAfterASceneWasPublishedStillReceivesIt) {
@@ -98,7 +98,7 @@ TEST(ServiceLifecycle, AServerKilledWithSigkillServesItsScenesAgainAfterARestart
   service.startServer(2);
   ASSERT_EQ(service.cli({"scene", "put", "builtin:corridor"}).exitCode, 0) << service.serverLog();
   const auto before = rmpd::test::parseJson(service.cli({"plan", "--scene", "corridor", "--json"}).out);
-  ASSERT_EQ(before.at("status").text, "SOLVED") << before.at("message").text;
+  ASSERT_EQ(before.at("status").get<std::string>(), "SOLVED") << before.at("message").get<std::string>();
 
   service.killServer();
   // Nobody holds the scene now but the dead server's state dir: the uploading CLI has exited.
@@ -106,9 +106,9 @@ TEST(ServiceLifecycle, AServerKilledWithSigkillServesItsScenesAgainAfterARestart
   const auto after = service.cli({"plan", "--scene", "corridor", "--json", "--wait", "20"});
   ASSERT_EQ(after.exitCode, 0) << after.out << after.err << "\nserver log:\n" << service.serverLog();
   const auto json = rmpd::test::parseJson(after.out);
-  EXPECT_EQ(json.at("status").text, "SOLVED");
-  EXPECT_EQ(json.at("scene_version").number, before.at("scene_version").number);
-  EXPECT_NE(json.at("server").text, "") << "answered by the restarted server";
+  EXPECT_EQ(json.at("status").get<std::string>(), "SOLVED");
+  EXPECT_EQ(json.at("scene_version").get<double>(), before.at("scene_version").get<double>());
+  EXPECT_NE(json.at("server").get<std::string>(), "") << "answered by the restarted server";
 }
 
 TEST(ServiceLifecycle, TheSceneStoreKeepsAWholeVersionThroughKillsDuringUploads) {
@@ -138,12 +138,12 @@ TEST(ServiceLifecycle, TheSceneStoreKeepsAWholeVersionThroughKillsDuringUploads)
   EXPECT_EQ(service.serverLog().find("scene store: skipping"), std::string::npos) << service.serverLog();
   const auto status = rmpd::test::parseJson(service.cli({"status", "--json"}).out);
   bool served = false;
-  for (const auto& scene : *status.at("servers").array->front().at("scenes").array)
-    served |= scene.at("name").text == "churn";
+  for (const auto& scene : status.at("servers").front().at("scenes"))
+    served |= scene.at("name").get<std::string>() == "churn";
   ASSERT_TRUE(served) << "version 1 was ready before the first kill; nothing may lose it:\n" << service.serverLog();
   const auto plan = service.cli({"plan", "--scene", "churn", "--json", "--wait", "20"});
   ASSERT_EQ(plan.exitCode, 0) << plan.out << plan.err << service.serverLog();
-  EXPECT_EQ(rmpd::test::parseJson(plan.out).at("status").text, "SOLVED");
+  EXPECT_EQ(rmpd::test::parseJson(plan.out).at("status").get<std::string>(), "SOLVED");
 }
 
 TEST(ServiceLifecycle, ARequestPendingOnAServerThatDiesFailsClearlyInsteadOfHanging) {

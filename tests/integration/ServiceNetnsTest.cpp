@@ -14,7 +14,7 @@
 #include <sstream>
 #include <thread>
 
-#include "tests/integration/JsonValue.h"
+#include "tests/integration/Json.h"
 #include "tests/integration/Service.h"
 #include "tests/integration/Subprocess.h"
 
@@ -159,8 +159,8 @@ TEST(ServiceNetns, ServersAndAClientInTwoNamespacesPlanAndFailOverAcrossTheVethP
         cli({"plan", "--scene", "wallhole", "--time", "20", "--seed", std::to_string(i), "--json", "--wait", "30"});
     ASSERT_EQ(plan.exitCode, 0) << plan.out << plan.err << logs();
     const auto json = rmpd::test::parseJson(plan.out);
-    EXPECT_EQ(json.at("status").text, "SOLVED");
-    ++answeredBy[json.at("server").text];
+    EXPECT_EQ(json.at("status").get<std::string>(), "SOLVED");
+    ++answeredBy[json.at("server").get<std::string>()];
   }
   EXPECT_EQ(answeredBy["net-a"] + answeredBy["net-b"], 6);
 
@@ -187,8 +187,8 @@ TEST(ServiceNetns, ServersAndAClientInTwoNamespacesPlanAndFailOverAcrossTheVethP
   }
   ASSERT_FALSE(resultLine.empty()) << text.str() << logs();
   const auto json = rmpd::test::parseJson(resultLine);
-  EXPECT_EQ(json.at("server").text, "net-b") << text.str();
-  EXPECT_NE(json.at("message").text.find("server net-a was lost before answering"), std::string::npos) << text.str();
+  EXPECT_EQ(json.at("server").get<std::string>(), "net-b") << text.str();
+  EXPECT_NE(json.at("message").get<std::string>().find("server net-a was lost before answering"), std::string::npos) << text.str();
 }
 
 }  // namespace

@@ -10,24 +10,24 @@
 #include "client/cli/SceneSource.h"
 #include "common/problems/ProblemBuilder.h"
 #include "common/problems/SceneLoader.h"
-#include "tests/integration/JsonValue.h"
+#include "tests/integration/Json.h"
 #include "tests/integration/PathCheck.h"
 #include "tests/integration/Service.h"
 
 namespace {
 
-using rmpd::test::JsonValue;
+using rmpd::test::Json;
 using rmpd::test::Service;
 
 const std::vector<std::string> kPlanKeys = {
     "collision_checks", "instances", "length",        "message", "path",
     "planning_time_s",  "qsmt",      "scene_version", "server",  "status"};
 
-std::vector<std::vector<double>> pathOf(const JsonValue& json) {
+std::vector<std::vector<double>> pathOf(const Json& json) {
   std::vector<std::vector<double>> path;
-  for (const auto& state : *json.at("path").array) {
+  for (const auto& state : json.at("path")) {
     path.emplace_back();
-    for (const auto& v : *state.array) path.back().push_back(v.number);
+    for (const auto& v : state) path.back().push_back(v.get<double>());
   }
   return path;
 }
@@ -69,14 +69,14 @@ void uploadAndPlan(Service& service, const std::string& spec, const std::string&
   if (!start.empty()) args.insert(args.end(), {"--start", valuesText(start), "--goal", valuesText(goal)});
   const auto plan = service.cli(args, budget + 60.0);
   ASSERT_EQ(plan.exitCode, 0) << plan.out << plan.err << "\nserver log:\n" << service.serverLog();
-  const JsonValue json = rmpd::test::parseJson(plan.out);
-  EXPECT_EQ(json.keys(), kPlanKeys);
-  EXPECT_EQ(json.at("status").text, "SOLVED") << json.at("message").text;
-  EXPECT_GT(json.at("length").number, 0.0);
-  EXPECT_GT(json.at("collision_checks").number, 0.0);
-  EXPECT_EQ(json.at("instances").number, 2.0);
-  EXPECT_GT(json.at("scene_version").number, 0.0);
-  EXPECT_FALSE(json.at("server").text.empty());
+  const Json json = rmpd::test::parseJson(plan.out);
+  EXPECT_EQ(rmpd::test::keysOf(json), kPlanKeys);
+  EXPECT_EQ(json.at("status").get<std::string>(), "SOLVED") << json.at("message").get<std::string>();
+  EXPECT_GT(json.at("length").get<double>(), 0.0);
+  EXPECT_GT(json.at("collision_checks").get<double>(), 0.0);
+  EXPECT_EQ(json.at("instances").get<double>(), 2.0);
+  EXPECT_GT(json.at("scene_version").get<double>(), 0.0);
+  EXPECT_FALSE(json.at("server").get<std::string>().empty());
 
   const auto path = pathOf(json);
   EXPECT_EQ(rmpd::readMatrixPath(pathFile), path) << "--out must hold the path the JSON carries";
@@ -136,13 +136,13 @@ TEST(ServiceScenes, StatusListsTheServerAndItsScenes) {
   ASSERT_EQ(service.cli({"scene", "put", "builtin:narrow2d", "--name", "n2"}).exitCode, 0);
   const auto status = service.cli({"status", "--json"});
   ASSERT_EQ(status.exitCode, 0) << status.err;
-  const JsonValue json = rmpd::test::parseJson(status.out);
-  ASSERT_EQ(json.at("servers").array->size(), 1u);
-  const JsonValue& server = json.at("servers").array->front();
-  EXPECT_EQ(server.at("threads").number, 2.0);
+  const Json json = rmpd::test::parseJson(status.out);
+  ASSERT_EQ(json.at("servers").size(), 1u);
+  const Json& server = json.at("servers").front();
+  EXPECT_EQ(server.at("threads").get<double>(), 2.0);
   bool listed = false;
-  for (const auto& scene : *server.at("scenes").array)
-    listed = listed || (scene.at("name").text == "n2" && scene.at("ready").boolean);
+  for (const auto& scene : server.at("scenes"))
+    listed = listed || (scene.at("name").get<std::string>() == "n2" && scene.at("ready").get<bool>());
   EXPECT_TRUE(listed) << status.out;
 
   const auto text = service.cli({"status"});
@@ -156,14 +156,14 @@ TEST(ServiceScenes, ARePutGetsAHigherVersionAndIsUsed) {
   const auto first = rmpd::test::parseJson(service.cli({"plan", "--scene", "wallhole", "--json"}).out);
   ASSERT_EQ(service.cli({"scene", "put", "builtin:wallhole"}).exitCode, 0);
   const auto second = rmpd::test::parseJson(service.cli({"plan", "--scene", "wallhole", "--json"}).out);
-  EXPECT_GT(second.at("scene_version").number, first.at("scene_version").number);
+  EXPECT_GT(second.at("scene_version").get<double>(), first.at("scene_version").get<double>());
 
   // Planning against the old version now is a mismatch, named as such.
   const auto stale =
       service.cli({"plan", "--scene", "wallhole", "--json", "--scene-version",
-                   std::to_string(static_cast<std::uint64_t>(first.at("scene_version").number))});
+                   std::to_string(static_cast<std::uint64_t>(first.at("scene_version").get<double>()))});
   EXPECT_EQ(stale.exitCode, 1);
-  EXPECT_EQ(rmpd::test::parseJson(stale.out).at("status").text, "SCENE_VERSION_MISMATCH") << stale.out;
+  EXPECT_EQ(rmpd::test::parseJson(stale.out).at("status").get<std::string>(), "SCENE_VERSION_MISMATCH") << stale.out;
 }
 
 TEST(ServiceScenes, TheCliFailsClearlyWithoutAServer) {
@@ -171,9 +171,9 @@ TEST(ServiceScenes, TheCliFailsClearlyWithoutAServer) {
   const auto plan = service.cli({"plan", "--scene", "wallhole", "--json", "--wait", "1"}, 20.0);
   EXPECT_EQ(plan.exitCode, 3);
   EXPECT_NE(plan.err.find("no rmpd server found on DDS domain 175"), std::string::npos) << plan.err;
-  const JsonValue json = rmpd::test::parseJson(plan.out);
-  EXPECT_EQ(json.keys(), kPlanKeys);
-  EXPECT_EQ(json.at("status").text, "UNAVAILABLE");
+  const Json json = rmpd::test::parseJson(plan.out);
+  EXPECT_EQ(rmpd::test::keysOf(json), kPlanKeys);
+  EXPECT_EQ(json.at("status").get<std::string>(), "UNAVAILABLE");
 
   const auto put = service.cli({"scene", "put", "builtin:wallhole", "--wait", "1"}, 20.0);
   EXPECT_EQ(put.exitCode, 3);

@@ -12,7 +12,7 @@
 #include <thread>
 
 #include "client/Client.h"
-#include "tests/integration/JsonValue.h"
+#include "tests/integration/Json.h"
 #include "tests/integration/Service.h"
 #include "tests/integration/Subprocess.h"
 
@@ -85,7 +85,7 @@ TEST(ServiceSecurity, OnlyAuthenticatedParticipantsReachTheServerAndEachOnlyWhat
   ASSERT_EQ(put.exitCode, 0) << put.out << put.err << log();
   const CommandResult plan = secure.cli("client-1", {"plan", "--scene", "wallhole", "--time", "20", "--json"});
   ASSERT_EQ(plan.exitCode, 0) << plan.out << plan.err << log();
-  EXPECT_EQ(rmpd::test::parseJson(plan.out).at("status").text, "SOLVED");
+  EXPECT_EQ(rmpd::test::parseJson(plan.out).at("status").get<std::string>(), "SOLVED");
 
   // Without an identity: no server to be seen, and what it sends reaches none.
   EXPECT_EQ(secure.cli("", {"status", "--wait", "3"}, 20.0).exitCode, 3);
@@ -109,8 +109,8 @@ TEST(ServiceSecurity, OnlyAuthenticatedParticipantsReachTheServerAndEachOnlyWhat
   const CommandResult status = secure.cli("operator", {"status", "--json"});
   ASSERT_EQ(status.exitCode, 0) << status.err;
   const auto servers = rmpd::test::parseJson(status.out).at("servers");
-  ASSERT_TRUE(servers.array && servers.array->size() == 1u) << status.out;
-  EXPECT_EQ(servers.array->front().at("requests_served").number, 1.0) << status.out;
+  ASSERT_TRUE(servers.is_array() && servers.size() == 1u) << status.out;
+  EXPECT_EQ(servers.front().at("requests_served").get<double>(), 1.0) << status.out;
   EXPECT_EQ(log().find("'cage'"), std::string::npos) << log();
 }
 

@@ -12,7 +12,7 @@
 #include "common/problems/ProblemBuilder.h"
 #include "common/problems/SceneLoader.h"
 #include "common/tools/ParallelPlanner.h"
-#include "tests/integration/JsonValue.h"
+#include "tests/integration/Json.h"
 #include "tests/integration/Service.h"
 #include "tests/integration/Subprocess.h"
 
@@ -59,14 +59,14 @@ void viewInBrowser(const std::string& spec, const std::string& name) {
   ASSERT_NE(begin, std::string::npos) << "the page never ran its probe; chromium said:\n" << dom.err;
   const auto start = begin + std::string("<pre id=\"rmpd-probe\">").size();
   const auto probe = rmpd::test::parseJson(dom.out.substr(start, dom.out.find("</pre>", start) - start));
-  const double pixels = probe.at("width").number * probe.at("height").number;
-  EXPECT_GT(probe.at("drawn").number, 0.02 * pixels) << "the canvas is (nearly) blank";
-  EXPECT_GT(probe.at("changed").number, 50.0) << "the robot did not move between two scrubber positions";
-  EXPECT_TRUE(probe.at("errors").array->empty()) << "the page logged an error: " << probe.at("errors").array->front().text;
+  const double pixels = probe.at("width").get<double>() * probe.at("height").get<double>();
+  EXPECT_GT(probe.at("drawn").get<double>(), 0.02 * pixels) << "the canvas is (nearly) blank";
+  EXPECT_GT(probe.at("changed").get<double>(), 50.0) << "the robot did not move between two scrubber positions";
+  EXPECT_TRUE(probe.at("errors").empty()) << "the page logged an error: " << probe.at("errors").front().get<std::string>();
   EXPECT_EQ(dom.err.find("Uncaught"), std::string::npos) << dom.err;
   std::printf("[viewer] %s: %.0f x %.0f, %.0f pixels drawn, %.0f changed between t = 0.1 and 0.9, frame %.2f ms\n",
-              name.c_str(), probe.at("width").number, probe.at("height").number, probe.at("drawn").number,
-              probe.at("changed").number, probe.at("frameMs").number);
+              name.c_str(), probe.at("width").get<double>(), probe.at("height").get<double>(), probe.at("drawn").get<double>(),
+              probe.at("changed").get<double>(), probe.at("frameMs").get<double>());
 
   const std::string png = work + "/" + name + ".png";
   // The screenshot waits for a few frames of virtual time: the page draws on animation frames.
