@@ -3,6 +3,7 @@ find_package(urdfdom REQUIRED)
 add_library(rmpd_arms
   ArmCollisionChecker.cpp
   ArmModel.cpp
+  JointSpace.cpp
   Ur5Arm.cpp
   UrdfLoader.cpp
 )
@@ -10,5 +11,5 @@ add_library(rmpd::arms ALIAS rmpd_arms)
 target_include_directories(rmpd_arms PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(rmpd_arms SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(rmpd_arms
-  PUBLIC rmpd::core rmpd::geometry fcl Eigen3::Eigen
+  PUBLIC rmpd::core rmpd::geometry rmpd::ompl fcl Eigen3::Eigen
   PRIVATE ${urdfdom_LIBRARIES} rmpd_warnings)

@@ -1,6 +1,7 @@
 add_executable(test_arms
   ArmCollisionCheckerTest.cpp
   ArmModelTest.cpp
+  JointSpaceTest.cpp
   UrdfLoaderTest.cpp
 )
 target_link_libraries(test_arms PRIVATE rmpd::arms GTest::gtest_main rmpd_warnings)
