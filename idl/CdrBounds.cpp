@@ -15,6 +15,20 @@ class Walker {
  public:
   Walker(const unsigned char* body, std::size_t size, bool bigEndian) : data_(body), size_(size), bigEndian_(bigEndian) {}
 
+  /** Walks the sample along `ops`; violation() then says what is wrong, "" when nothing is. */
+  void run(const std::uint32_t* ops) {
+    try {
+      members(ops, 0);
+    } catch (const Failed&) {
+      // violation_ says why
+    }
+  }
+
+  const std::string& violation() const { return violation_; }
+
+ private:
+  struct Failed {};
+
   /** Validates the members of `ops` up to its RTS. */
   void members(const std::uint32_t* ops, int depth) {
     if (depth > kMaxDepth) fail("types nested deeper than " + std::to_string(kMaxDepth));
@@ -31,12 +45,6 @@ class Walker {
       }
     }
   }
-
-  const std::string& violation() const { return violation_; }
-  bool failed() const { return !violation_.empty(); }
-
- private:
-  struct Failed {};
 
   [[noreturn]] void fail(const std::string& why) {
     violation_ = why + " at byte " + std::to_string(off_);
@@ -186,15 +194,6 @@ class Walker {
     }
   }
 
- public:
-  void run(const std::uint32_t* ops) {
-    try {
-      members(ops, 0);
-    } catch (const Failed&) {
-    }
-  }
-
- private:
   const unsigned char* data_;
   std::size_t size_;
   bool bigEndian_;

@@ -77,20 +77,6 @@ void CostAwareFreeStateSampler::record(ob::State* state, double cost) {
     seen_.emplace_back(cost, state);
 }
 
-double CostAwareFreeStateSampler::evaluate(const ob::State* ps, const ob::State* p, const ob::State* pg, double length,
-                                           double& clearance) {
-  if (settings_.maxHalfRatio > 0.0 && settings_.maxHalfRatio < 1.0) {
-    const double limit = settings_.maxHalfRatio * length;
-    if (si_->distance(ps, p) > limit || si_->distance(p, pg) > limit) {
-      clearance = std::numeric_limits<double>::infinity();
-      return std::numeric_limits<double>::infinity();
-    }
-  }
-  if (settings_.clearanceCap <= 0.0) return cost_.evaluate(ps, p, pg, clearance);
-  clearance = cost_.clearanceCost(p);
-  return std::max(clearance, -settings_.clearanceCap * length) + settings_.lambda * cost_.smoothnessCost(ps, p, pg);
-}
-
 std::size_t CostAwareFreeStateSampler::sampleBatch(const ob::State* ps, const ob::State* mean, const ob::State* pg,
                                                    double sigma, double rotationSigma,
                                                    const ob::PlannerTerminationCondition& ptc) {
@@ -102,7 +88,7 @@ std::size_t CostAwareFreeStateSampler::sampleBatch(const ob::State* ps, const ob
     ob::State* sample = take();
     gaussian_.sample(sample, mean, sigma, rotationSigma);
     double clearance = 0.0;
-    const double c = evaluate(ps, sample, pg, si_->distance(ps, pg), clearance);
+    const double c = cost_.evaluate(ps, sample, pg, clearance);
     batchCosts_.push_back(c);
     record(sample, c);
   }
@@ -189,19 +175,18 @@ CandidateValidity CostAwareFreeStateSampler::displace(const ob::State* ps, const
     // Line 11.
     if (std::isnan(pmCost)) {
       double clearance = 0.0;
-      pmCost = evaluate(ps, pm, pg, length, clearance);
+      pmCost = cost_.evaluate(ps, pm, pg, clearance);
       record(pm, pmCost);
     }
     c = pmCost;
     if (!(cPrev - c > epsilon)) break;  // line 12
   }
 
-  return finish(pm, out, ptc, sigma, rotationSigma);
+  return finish(pm, out, ptc);
 }
 
 CandidateValidity CostAwareFreeStateSampler::finish(ob::State* fallback, ob::State* out,
-                                                    const ob::PlannerTerminationCondition& ptc, double sigma,
-                                                    double rotationSigma) {
+                                                    const ob::PlannerTerminationCondition& ptc) {
   // Every state in seen_ was recorded once: batch samples when drawn, mid-points when evaluated.
   std::stable_sort(seen_.begin(), seen_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   if (settings_.validationBudget > 0) {
@@ -215,44 +200,11 @@ CandidateValidity CostAwareFreeStateSampler::finish(ob::State* fallback, ob::Sta
         return CandidateValidity::VALID;
       }
     }
-    ob::State* cheapest = seen_.empty() ? fallback : seen_.front().second;
-    if (settings_.refineIterations > 0 && refine(cheapest, out, ptc, sigma, rotationSigma))
-      return CandidateValidity::VALID;
-    si_->copyState(out, cheapest);
+    si_->copyState(out, seen_.empty() ? fallback : seen_.front().second);
     return CandidateValidity::INVALID;
   }
   si_->copyState(out, settings_.keepBest && !seen_.empty() ? seen_.front().second : fallback);
   return CandidateValidity::UNCHECKED;
-}
-
-bool CostAwareFreeStateSampler::refine(ob::State* from, ob::State* out, const ob::PlannerTerminationCondition& ptc,
-                                       double sigma, double rotationSigma) {
-  ob::State* best = from;
-  double bestClearance = cost_.clearanceCost(best);
-  double scale = settings_.refineSigma;
-  for (unsigned iteration = 0; iteration < settings_.refineIterations && bestClearance >= 0.0 && !ptc();
-       ++iteration) {
-    ob::State* batchBest = nullptr;
-    double batchClearance = std::numeric_limits<double>::infinity();
-    for (unsigned i = 0; i < settings_.k; ++i) {
-      ob::State* sample = take();
-      gaussian_.sample(sample, best, sigma * scale, rotationSigma < 0.0 ? -1.0 : rotationSigma * scale);
-      const double clearance = cost_.clearanceCost(sample);
-      if (clearance < batchClearance) {
-        batchClearance = clearance;
-        batchBest = sample;
-      }
-    }
-    if (batchClearance < bestClearance) {
-      best = batchBest;
-      bestClearance = batchClearance;
-    } else {
-      scale *= 0.5;
-    }
-  }
-  if (bestClearance >= 0.0 || !si_->isValid(best)) return false;
-  si_->copyState(out, best);
-  return true;
 }
 
 CandidateValidity CostAwareFreeStateSampler::displaceAdaptive(const ob::State* ps, const ob::State* pm0,
@@ -262,60 +214,36 @@ CandidateValidity CostAwareFreeStateSampler::displaceAdaptive(const ob::State* p
   const double sigma = settings_.sigmaFraction * length;
   const double rotationSigma = settings_.rotationSigma ? settings_.rotationSigma(length) : -1.0;
 
-  normal_.clear();
-  if (settings_.tangential && gaussian_.translation(ps) != nullptr) {
-    const double* a = gaussian_.translation(ps);
-    const double* b = gaussian_.translation(pg);
-    double norm = 0.0;
-    for (unsigned i = 0; i < gaussian_.translationDimension(); ++i) {
-      normal_.push_back(b[i] - a[i]);
-      norm += normal_.back() * normal_.back();
-    }
-    norm = std::sqrt(norm);
-    if (norm > 1e-12)
-      for (double& v : normal_) v /= norm;
-    else
-      normal_.clear();  // a pure rotation: nothing to be tangential to
-  }
-
   double scale = 1.0;
   ob::State* best = take();
   si_->copyState(best, pm0);
-  double bestClearance = 0.0;
-  double bestCost = evaluate(ps, best, pg, length, bestClearance);
+  double clearance = 0.0;  // f_clr of the last state evaluated; only the cost steers this search
+  double bestCost = cost_.evaluate(ps, best, pg, clearance);
   record(best, bestCost);
   // The greedy initialisation is the first batch; later batches are drawn around the best so far.
   for (unsigned iteration = 0; iteration <= settings_.maxIterations && !ptc(); ++iteration) {
-    if (settings_.stopWhenFree && bestClearance < 0.0) break;
     ob::State* batchBest = nullptr;
     double batchCost = std::numeric_limits<double>::infinity();
-    double batchClearance = 0.0;
     for (unsigned i = 0; i < settings_.k; ++i) {
       ob::State* sample = take();
       const double r = rotationSigma < 0.0 ? -1.0 : rotationSigma * scale;
-      if (normal_.empty())
-        gaussian_.sample(sample, best, sigma * scale, r);
-      else
-        gaussian_.sampleTangential(sample, best, normal_, sigma * scale, r);
-      double clearance = 0.0;
-      const double c = evaluate(ps, sample, pg, length, clearance);
+      gaussian_.sample(sample, best, sigma * scale, r);
+      const double c = cost_.evaluate(ps, sample, pg, clearance);
       record(sample, c);
       if (c < batchCost) {
         batchCost = c;
         batchBest = sample;
-        batchClearance = clearance;
       }
     }
     if (batchCost < bestCost) {
       best = batchBest;
       bestCost = batchCost;
-      bestClearance = batchClearance;
     } else {
       scale *= settings_.sigmaDecay;
       if (scale < settings_.minSigmaRatio) break;
     }
   }
-  return finish(best, out, ptc, sigma, rotationSigma);
+  return finish(best, out, ptc);
 }
 
 }  // namespace rmpd

@@ -70,30 +70,9 @@ class CostAwareFreeStateSampler : public MidpointSampler {
     std::function<double(double)> rotationSigma;
     bool keepBest = false;
     unsigned validationBudget = 0;
-    /// > 0: f_clr is counted down to -clearanceCap * d(p_s, p_g) only. Unbounded, the clearance reward
-    /// of open space (tens of units on OMPL.app's meshes) outweighs lambda * f_smt, and mid-points run
-    /// away from the segment towards open space, often next to an end point, so the halves are no
-    /// shorter than the segment and the recursion spins until N_max.
-    double clearanceCap = 0.0;
-    /// In (0, 1): samples with a half longer than this fraction of d(p_s, p_g) are rejected (they
-    /// never become the mid-point), so every displacement makes the recursion progress.
-    double maxHalfRatio = 0.0;
     // ADAPTIVE only:
-    /// Sample only orthogonally to the segment (in translation): a detour that crosses the obstacle
-    /// sideways instead of sliding along the segment off it, which is where cost minimisation
-    /// otherwise takes a mid-point blocked by a wall (off the wall, not through its hole).
-    bool tangential = false;
-    double sigmaDecay = 0.5;
+    double sigmaDecay = 0.5;            ///< sigma's factor after a batch that found nothing cheaper
     double minSigmaRatio = 1.0 / 32.0;  ///< stop once sigma has shrunk below this fraction
-    bool stopWhenFree = false;          ///< stop once the best state's f_clr is negative
-    /// > 0: when validation finds no free state, retract the cheapest one: an elitist (1+K) search
-    /// on f_clr alone (the penetration estimate), sigma starting at refineSigma times the search's
-    /// and halving after every batch without improvement, for at most this many batches, stopping
-    /// once f_clr < 0; then one validity check. The greedy search stops in a local minimum of f that
-    /// is still inside the obstacle, often a hair's breadth from a free state (a robot threading a
-    /// hole slightly askew); this is the retraction that reaches it.
-    unsigned refineIterations = 0;
-    double refineSigma = 0.25;
   };
 
   CostAwareFreeStateSampler(ompl::base::SpaceInformationPtr si, LocalGaussianSampler& gaussian, Settings settings);
@@ -113,17 +92,11 @@ class CostAwareFreeStateSampler : public MidpointSampler {
   std::size_t sampleBatch(const ompl::base::State* ps, const ompl::base::State* mean, const ompl::base::State* pg,
                           double sigma, double rotationSigma, const ompl::base::PlannerTerminationCondition& ptc);
   void record(ompl::base::State* state, double cost);
-  /** f(p) with the complete variant's clearance cap and half-length rejection (+inf) applied. */
-  double evaluate(const ompl::base::State* ps, const ompl::base::State* p, const ompl::base::State* pg,
-                  double length, double& clearance);
   CandidateValidity displaceAdaptive(const ompl::base::State* ps, const ompl::base::State* pm,
                                      const ompl::base::State* pg, ompl::base::State* out,
                                      const ompl::base::PlannerTerminationCondition& ptc);
   CandidateValidity finish(ompl::base::State* fallback, ompl::base::State* out,
-                           const ompl::base::PlannerTerminationCondition& ptc, double sigma, double rotationSigma);
-  /** The retraction of refineIterations; true and the free state in `out` when it found one. */
-  bool refine(ompl::base::State* from, ompl::base::State* out, const ompl::base::PlannerTerminationCondition& ptc,
-              double sigma, double rotationSigma);
+                           const ompl::base::PlannerTerminationCondition& ptc);
 
   ompl::base::SpaceInformationPtr si_;
   LocalGaussianSampler& gaussian_;
@@ -134,7 +107,6 @@ class CostAwareFreeStateSampler : public MidpointSampler {
   std::size_t used_ = 0;
   std::vector<double> batchCosts_;
   std::vector<std::pair<double, ompl::base::State*>> seen_;
-  std::vector<double> normal_;
 };
 
 }  // namespace rmpd

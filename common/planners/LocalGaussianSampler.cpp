@@ -1,7 +1,6 @@
 #include "common/planners/LocalGaussianSampler.h"
 
 #include <ompl/base/StateSpace.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
 
 namespace rmpd {
 
@@ -19,19 +18,10 @@ LocalGaussianSampler::LocalGaussianSampler(ompl::base::SpaceInformationPtr si)
   if (space->isCompound()) {
     const auto* compound = space->as<ompl::base::CompoundStateSpace>();
     for (unsigned i = 0; i < compound->getSubspaceCount(); ++i) {
-      const auto& sub = compound->getSubspace(i);
-      if (isRotation(*sub)) rotationComponents_.push_back(i);
-      if (sub->getType() == ompl::base::STATE_SPACE_REAL_VECTOR && translationComponent_ == -1) {
-        translationComponent_ = static_cast<int>(i);
-        translationDimension_ = sub->getDimension();
-      }
+      if (isRotation(*compound->getSubspace(i))) rotationComponents_.push_back(i);
     }
   } else {
     wholeSpaceIsRotation_ = isRotation(*space);
-    if (space->getType() == ompl::base::STATE_SPACE_REAL_VECTOR) {
-      translationComponent_ = -2;
-      translationDimension_ = space->getDimension();
-    }
   }
 }
 
@@ -54,33 +44,6 @@ void LocalGaussianSampler::sample(ompl::base::State* out, const ompl::base::Stat
   const auto* workParts = work_->as<ompl::base::CompoundState>();
   for (unsigned i : rotationComponents_)
     compound->getSubspace(i)->copyState(outParts->components[i], workParts->components[i]);
-}
-
-}  // namespace rmpd
-
-namespace rmpd {
-
-double* LocalGaussianSampler::translation(ompl::base::State* state) const {
-  using RealState = ompl::base::RealVectorStateSpace::StateType;
-  if (translationComponent_ == -2) return state->as<RealState>()->values;
-  if (translationComponent_ < 0) return nullptr;
-  return state->as<ompl::base::CompoundState>()->components[translationComponent_]->as<RealState>()->values;
-}
-
-const double* LocalGaussianSampler::translation(const ompl::base::State* state) const {
-  return translation(const_cast<ompl::base::State*>(state));
-}
-
-void LocalGaussianSampler::sampleTangential(ompl::base::State* out, const ompl::base::State* mean,
-                                            const std::vector<double>& normal, double sigma, double rotationSigma) {
-  sample(out, mean, sigma, rotationSigma);
-  double* t = translation(out);
-  if (t == nullptr || normal.size() != translationDimension_) return;
-  const double* m = translation(mean);
-  double along = 0.0;
-  for (unsigned i = 0; i < translationDimension_; ++i) along += (t[i] - m[i]) * normal[i];
-  for (unsigned i = 0; i < translationDimension_; ++i) t[i] -= along * normal[i];
-  si_->enforceBounds(out);
 }
 
 }  // namespace rmpd

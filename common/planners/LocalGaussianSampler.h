@@ -26,17 +26,6 @@ class LocalGaussianSampler {
 
   void sample(ompl::base::State* out, const ompl::base::State* mean, double sigma, double rotationSigma = -1.0);
 
-  /** As sample(), then the translation's offset from the mean is projected onto the hyperplane
-   * orthogonal to `normal` (a unit vector of translationDimension() values): a tangential detour,
-   * which cannot slide along the segment. Bounds are enforced afterwards. */
-  void sampleTangential(ompl::base::State* out, const ompl::base::State* mean, const std::vector<double>& normal,
-                        double sigma, double rotationSigma);
-
-  /** The translation of a state: the values of a real-vector space, or of the first real-vector
-   * component of a compound one (SE(2), SE(3)); nullptr when there is none. */
-  double* translation(ompl::base::State* state) const;
-  const double* translation(const ompl::base::State* state) const;
-  unsigned translationDimension() const { return translationDimension_; }
   void sampleUniform(ompl::base::State* out) { sampler_->sampleUniform(out); }
 
   /** True when the space has rotation components (SO(2)/SO(3)), i.e. rotationSigma matters. */
@@ -48,8 +37,6 @@ class LocalGaussianSampler {
   ompl::base::State* work_;
   std::vector<unsigned> rotationComponents_;  ///< indices of the SO(2)/SO(3) parts of a compound space
   bool wholeSpaceIsRotation_ = false;
-  int translationComponent_ = -1;  ///< -1: none; -2: the whole space is real-vector; else its index
-  unsigned translationDimension_ = 0;
 };
 
 }  // namespace rmpd

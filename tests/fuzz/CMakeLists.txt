@@ -1,7 +1,7 @@
 # Fuzz targets, one for every parser of outside input (README.md here). Each is one source that
-# defines LLVMFuzzerTestOneInput. In the ordinary build each is linked with CorpusReplayTest, which
-# runs its seeds (corpus/<target>/) and the inputs that once failed (regressions/<target>/) as a
-# GoogleTest; in the fuzz build (RMPD_FUZZ=ON with clang, deploy/fuzz.sh) with libFuzzer, and a
+# defines LLVMFuzzerTestOneInput. In the ordinary build all are linked into test_fuzz_replay, which
+# runs each one's seeds (corpus/<target>/) and the inputs that once failed (regressions/<target>/) as
+# a GoogleTest; in the fuzz build (RMPD_FUZZ=ON with clang, deploy/fuzz.sh) each with libFuzzer, and a
 # CTest test fuzzes it for RMPD_FUZZ_SECONDS.
 
 set(RMPD_FUZZ_SECONDS 30 CACHE STRING "How long each fuzz test of the fuzz build fuzzes its target, seconds")
@@ -11,6 +11,12 @@ target_include_directories(rmpd_fuzz_fixtures PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rmpd_fuzz_fixtures PUBLIC rmpd::bitmap PRIVATE rmpd_warnings)
 
 add_custom_target(rmpd-fuzz-all)
+if(NOT RMPD_FUZZ)
+  add_executable(test_fuzz_replay CorpusReplayTest.cpp)
+  target_link_libraries(test_fuzz_replay PRIVATE rmpd_fuzz_fixtures GTest::gtest_main rmpd_warnings)
+  target_compile_definitions(test_fuzz_replay PRIVATE RMPD_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  gtest_discover_tests(test_fuzz_replay DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+endif()
 
 function(rmpd_add_fuzz_target name source)
   set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
@@ -33,15 +39,15 @@ function(rmpd_add_fuzz_target name source)
                      -print_final_stats=1 -artifact_prefix=${findings}/${name}- ${inputs})
     math(EXPR limit "${RMPD_FUZZ_SECONDS} + 120")
     set_tests_properties(fuzz.${name} PROPERTIES TIMEOUT ${limit})
+    target_link_libraries(${target} PRIVATE rmpd_fuzz_fixtures ${ARGN} rmpd_warnings)
   else()
-    set(target test_fuzz_replay_${name})
-    add_executable(${target} ${source} CorpusReplayTest.cpp)
-    target_link_libraries(${target} PRIVATE GTest::gtest_main)
-    target_compile_definitions(${target} PRIVATE RMPD_FUZZ_CORPUS_DIR="${corpus}"
-                                                 RMPD_FUZZ_REGRESSION_DIR="${regressions}")
-    gtest_discover_tests(${target} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+    # One replay executable for all targets: each target's entry point is renamed, so that six of
+    # them can live in one program (CorpusReplayTest.cpp).
+    set(target test_fuzz_replay)
+    target_sources(${target} PRIVATE ${source})
+    set_source_files_properties(${source} PROPERTIES COMPILE_DEFINITIONS LLVMFuzzerTestOneInput=rmpdFuzz_${name})
+    target_link_libraries(${target} PRIVATE ${ARGN})
   endif()
-  target_link_libraries(${target} PRIVATE rmpd_fuzz_fixtures ${ARGN} rmpd_warnings)
   set(RMPD_LAST_FUZZ_TARGET ${target} PARENT_SCOPE)
 endfunction()
 

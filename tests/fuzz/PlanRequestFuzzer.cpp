@@ -23,6 +23,14 @@ const rmpd::Problem& problemFor(const std::string& scene) {
 
 }  // namespace
 
+// Builds the two problems before fuzzing starts: under ASan the clearance field takes seconds, which
+// libFuzzer's per-input timeout would otherwise count against the first input.
+extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
+  (void)problemFor("");
+  (void)problemFor("narrow2d");
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using Traits = rmpd::wire::Traits<rmpd::msg::PlanRequest>;
   const auto sample = rmpd::fuzz::wireSampleFromCdr<rmpd::msg::PlanRequest>(data, size);
