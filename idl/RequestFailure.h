@@ -30,13 +30,6 @@ struct UnknownScene : RequestFailure {
 struct SceneVersionMismatch : RequestFailure {
   explicit SceneVersionMismatch(const std::string& m) : RequestFailure(msg::PlanStatus::SCENE_VERSION_MISMATCH, m) {}
 };
-/** Start out of bounds or in collision, found before planning. */
-struct InvalidStart : RequestFailure {
-  explicit InvalidStart(const std::string& m) : RequestFailure(msg::PlanStatus::INVALID_START, m) {}
-};
-struct InvalidGoal : RequestFailure {
-  explicit InvalidGoal(const std::string& m) : RequestFailure(msg::PlanStatus::INVALID_GOAL, m) {}
-};
 /** The request queue is full (or the client's share of it). */
 struct Overloaded : RequestFailure {
   explicit Overloaded(const std::string& m) : RequestFailure(msg::PlanStatus::OVERLOADED, m) {}

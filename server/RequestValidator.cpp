@@ -1,7 +1,6 @@
 #include "server/RequestValidator.h"
 
 #include <cmath>
-#include <sstream>
 
 #include "common/planners/PlannerRegistry.h"
 #include "idl/CoreConversions.h"
@@ -22,22 +21,6 @@ std::string joined(const std::vector<std::string>& names) {
   std::string text;
   for (const auto& name : names) text += (text.empty() ? "" : ", ") + name;
   return text;
-}
-
-/** Throws `Failure` when the translation part of `state` lies outside the problem's bounds. */
-template <class Failure>
-void checkBounds(const std::vector<double>& state, const Problem& problem, const char* what) {
-  static const char* axes[] = {"x", "y", "z"};
-  const auto& lower = problem.lowerBounds();
-  const auto& upper = problem.upperBounds();
-  for (std::size_t i = 0; i < lower.size() && i < state.size(); ++i) {
-    if (state[i] < lower[i] || state[i] > upper[i]) {
-      std::ostringstream message;
-      message << what << " is out of bounds: " << axes[i % 3] << " = " << state[i] << " is outside [" << lower[i]
-              << ", " << upper[i] << "] of scene '" << problem.name() << "'";
-      throw Failure(message.str());
-    }
-  }
 }
 
 }  // namespace
@@ -92,8 +75,6 @@ Query checkedQuery(const msg::PlanRequest& request, const Problem& problem) {
   }
   if (request.clearanceMargin > 0.0 && problem.scene()->clearanceOracle() == nullptr)
     throw BadRequest("scene '" + problem.name() + "' is a bitmap without distance queries, so it cannot keep a clearance margin");
-  checkBounds<InvalidStart>(query.start, problem, "start");
-  checkBounds<InvalidGoal>(query.goal, problem, "goal");
   return query;
 }
 

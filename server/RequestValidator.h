@@ -23,10 +23,10 @@ std::string checkRequestFields(const msg::PlanRequest& request, const RequestLim
 /** Instances to run: the request's, or the default for 0. */
 unsigned resolvedInstances(const msg::PlanRequest& request, const RequestLimits& limits);
 
-/** The start and goal to plan between (the scene's default query for none), checked against the
- * problem: dimension and finiteness (BadRequest), translation bounds (InvalidStart / InvalidGoal,
- * naming the coordinate), a usable quaternion for SE3 (BadRequest). Collisions are the planner's to
- * find (it answers INVALID_START / INVALID_GOAL). */
+/** The start and goal to plan between (the scene's default query for none), checked as values:
+ * dimension and finiteness, a usable quaternion for SE3 (BadRequest). Whether they are usable
+ * (bounds, collisions) is the parallel runner's to decide, as for every caller of the core
+ * (EndpointValidity: it answers INVALID_START / INVALID_GOAL naming the coordinate). */
 Query checkedQuery(const msg::PlanRequest& request, const Problem& problem);
 
 }  // namespace rmpd

@@ -2,6 +2,7 @@ add_library(rmpd_core
   CertifiedMotions.cpp
   ContinuousMotionValidator.cpp
   CountingValidityChecker.cpp
+  EndpointValidity.cpp
   SafetyCertificates.cpp
   MemoizedMotionValidator.cpp
   MiddleOutMotionValidator.cpp

@@ -37,6 +37,7 @@ struct Grid {
   double h;
   Eigen::Vector3i n;
 
+  std::size_t count() const { return static_cast<std::size_t>(n.x()) * n.y() * n.z(); }
   std::size_t index(const int c[3]) const {
     return (static_cast<std::size_t>(c[2]) * n.y() + static_cast<std::size_t>(c[1])) * n.x() +
            static_cast<std::size_t>(c[0]);
@@ -45,6 +46,19 @@ struct Grid {
     return axis == 0   ? 1
            : axis == 1 ? static_cast<std::size_t>(n.x())
                        : static_cast<std::size_t>(n.x()) * n.y();
+  }
+  Eigen::Vector3d position(std::size_t k) const {
+    const auto x = static_cast<double>(k % n.x());
+    k /= n.x();
+    const auto y = static_cast<double>(k % n.y());
+    const auto z = static_cast<double>(k / n.y());
+    return origin + h * Eigen::Vector3d(x, y, z);
+  }
+  /// The node nearest `q`, clamped to the grid.
+  std::size_t nearestNode(const Eigen::Vector3d& q) const {
+    int c[3];
+    for (int a = 0; a < 3; ++a) c[a] = std::clamp(static_cast<int>(std::lround((q[a] - origin[a]) / h)), 0, n[a] - 1);
+    return index(c);
   }
   /// The node range [first, last] whose coordinate along `axis` lies in [lo, hi] (empty: first > last).
   std::pair<int, int> range(int axis, double lo, double hi) const {
@@ -56,7 +70,7 @@ struct Grid {
   }
 };
 
-/// Step 1: exact distances (and the nearest triangle) for every node within the band of a triangle.
+/// Step 1, the narrow band: exact distances (and the nearest triangle) for every node within the band of a triangle.
 /// Per triangle only the nodes in a slab around its plane are visited, along its dominant normal axis,
 /// so large oblique triangles cost their area, not their bounding box's volume.
 void computeBand(const TriangleMesh& mesh, const Grid& g, std::vector<float>& dist,
@@ -145,7 +159,7 @@ struct Crossing {
   float t;  ///< position along the line, in cells from the grid's origin
 };
 
-/// Step 2: for grid lines along `axis`, where triangles cross them. Then per node the parity of the
+/// Step 2, inside/outside, first half: for grid lines along `axis`, where triangles cross them. Then per node the parity of the
 /// crossings below it (a vote for "inside"), and a flag on each grid edge that a triangle cuts.
 void castRays(const TriangleMesh& mesh, const Grid& g, int axis, std::vector<std::uint8_t>& flags,
               std::vector<std::uint8_t>& votes) {
@@ -226,7 +240,7 @@ void castRays(const TriangleMesh& mesh, const Grid& g, int axis, std::vector<std
   }
 }
 
-/// Step 3: inside/outside, by regions: the nodes that no surface separates (connected by uncut grid
+/// Step 2, inside/outside, second half, by regions: the nodes that no surface separates (connected by uncut grid
 /// edges). A region is inside when the parities of the lines through its nodes mostly say so (the
 /// ray stabbing vote of Nooruddin & Turk, "Simplification and repair of polygonal models using
 /// volumetric techniques", 2003, pooled over the region), counting only lines that cross the surface
@@ -236,7 +250,7 @@ void castRays(const TriangleMesh& mesh, const Grid& g, int axis, std::vector<std
 /// overwhelming (90%: a solid that the grid's box cuts through); there only the nodes that two lines
 /// agree on (and none contradicts) are inside. That keeps the walls solid whose inside a hole joins
 /// to the open space (common in the shared Apartment), and where it does not, the wall stays hollow
-/// and its faces become sheets (step 4) rather than the open space becoming solid.
+/// and its faces become sheets (step 3) rather than the open space becoming solid.
 void labelNodes(const Grid& g, std::vector<std::uint8_t>& flags, const std::vector<std::uint8_t>& votes,
                 std::vector<std::int32_t>& parent) {
   // Regions by union-find in one linear scan, over the uncut edges to the previous node along each
@@ -315,7 +329,7 @@ void labelNodes(const Grid& g, std::vector<std::uint8_t>& flags, const std::vect
   }
 }
 
-/// Step 4: squared grid distance from every node to the nearest band node, and which node that is.
+/// Step 4, the far field: squared grid distance from every node to the nearest band node, and which node that is.
 void transformFarField(const Grid& g, std::vector<float>& f, std::vector<std::int32_t>& nearest) {
   const int maxN = g.n.maxCoeff();
   std::vector<float> inF(static_cast<std::size_t>(maxN)), outF(static_cast<std::size_t>(maxN));
@@ -348,6 +362,71 @@ void transformFarField(const Grid& g, std::vector<float>& f, std::vector<std::in
   }
 }
 
+/// The coarsest grid of cubic cells over [lower, upper] with at most maxNodes nodes (at least 3 a
+/// side), centred on the box so that the slack from rounding is shared by both sides.
+Grid chooseGrid(const Eigen::Vector3d& lower, const Eigen::Vector3d& upper, std::size_t maxNodes) {
+  const Eigen::Vector3d extent = upper - lower;
+  double h = std::cbrt(extent.prod() / static_cast<double>(maxNodes));
+  auto countFor = [&](double cell) { return ((extent / cell).array().ceil() + 1.0).max(3.0).eval(); };
+  while (countFor(h).prod() > static_cast<double>(maxNodes)) h *= 1.01;
+  const Eigen::Array3d n = countFor(h);
+  return Grid{0.5 * (lower + upper) - 0.5 * h * (n - 1.0).matrix(), h, n.cast<int>().matrix()};
+}
+
+/// Step 3, sheets: marks the outside band nodes whose nearest surface has "outside" on both sides
+/// (an open surface such as a floor plane, or a solid thinner than the grid resolves), where the
+/// sign cannot tell that a robot crosses it. A band node lies at a sheet when the point mirrored
+/// through its closest surface point, 1.5 cells beyond the surface, is outside too.
+void markSheets(const TriangleMesh& mesh, const Grid& g, const std::vector<float>& dist,
+                const std::vector<std::int32_t>& nearest, std::vector<std::uint8_t>& flags) {
+  const auto band = static_cast<float>(kBandCells * g.h);
+  const auto insideAt = [&](const Eigen::Vector3d& q) { return (flags[g.nearestNode(q)] & kInsideBit) != 0; };
+  for (std::size_t k = 0; k < g.count(); ++k) {
+    if (!(dist[k] <= band) || (flags[k] & kInsideBit)) continue;
+    const auto& tri = mesh.triangles[static_cast<std::size_t>(nearest[k])];
+    const Eigen::Vector3d& a = mesh.vertices[tri[0]];
+    const Eigen::Vector3d& b = mesh.vertices[tri[1]];
+    const Eigen::Vector3d& c = mesh.vertices[tri[2]];
+    const Eigen::Vector3d p = g.position(k);
+    const Eigen::Vector3d closest = closestPointOnTriangle(p, a, b, c);
+    Eigen::Vector3d away = p - closest;
+    const double length = away.norm();
+    const bool onSurface = length < 1e-6 * g.h;
+    away = onSurface ? Eigen::Vector3d((b - a).cross(c - a).normalized()) : Eigen::Vector3d(away / length);
+    const bool sheet =
+        !insideAt(closest - 1.5 * g.h * away) && (!onSurface || !insideAt(closest + 1.5 * g.h * away));
+    if (sheet) flags[k] |= kSheetBit;
+  }
+}
+
+/// What the steps found, per node, before it is combined into the field's values.
+struct NodeFindings {
+  std::vector<float> band;           ///< exact distance within the band, infinity beyond it
+  std::vector<std::uint8_t> flags;   ///< kInsideBit, kSheetBit
+  std::vector<float> far;            ///< squared grid distance to the nearest band node
+  std::vector<std::int32_t> site;    ///< that band node, -1 when the grid has none
+};
+
+/// The signed value of node `k`: a band node its exact distance (less the skin at a sheet), a far
+/// node the distance to its band node plus that node's value, and a node with no surface in the grid
+/// the distance to the mesh's bounding box (a lower bound).
+double nodeValue(const Grid& g, const NodeFindings& found, std::size_t k, double skin, const Eigen::Vector3d& meshLo,
+                 const Eigen::Vector3d& meshHi) {
+  const auto band = static_cast<float>(kBandCells * g.h);
+  const auto outsideValue = [&](std::size_t j) {
+    return (found.flags[j] & kSheetBit) ? found.band[j] - skin : static_cast<double>(found.band[j]);
+  };
+  const bool inside = (found.flags[k] & kInsideBit) != 0;
+  if (found.band[k] <= band) return inside ? -found.band[k] : outsideValue(k);
+  if (found.site[k] >= 0) {
+    const auto q = static_cast<std::size_t>(found.site[k]);
+    const double r = std::sqrt(static_cast<double>(found.far[k])) * g.h;
+    return inside ? -(r + found.band[q]) : r + outsideValue(q);
+  }
+  const Eigen::Vector3d p = g.position(k);
+  return (p - p.cwiseMax(meshLo).cwiseMin(meshHi)).norm();
+}
+
 }  // namespace
 
 SignedDistanceField::SignedDistanceField(const TriangleMesh& input, const Eigen::Vector3d& lower,
@@ -362,100 +441,38 @@ SignedDistanceField::SignedDistanceField(const TriangleMesh& input, const Eigen:
   const Eigen::Vector3d meshLo = input.boundsMin();
   const Eigen::Vector3d meshHi = input.boundsMax();
   const TriangleMesh mesh = weldMesh(input, 1e-9 * std::max(1.0, (meshHi - meshLo).norm()));
+  const Grid g = chooseGrid(lower, upper, maxNodes);
+  origin_ = g.origin;
+  cell_ = g.h;
+  dims_ = g.n;
+  const std::size_t count = g.count();
 
-  // The coarsest cubic cell that fits maxNodes; at least 3 nodes per axis.
-  const Eigen::Vector3d extent = upper - lower;
-  double h = std::cbrt(extent.prod() / static_cast<double>(maxNodes));
-  auto countFor = [&](double cell) { return ((extent / cell).array().ceil() + 1.0).max(3.0).eval(); };
-  while (countFor(h).prod() > static_cast<double>(maxNodes)) h *= 1.01;
-  const Eigen::Array3d n = countFor(h);
-  dims_ = n.cast<int>().matrix();
-  cell_ = h;
-  // Centre the grid on the box so that the slack from rounding is shared by both sides.
-  origin_ = 0.5 * (lower + upper) - 0.5 * h * (n - 1.0).matrix();
-  const Grid g{origin_, h, dims_};
-  const std::size_t count = static_cast<std::size_t>(dims_.x()) * dims_.y() * dims_.z();
-
-  std::vector<float> dist(count, kInfinity);
+  NodeFindings found{std::vector<float>(count, kInfinity), std::vector<std::uint8_t>(count, 0), {}, {}};
   std::vector<std::int32_t> nearest(count, -1);
-  computeBand(mesh, g, dist, nearest);
-
-  std::vector<std::uint8_t> flags(count, 0);
+  computeBand(mesh, g, found.band, nearest);
   {
     std::vector<std::uint8_t> votes(count, 0);
-    for (int axis = 0; axis < 3; ++axis) castRays(mesh, g, axis, flags, votes);
+    for (int axis = 0; axis < 3; ++axis) castRays(mesh, g, axis, found.flags, votes);
     std::vector<std::int32_t> label;
-    labelNodes(g, flags, votes, label);
+    labelNodes(g, found.flags, votes, label);
   }
+  const double skin = std::clamp(sheetHalfThickness, 0.0, kMaxSkinCells * g.h);
+  if (skin > 0.0) markSheets(mesh, g, found.band, nearest, found.flags);
 
-  // Step 4: sheets. Where a surface has "outside" on both sides (an open surface such as a floor
-  // plane, or a solid thinner than the grid resolves), the sign cannot tell that a robot crosses it.
-  // There the field is lowered by the skin half-thickness, so that the sheet reads as a slab of
-  // that half-thickness. A band node lies at a sheet when the point mirrored through its closest
-  // surface point, 1.5 cells beyond the surface, is outside too.
-  const double skin = std::clamp(sheetHalfThickness, 0.0, kMaxSkinCells * h);
-  const auto band = static_cast<float>(kBandCells * h);
-  auto insideAt = [&](const Eigen::Vector3d& q) {
-    int c3[3];
-    for (int a = 0; a < 3; ++a)
-      c3[a] = std::clamp(static_cast<int>(std::lround((q[a] - origin_[a]) / h)), 0, dims_[a] - 1);
-    return (flags[g.index(c3)] & kInsideBit) != 0;
-  };
-  auto nodePosition = [&](std::size_t k) {
-    std::size_t rest = k;
-    const auto x = static_cast<double>(rest % dims_.x());
-    rest /= dims_.x();
-    const auto y = static_cast<double>(rest % dims_.y());
-    const auto z = static_cast<double>(rest / dims_.y());
-    return Eigen::Vector3d(origin_ + h * Eigen::Vector3d(x, y, z));
-  };
-  if (skin > 0.0) {
-    for (std::size_t k = 0; k < count; ++k) {
-      if (!(dist[k] <= band) || (flags[k] & kInsideBit)) continue;
-      const auto& tri = mesh.triangles[static_cast<std::size_t>(nearest[k])];
-      const Eigen::Vector3d& a = mesh.vertices[tri[0]];
-      const Eigen::Vector3d& b = mesh.vertices[tri[1]];
-      const Eigen::Vector3d& c = mesh.vertices[tri[2]];
-      const Eigen::Vector3d p = nodePosition(k);
-      const Eigen::Vector3d closest = closestPointOnTriangle(p, a, b, c);
-      Eigen::Vector3d away = p - closest;
-      const double length = away.norm();
-      const bool onSurface = length < 1e-6 * h;
-      away = onSurface ? Eigen::Vector3d((b - a).cross(c - a).normalized()) : Eigen::Vector3d(away / length);
-      const bool sheet =
-          !insideAt(closest - 1.5 * h * away) && (!onSurface || !insideAt(closest + 1.5 * h * away));
-      if (sheet) flags[k] |= kSheetBit;
-    }
-  }
-
-  // Step 5: the far field from the band nodes.
-  std::vector<float> far(count);
-  std::vector<std::int32_t>& site = nearest;  // the nearest triangles are not needed any more
+  const auto band = static_cast<float>(kBandCells * g.h);
+  found.far.resize(count);
+  found.site = std::move(nearest);  // the nearest triangles are not needed any more
   for (std::size_t k = 0; k < count; ++k) {
-    const bool seed = dist[k] <= band;
-    far[k] = seed ? 0.0f : kInfinity;
-    site[k] = seed ? static_cast<std::int32_t>(k) : -1;
+    const bool seed = found.band[k] <= band;
+    found.far[k] = seed ? 0.0f : kInfinity;
+    found.site[k] = seed ? static_cast<std::int32_t>(k) : -1;
   }
-  transformFarField(g, far, site);
+  transformFarField(g, found.far, found.site);
 
-  // The outside value of a band node: its distance, less the skin at a sheet.
-  auto outsideValue = [&](std::size_t k) { return (flags[k] & kSheetBit) ? dist[k] - skin : dist[k]; };
-  quantum_ = h / 64.0;
+  quantum_ = g.h / 64.0;
   values_.resize(count);
   for (std::size_t k = 0; k < count; ++k) {
-    const bool inside = (flags[k] & kInsideBit) != 0;
-    double v = 0.0;
-    if (dist[k] <= band) {
-      v = inside ? -dist[k] : outsideValue(k);
-    } else if (site[k] >= 0) {
-      const auto q = static_cast<std::size_t>(site[k]);
-      const double r = std::sqrt(static_cast<double>(far[k])) * h;
-      v = inside ? -(r + dist[q]) : r + outsideValue(q);
-    } else {
-      // No surface within the grid at all: the distance to the mesh's bounding box is a lower bound.
-      const Eigen::Vector3d p = nodePosition(k);
-      v = (p - p.cwiseMax(meshLo).cwiseMin(meshHi)).norm();
-    }
+    const double v = nodeValue(g, found, k, skin, meshLo, meshHi);
     values_[k] = static_cast<std::int16_t>(std::lround(std::clamp(v / quantum_, -32767.0, 32767.0)));
   }
   buildSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -20,10 +20,7 @@ namespace rmpd {
  *     trilinear interpolation reproduces a planar surface exactly (up to the 16-bit storage, a 64th
  *     of a cell), so the zero level set — the sign that collision agreement depends on — is not
  *     blurred by a voxel's width.
- *  2. Far field: Felzenszwalb & Huttenlocher's exact Euclidean distance transform ("Distance
- *     Transforms of Sampled Functions", 2012) of the band nodes, carrying the nearest band node
- *     along; a far node gets its distance to that node plus that node's exact distance.
- *  3. Inside/outside: ray casting along the grid lines finds exactly where triangles cross them.
+ *  2. Inside/outside: ray casting along the grid lines finds exactly where triangles cross them.
  *     That cuts the grid into regions no surface separates, and gives each node the crossing parity
  *     of its lines along x, y and z (lines crossing an odd number of times in all abstain: an open
  *     sheet or a hole spoils them). A region's label is the vote of all its nodes' lines; a region
@@ -31,10 +28,13 @@ namespace rmpd {
  *     nodes that two lines agree on are inside (a hole in a wall joins the wall's inside to the open
  *     space). A flood fill from the border alone would call the air of a closed room "inside", and
  *     single-ray parity breaks on the open and doubled surfaces of real models (see labelNodes()).
- *  4. Sheets: an open surface (a floor plane) or a solid thinner than the cells has "outside" on both
+ *  3. Sheets: an open surface (a floor plane) or a solid thinner than the cells has "outside" on both
  *     sides, and no sign can say that a robot crosses it, which FCL counts as a collision. Near such
  *     surfaces the field is lowered by `sheetHalfThickness`, turning the sheet into a thin slab.
- *     Pick it in proportion to the spacing of the points the field is read at (see MeshScene). */
+ *     Pick it in proportion to the spacing of the points the field is read at (see MeshScene).
+ *  4. Far field: Felzenszwalb & Huttenlocher's exact Euclidean distance transform ("Distance
+ *     Transforms of Sampled Functions", 2012) of the band nodes, carrying the nearest band node
+ *     along; a far node gets its distance to that node plus that node's exact distance. */
 class SignedDistanceField {
  public:
   /** Builds the field of `mesh` over the box [lower, upper] with a cubic cell chosen so that the grid

@@ -170,9 +170,7 @@ void CrmpdRrt::reportSolution(Motion* s, Motion* g, const std::vector<const ob::
 }
 
 CrmpdRrt::Grow CrmpdRrt::extend(Tree& tree, bool startTree, const ob::State* target, Motion*& added) {
-  Motion probe;
-  probe.state = const_cast<ob::State*>(target);
-  Motion* near = tree->nearest(&probe);
+  Motion* near = nearestTo(tree, target);
   const double d = si_->distance(near->state, target);
   if (d < 1e-12) {
     added = near;
@@ -226,13 +224,55 @@ bool CrmpdRrt::attempt(Motion* from, Motion* to, const ob::PlannerTerminationCon
 
 CrmpdRrt::Motion* CrmpdRrt::attemptExtend(Tree& tree, bool startTree, const ob::State* target, bool& reached,
                                            const ob::PlannerTerminationCondition& ptc) {
-  Motion probe;
-  probe.state = const_cast<ob::State*>(target);
-  Motion* from = tree->nearest(&probe);
+  Motion* from = nearestTo(tree, target);
   const auto outcome = local_->plan(from->state, target, ptc);
   reached = outcome == MidpointDisplacement::Outcome::CONNECTED;
   if (outcome == MidpointDisplacement::Outcome::STOPPED) return nullptr;
   return addChain(tree, from, reached ? local_->path() : local_->bestPrefix(), startTree);
+}
+
+CrmpdRrt::Motion* CrmpdRrt::nearestTo(const Tree& tree, const ob::State* state) const {
+  Motion probe;
+  probe.state = const_cast<ob::State*>(state);  // a key for the look-up only; never written through
+  return tree->nearest(&probe);
+}
+
+bool CrmpdRrt::cRmpdAttempt(std::uint64_t round, bool fromStart, Motion* startRoot, Motion* goalRoot,
+                            const ob::PlannerTerminationCondition& ptc) {
+  const double kind = round == 0 ? 0.0 : rng_.uniform01();
+  if (kind < rootAttempts_) return attempt(fromStart ? startRoot : goalRoot, fromStart ? goalRoot : startRoot, ptc);
+  Tree& fromTree = fromStart ? startTree_ : goalTree_;
+  Tree& toTree = fromStart ? goalTree_ : startTree_;
+  sampler_->sampleUniform(work_);
+  if (kind < rootAttempts_ + treeAttempts_) {
+    Motion* from = nearestTo(fromTree, work_);
+    return attempt(from, nearestTo(toTree, from->state), ptc);
+  }
+  if (extendRange_ > 0.0) {
+    // Steer the target to within extend_range (a fraction of the maximum extent) of the tree.
+    const Motion* near = nearestTo(fromTree, work_);
+    const double d = si_->distance(near->state, work_);
+    const double limit = extendRange_ * si_->getMaximumExtent();
+    if (d > limit) {
+      si_->getStateSpace()->interpolate(near->state, work_, limit / d, work2_);
+      si_->copyState(work_, work2_);
+    }
+  }
+  if (!si_->isValid(work_)) return false;
+  bool reached = false;
+  Motion* end = attemptExtend(fromTree, fromStart, work_, reached, ptc);
+  return reached && attempt(end, nearestTo(toTree, end->state), ptc);
+}
+
+bool CrmpdRrt::rrtConnectLayer(std::chrono::steady_clock::duration attemptTime, bool& growStart,
+                               const ob::PlannerTerminationCondition& ptc) {
+  const auto layerStart = std::chrono::steady_clock::now();
+  const auto share = std::chrono::duration_cast<std::chrono::steady_clock::duration>(rrtTimeShare_ * attemptTime);
+  for (unsigned i = 0; !ptc() && (i < rrtIterations_ || std::chrono::steady_clock::now() - layerStart < share); ++i) {
+    if (rrtConnectIteration(growStart)) return true;
+    growStart = !growStart;
+  }
+  return false;
 }
 
 ob::PlannerStatus CrmpdRrt::solve(const ob::PlannerTerminationCondition& ptc) {
@@ -244,7 +284,7 @@ ob::PlannerStatus CrmpdRrt::solve(const ob::PlannerTerminationCondition& ptc) {
   local_ = std::make_unique<MidpointDisplacement>(si_, *midpointSampler_,
                                                   MidpointDisplacement::Settings{attemptWaypoints_, alternatives_});
 
-  const auto endpoints = SingleQueryEndpoints::take(pis_, pdef_, getName());
+  const auto endpoints = SingleQueryEndpoints::take(*si_, pis_, pdef_, getName());
   if (endpoints.failure) return *endpoints.failure;
   Motion* startRoot = addMotion(startTree_, endpoints.start, nullptr, true);
   Motion* goalRoot = addMotion(goalTree_, endpoints.goal, nullptr, false);
@@ -253,48 +293,11 @@ ob::PlannerStatus CrmpdRrt::solve(const ob::PlannerTerminationCondition& ptc) {
   for (std::uint64_t round = 0; !ptc(); ++round) {
     ++rounds_;
     const auto attemptStart = std::chrono::steady_clock::now();
-    // 1. A cRMPD attempt: the first is the paper's direct one, start to goal.
+    // Directions alternate; the first round is the paper's direct attempt, start to goal.
     const bool fromStart = round % 2 == 0;
-    Tree& fromTree = fromStart ? startTree_ : goalTree_;
-    Tree& toTree = fromStart ? goalTree_ : startTree_;
-    const double kind = round == 0 ? 0.0 : rng_.uniform01();
-    if (kind < rootAttempts_) {
-      if (attempt(fromStart ? startRoot : goalRoot, fromStart ? goalRoot : startRoot, ptc))
-        return ob::PlannerStatus::EXACT_SOLUTION;
-    } else if (kind < rootAttempts_ + treeAttempts_) {
-      sampler_->sampleUniform(work_);
-      Motion probe;
-      probe.state = work_;
-      Motion* from = fromTree->nearest(&probe);
-      if (attempt(from, toTree->nearest(from), ptc)) return ob::PlannerStatus::EXACT_SOLUTION;
-    } else {
-      sampler_->sampleUniform(work_);
-      if (extendRange_ > 0.0) {
-        // Steer the target to within extend_range (a fraction of the maximum extent) of the tree.
-        Motion probe;
-        probe.state = work_;
-        Motion* near = fromTree->nearest(&probe);
-        const double d = si_->distance(near->state, work_);
-        const double limit = extendRange_ * si_->getMaximumExtent();
-        if (d > limit) {
-          si_->getStateSpace()->interpolate(near->state, work_, limit / d, work2_);
-          si_->copyState(work_, work2_);
-        }
-      }
-      if (si_->isValid(work_)) {
-        bool reached = false;
-        Motion* end = attemptExtend(fromTree, fromStart, work_, reached, ptc);
-        if (reached && attempt(end, toTree->nearest(end), ptc)) return ob::PlannerStatus::EXACT_SOLUTION;
-      }
-    }
-    // 2. RRT-Connect on the same trees: the probabilistically complete layer.
-    const auto rrtStart = std::chrono::steady_clock::now();
-    const auto rrtShare = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-        rrtTimeShare_ * (rrtStart - attemptStart));
-    for (unsigned i = 0; !ptc() && (i < rrtIterations_ || std::chrono::steady_clock::now() - rrtStart < rrtShare); ++i) {
-      if (rrtConnectIteration(growStart)) return ob::PlannerStatus::EXACT_SOLUTION;
-      growStart = !growStart;
-    }
+    if (cRmpdAttempt(round, fromStart, startRoot, goalRoot, ptc)) return ob::PlannerStatus::EXACT_SOLUTION;
+    if (rrtConnectLayer(std::chrono::steady_clock::now() - attemptStart, growStart, ptc))
+      return ob::PlannerStatus::EXACT_SOLUTION;
   }
   return ob::PlannerStatus::TIMEOUT;
 }

@@ -5,6 +5,7 @@
 #include <ompl/datastructures/NearestNeighbors.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -131,6 +132,16 @@ class CrmpdRrt : public ompl::base::Planner, public SeedablePlanner {
   enum class Grow { TRAPPED, ADVANCED, REACHED };
 
   Motion* addMotion(Tree& tree, const ompl::base::State* state, Motion* parent, bool startTree);
+  /** The node of `tree` nearest `state`. */
+  Motion* nearestTo(const Tree& tree, const ompl::base::State* state) const;
+  /** Step 1 of a round: one cRMPD attempt of the kind the round draws (root, tree or extend, see
+   * the class comment), from the start tree's side when `fromStart`; true when the trees connected. */
+  bool cRmpdAttempt(std::uint64_t round, bool fromStart, Motion* startRoot, Motion* goalRoot,
+                    const ompl::base::PlannerTerminationCondition& ptc);
+  /** Step 2 of a round: rrt_iterations RRT-Connect iterations, then more until the layer has had
+   * rrt_time_share of `attemptTime`; alternates `growStart`; true when the trees connected. */
+  bool rrtConnectLayer(std::chrono::steady_clock::duration attemptTime, bool& growStart,
+                       const ompl::base::PlannerTerminationCondition& ptc);
   /** RRT-Connect's extend: one straight step of at most range_ from the node of `tree` nearest
    * `target`; the new node in `added`. */
   Grow extend(Tree& tree, bool startTree, const ompl::base::State* target, Motion*& added);

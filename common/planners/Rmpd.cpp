@@ -77,7 +77,7 @@ ob::PlannerStatus Rmpd::solve(const ob::PlannerTerminationCondition& ptc) {
   displacement_ = std::make_unique<MidpointDisplacement>(si_, *midpointSampler_, displacementSettings());
 
   // Algorithm 1, lines 1-2.
-  const auto endpoints = SingleQueryEndpoints::take(pis_, pdef_, getName());
+  const auto endpoints = SingleQueryEndpoints::take(*si_, pis_, pdef_, getName());
   if (endpoints.failure) return *endpoints.failure;
   ob::State* startCopy = si_->cloneState(endpoints.start);
   ob::State* goalCopy = si_->cloneState(endpoints.goal);

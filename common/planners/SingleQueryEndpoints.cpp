@@ -3,15 +3,17 @@
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/util/Console.h>
 
+#include "common/core/EndpointValidity.h"
+
 namespace ob = ompl::base;
 
 namespace rmpd {
 
-SingleQueryEndpoints SingleQueryEndpoints::take(ob::PlannerInputStates& pis, const ob::ProblemDefinitionPtr& pdef,
-                                                const std::string& planner) {
+SingleQueryEndpoints SingleQueryEndpoints::take(const ob::SpaceInformation& si, ob::PlannerInputStates& pis,
+                                                const ob::ProblemDefinitionPtr& pdef, const std::string& planner) {
   SingleQueryEndpoints endpoints;
   pis.restart();
-  endpoints.start = pis.nextStart();
+  endpoints.start = firstUsableStart(si, *pdef);
   if (endpoints.start == nullptr) {
     OMPL_ERROR("%s: no valid start state (in collision or out of bounds)", planner.c_str());
     endpoints.failure = ob::PlannerStatus::INVALID_START;
@@ -22,7 +24,9 @@ SingleQueryEndpoints SingleQueryEndpoints::take(ob::PlannerInputStates& pis, con
     endpoints.failure = ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
     return endpoints;
   }
-  endpoints.goal = pis.nextGoal();
+  // A goal state (or list) is judged here; other regions are sampled, and OMPL keeps valid samples.
+  const auto listed = firstUsableGoalState(si, *pdef);
+  endpoints.goal = listed ? *listed : pis.nextGoal();
   if (endpoints.goal == nullptr) {
     OMPL_ERROR("%s: no valid goal state (in collision or out of bounds)", planner.c_str());
     endpoints.failure = ob::PlannerStatus::INVALID_GOAL;

@@ -8,6 +8,7 @@ add_library(rmpd_tools
   PathPostProcessor.cpp
   PathValidityLedger.cpp
   PlanEventStream.cpp
+  RaceDeadline.cpp
   SpdlogOutputHandler.cpp
 )
 add_library(rmpd::tools ALIAS rmpd_tools)

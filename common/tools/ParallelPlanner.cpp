@@ -7,11 +7,13 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
-#include <limits>
+#include <functional>
 #include <stdexcept>
+#include <system_error>
 #include <thread>
 
 #include "common/core/CountingValidityChecker.h"
+#include "common/core/EndpointValidity.h"
 #include "common/core/SeededStateSampler.h"
 #include "common/planners/PlannerParameters.h"
 #include "common/planners/PlannerRegistry.h"
@@ -20,6 +22,7 @@
 #include "common/tools/PathMetrics.h"
 #include "common/tools/PathPostProcessor.h"
 #include "common/tools/PlanEventStream.h"
+#include "common/tools/RaceDeadline.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -61,42 +64,6 @@ double secondsSince(Clock::time_point begin) {
 std::string statusName(ob::PlannerStatus::StatusType status) {
   return ob::PlannerStatus(status).asString();
 }
-
-/** Empty when `state` is a valid start/goal of `si`, else what is wrong with it. */
-std::string endpointProblem(const ob::SpaceInformation& si, const ob::State* state) {
-  if (!si.satisfiesBounds(state)) return "is out of bounds";
-  if (!si.isValid(state)) return "is in collision";
-  return {};
-}
-
-/** The end of the race: no deadline until the first instance has a path, then its time stretched by
- * the grace for the instances that are post-processing; those still planning stop at once (decided()).
- * Shared by the instances' threads. */
-class RaceDeadline {
- public:
-  RaceDeadline(Clock::time_point begin, double grace) : begin_(begin), grace_(grace) {}
-
-  /** Called by an instance that has its post-processed path: the first one sets the deadline. */
-  void finished() {
-    if (!std::isfinite(grace_)) return;  // every instance finishes
-    const auto deadline = begin_ + std::chrono::duration_cast<Clock::duration>(
-                                       std::chrono::duration<double>(secondsSince(begin_) * (1.0 + grace_)));
-    Clock::rep expected = kNone;
-    deadline_.compare_exchange_strong(expected, deadline.time_since_epoch().count());
-  }
-  bool over() const {
-    const Clock::rep deadline = deadline_.load(std::memory_order_relaxed);
-    return deadline != kNone && Clock::now().time_since_epoch().count() >= deadline;
-  }
-  /// An instance has its path (with a finite grace): planning that has not found one yet stops.
-  bool decided() const { return deadline_.load(std::memory_order_relaxed) != kNone; }
-
- private:
-  static constexpr Clock::rep kNone = std::numeric_limits<Clock::rep>::max();
-  Clock::time_point begin_;
-  double grace_;
-  std::atomic<Clock::rep> deadline_{kNone};
-};
 
 std::vector<std::vector<double>> pathValues(const Problem& problem, const ob::SpaceInformationPtr& si,
                                             const og::PathGeometric& path) {
@@ -183,11 +150,7 @@ ob::PlannerStatus::StatusType failureStatus(const std::vector<Instance>& instanc
   return ob::PlannerStatus::TIMEOUT;
 }
 
-}  // namespace
-
-PlanOutcome planParallel(const Problem& problem, const Query& query, const PlanOptions& options,
-                         const ob::PlannerTerminationCondition& cancel) {
-  const auto begin = Clock::now();
+void checkOptions(const PlanOptions& options) {
   if (options.instances == 0 || options.instances > kMaxInstances)
     throw std::invalid_argument("instances must be in 1.." + std::to_string(kMaxInstances) + ", got " +
                                 std::to_string(options.instances));
@@ -196,10 +159,12 @@ PlanOutcome planParallel(const Problem& problem, const Query& query, const PlanO
   if (!(options.timeLimit > 0.0) || !std::isfinite(options.timeLimit))
     throw std::invalid_argument("time limit must be positive and finite, got " +
                                 std::to_string(options.timeLimit));
-  const std::string name = options.planner.empty() ? defaultPlannerName() : options.planner;
+}
 
-  // Everything that can be rejected is built here, before any thread starts: the planner name, its
-  // parameters and the query (toState() throws std::invalid_argument on a malformed one).
+/** Everything that can be rejected is built before any thread starts: the planner name, its
+ * parameters and the query (toState() throws std::invalid_argument on a malformed one). */
+std::vector<Instance> buildInstances(const Problem& problem, const Query& query, const PlanOptions& options,
+                                     const std::string& name) {
   std::vector<Instance> instances(options.instances);
   for (unsigned i = 0; i < options.instances; ++i) {
     Instance& instance = instances[i];
@@ -212,45 +177,43 @@ PlanOutcome planParallel(const Problem& problem, const Query& query, const PlanO
       seedable->setLocalSeed(SeededSamplerAllocator::deriveSeed(instance.outcome.seed, kPlannerSeedIndex));
     instance.planner->setProblemDefinition(instance.pdef);
   }
+  return instances;
+}
 
+/** INVALID_START or INVALID_GOAL, saying why, when the query's start or goal is not usable
+ * (EndpointValidity); checked once, on the first instance, so that every planner reports them the
+ * same way. Nothing when both are usable. */
+std::optional<PlanOutcome> endpointFailure(const Problem& problem, const Instance& first) {
+  const ob::State* start = first.pdef->getStartState(0);
+  const ob::State* goal = first.pdef->getGoal()->as<ob::GoalState>()->getState();
   PlanOutcome outcome;
-  // Start and goal are checked once, here, so that every planner reports them the same way.
-  {
-    const Instance& first = instances.front();
-    const ob::State* start = first.pdef->getStartState(0);
-    const ob::State* goal = first.pdef->getGoal()->as<ob::GoalState>()->getState();
-    std::string problemText = endpointProblem(*first.si, start);
-    if (!problemText.empty()) {
-      outcome.status = ob::PlannerStatus::INVALID_START;
-      outcome.message = "start " + problemText;
-    } else if (!(problemText = endpointProblem(*first.si, goal)).empty()) {
-      outcome.status = ob::PlannerStatus::INVALID_GOAL;
-      outcome.message = "goal " + problemText;
-    }
-    if (!problemText.empty()) {
-      outcome.collisionChecks = collisionChecks(*first.si);
-      outcome.planningTime = secondsSince(begin);
-      return outcome;
-    }
+  std::string problemText = endpointProblem(*first.si, start);
+  if (!problemText.empty()) {
+    outcome.status = ob::PlannerStatus::INVALID_START;
+    outcome.message = "start " + problemText;
+  } else if (!(problemText = endpointProblem(*first.si, goal)).empty()) {
+    outcome.status = ob::PlannerStatus::INVALID_GOAL;
+    outcome.message = "goal " + problemText;
+  } else {
+    return std::nullopt;
   }
+  outcome.message += " (scene '" + problem.name() + "')";
+  outcome.collisionChecks = collisionChecks(*first.si);
+  return outcome;
+}
 
+/** Runs every instance on a thread of its own until the race ends (RaceDeadline), the budget is
+ * spent or `isCancelled` says so, and waits for all of them. */
+void runRace(std::vector<Instance>& instances, const Problem& problem, const PlanOptions& options,
+             const std::string& name, Clock::time_point begin, const std::function<bool()>& isCancelled) {
   const auto limit =
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.timeLimit));
   const auto finalDeadline = begin + limit;
   const auto planDeadline = options.postProcess
                                 ? begin + std::chrono::duration_cast<Clock::duration>(limit * kPlanningShare)
                                 : finalDeadline;
-  std::atomic<bool> cancelled{false};
   RaceDeadline race(begin, options.raceGrace);
   PlanEventStream events(options.observer, options.objective, options.instances, begin);
-  // Once seen, a cancel stays seen: the caller's condition need not be latching.
-  auto isCancelled = [&] {
-    if (cancelled.load()) return true;
-    if (!cancel()) return false;
-    cancelled.store(true);
-    return true;
-  };
-
   std::vector<std::thread> threads;
   threads.reserve(instances.size());
   for (unsigned index = 0; index < instances.size(); ++index) {
@@ -270,7 +233,13 @@ PlanOutcome planParallel(const Problem& problem, const Query& query, const PlanO
     }
   }
   for (auto& thread : threads) thread.join();
+}
 
+/** The best solved instance's path by the objective, or the most telling failure, with a message
+ * that counts what the instances did. */
+PlanOutcome summarise(const std::vector<Instance>& instances, const PlanOptions& options, const std::string& name,
+                      bool cancelled) {
+  PlanOutcome outcome;
   outcome.instancesRun = static_cast<unsigned>(instances.size());
   std::map<std::string, unsigned> statusCounts;
   for (std::size_t i = 0; i < instances.size(); ++i) {
@@ -303,8 +272,8 @@ PlanOutcome planParallel(const Problem& problem, const Query& query, const PlanO
     outcome.qsmt = best.qsmt;
     outcome.message =
         summary + "; best: instance " + std::to_string(outcome.bestInstance) + " (" + best.stage + ")";
-    if (cancelled.load()) outcome.message += "; cancelled after a solution was found";
-  } else if (cancelled.load()) {
+    if (cancelled) outcome.message += "; cancelled after a solution was found";
+  } else if (cancelled) {
     outcome.status = ob::PlannerStatus::ABORT;
     outcome.message = summary + "; cancelled";
   } else {
@@ -318,6 +287,33 @@ PlanOutcome planParallel(const Problem& problem, const Query& query, const PlanO
         why = &instance.outcome;
     if (why) outcome.message += "; " + why->message;
   }
+  return outcome;
+}
+
+}  // namespace
+
+PlanOutcome planParallel(const Problem& problem, const Query& query, const PlanOptions& options,
+                         const ob::PlannerTerminationCondition& cancel) {
+  const auto begin = Clock::now();
+  checkOptions(options);
+  const std::string name = options.planner.empty() ? defaultPlannerName() : options.planner;
+  std::vector<Instance> instances = buildInstances(problem, query, options, name);
+  if (auto failure = endpointFailure(problem, instances.front())) {
+    failure->planningTime = secondsSince(begin);
+    return *failure;
+  }
+
+  // Once seen, a cancel stays seen: the caller's condition need not be latching.
+  std::atomic<bool> cancelled{false};
+  const auto isCancelled = [&] {
+    if (cancelled.load()) return true;
+    if (!cancel()) return false;
+    cancelled.store(true);
+    return true;
+  };
+  runRace(instances, problem, options, name, begin, isCancelled);
+
+  PlanOutcome outcome = summarise(instances, options, name, cancelled.load());
   outcome.planningTime = secondsSince(begin);
   // Measured once, for the path returned, after the planning time: the race is over, so it costs no
   // instance its time.

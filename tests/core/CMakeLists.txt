@@ -1,4 +1,5 @@
 add_executable(test_core
+  EndpointValidityTest.cpp
   MemoizedMotionValidatorTest.cpp
   MiddleOutOrderTest.cpp
   MotionPieceTest.cpp

@@ -189,8 +189,6 @@ TEST(StatusMappingTest, FailuresMapToWireStatusesInOnePlace) {
   EXPECT_EQ(statusFor(UnknownScene("u")).status, msg::PlanStatus::UNKNOWN_SCENE);
   EXPECT_EQ(statusFor(SceneVersionMismatch("v")).status, msg::PlanStatus::SCENE_VERSION_MISMATCH);
   EXPECT_EQ(statusFor(BadRequest("b")).status, msg::PlanStatus::BAD_REQUEST);
-  EXPECT_EQ(statusFor(InvalidStart("s")).status, msg::PlanStatus::INVALID_START);
-  EXPECT_EQ(statusFor(InvalidGoal("g")).status, msg::PlanStatus::INVALID_GOAL);
   EXPECT_EQ(statusFor(Overloaded("o")).status, msg::PlanStatus::OVERLOADED);
   EXPECT_EQ(statusFor(Cancelled("c")).status, msg::PlanStatus::CANCELLED);
   EXPECT_EQ(statusFor(DeadlineExpired("d")).status, msg::PlanStatus::TIMEOUT);

@@ -95,16 +95,13 @@ TEST_F(QueryValidatorTest, RejectsTheWrongDimensionNamingTheSpace) {
   expectFailure<BadRequest>([&] { checkedQuery(r, *rigid); }, "x y z qx qy qz qw");
 }
 
-TEST_F(QueryValidatorTest, OutOfBoundsIsAnInvalidStartOrGoal) {
+TEST_F(QueryValidatorTest, LeavesBoundsToTheParallelRunner) {
+  // Bounds and collisions are decided in one place, EndpointValidity, when the request is planned.
   const auto& lower = plane->lowerBounds();
-  const auto& upper = plane->upperBounds();
   auto r = validRequest();
   r.start = {lower[0] - 1.0, lower[1]};
-  r.goal = {upper[0], upper[1]};
-  expectFailure<InvalidStart>([&] { checkedQuery(r, *plane); }, "out of bounds");
-  r.start = {lower[0], lower[1]};
-  r.goal = {upper[0], upper[1] + 5.0};
-  expectFailure<InvalidGoal>([&] { checkedQuery(r, *plane); }, "y = ");
+  r.goal = {lower[0], lower[1]};
+  EXPECT_EQ(checkedQuery(r, *plane).start, r.start);
 }
 
 TEST_F(QueryValidatorTest, RejectsAZeroQuaternion) {

@@ -132,9 +132,9 @@ TEST(ParallelPlanner, InvalidStartAndGoalStatuses) {
   // (150, 250) and (250, 150) lie in the cluster's core, 70 cells off the diagonal.
   const Case cases[] = {
       {{{150, 250}, {380, 380}}, ob::PlannerStatus::INVALID_START, "start is in collision"},
-      {{{-5, 20}, {380, 380}}, ob::PlannerStatus::INVALID_START, "start is out of bounds"},
+      {{{-5, 20}, {380, 380}}, ob::PlannerStatus::INVALID_START, "start is out of bounds: x = -5 is outside [0, "},
       {{{20, 20}, {250, 150}}, ob::PlannerStatus::INVALID_GOAL, "goal is in collision"},
-      {{{20, 20}, {380, 420}}, ob::PlannerStatus::INVALID_GOAL, "goal is out of bounds"},
+      {{{20, 20}, {380, 420}}, ob::PlannerStatus::INVALID_GOAL, "goal is out of bounds: y = 420"},
   };
   for (const auto& c : cases) {
     const rmpd::PlanOutcome outcome = rmpd::planParallel(narrow2d(), c.query, o);
