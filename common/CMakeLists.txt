@@ -5,6 +5,7 @@
 #   problems/  scene loaders (OMPL.app .cfg, built-in scenes) and buildProblem()
 #   planners/  RMPD, cRMPD and the complete cRMPD variant, and the planner registry
 #   arms/      URDF arms: kinematics and collision checks
+#   files/     files at rest (protobuf): the scene store's files and the .pbtxt scene manifest
 #   tools/     post-processing, path metrics, the parallel best-of-N runner, OMPL-to-spdlog logging
 add_subdirectory(core)
 add_subdirectory(bitmap)
@@ -13,3 +14,4 @@ add_subdirectory(problems)
 add_subdirectory(planners)
 add_subdirectory(tools)
 add_subdirectory(arms)
+add_subdirectory(files)

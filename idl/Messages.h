@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/core/SceneDescription.h"
+#include "common/core/VersionedScene.h"
 #include "common/tools/Objective.h"
 
 /** The C++ view of the seven rmpd topics (idl/rmpd.idl): plain value types that server and client use
@@ -36,11 +37,9 @@ std::optional<PlanStatus> planStatusFromString(std::string_view text);
 std::string toString(Objective objective);                        // "length" | "smoothness"
 std::optional<Objective> objectiveFromString(std::string_view text);
 
-/** Topic "rmpd_Scene", key: description.name. */
-struct Scene {
-  SceneDescription description;
-  std::uint64_t version = 0;  ///< a higher version replaces a lower one
-};
+/** Topic "rmpd_Scene", key: description.name. The core's own type: the scene store persists what
+ * the topic carries, with no conversion between them. */
+using Scene = VersionedScene;
 
 /** Topic "rmpd_PlanRequest", key: (clientId, requestId). */
 struct PlanRequest {

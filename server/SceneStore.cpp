@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "idl/RequestFailure.h"
-#include "idl/SceneStoreFile.h"
+#include "common/files/SceneStoreFile.h"
 
 namespace rmpd {
 

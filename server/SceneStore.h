@@ -39,7 +39,7 @@ struct SceneSnapshot {
  *
  * offer() validates a received scene at once (cheap) and hands it to one builder thread, off the
  * request path, which builds its Problem (collision structures, clearance field) once, persists it
- * in the state directory (idl/SceneStoreFile.h) and only then makes it the scene's ready version: a
+ * in the state directory (common/files/SceneStoreFile.h) and only then makes it the scene's ready version: a
  * scene reported ready survives a crash. A higher version replaces a lower one; requests already
  * running keep the snapshot they hold. Thread safe. */
 class SceneStore {

@@ -11,6 +11,7 @@ add_subdirectory(problems)
 add_subdirectory(planners)
 add_subdirectory(tools)
 add_subdirectory(arms)
+add_subdirectory(files)
 add_subdirectory(benchmarks)
 
 # The DDS service: the server's parts, then the real binaries as processes on loopback.

@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "common/problems/SceneLoader.h"
-#include "idl/SceneManifest.h"  // the .pbtxt loader is rmpd::idl's: it owns the protobuf schema
+#include "common/files/SceneManifest.h"
 
 namespace rmpd {
 

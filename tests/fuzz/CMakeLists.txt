@@ -54,8 +54,8 @@ endfunction()
 
 rmpd_add_fuzz_target(bitmap_image BitmapImageFuzzer.cpp LIBS rmpd::bitmap)
 rmpd_add_fuzz_target(ompl_app_config OmplAppConfigFuzzer.cpp LIBS rmpd::problems)
-rmpd_add_fuzz_target(scene_manifest SceneManifestFuzzer.cpp LIBS rmpd::idl)
-rmpd_add_fuzz_target(stored_scene StoredSceneFuzzer.cpp LIBS rmpd::idl)
+rmpd_add_fuzz_target(scene_manifest SceneManifestFuzzer.cpp LIBS rmpd::files)
+rmpd_add_fuzz_target(stored_scene StoredSceneFuzzer.cpp LIBS rmpd::files)
 rmpd_add_fuzz_target(wire_scene WireSceneFuzzer.cpp LIBS rmpd::idl rmpd_idl_wire)
 # The server's request checks alone, not the whole rmpd::server (which the fuzz build would compile).
 rmpd_add_fuzz_target(plan_request PlanRequestFuzzer.cpp SOURCES ${PROJECT_SOURCE_DIR}/server/RequestValidator.cpp
@@ -63,5 +63,5 @@ rmpd_add_fuzz_target(plan_request PlanRequestFuzzer.cpp SOURCES ${PROJECT_SOURCE
 
 if(NOT RMPD_FUZZ)
   add_executable(rmpd-fuzz-seeds SeedWriter.cpp)
-  target_link_libraries(rmpd-fuzz-seeds PRIVATE rmpd::idl rmpd_idl_wire rmpd::problems rmpd_warnings)
+  target_link_libraries(rmpd-fuzz-seeds PRIVATE rmpd::files rmpd::idl rmpd_idl_wire rmpd::problems rmpd_warnings)
 endif()

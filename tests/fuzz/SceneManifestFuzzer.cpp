@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <exception>
 
-#include "idl/SceneManifest.h"
+#include "common/files/SceneManifest.h"
 #include "tests/fuzz/FuzzFixtures.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "common/problems/SceneLoader.h"
-#include "idl/SceneStoreFile.h"
+#include "common/files/SceneStoreFile.h"
 #include "tests/fuzz/WireCdr.h"
 
 namespace {

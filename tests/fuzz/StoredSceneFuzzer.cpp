@@ -5,12 +5,12 @@
 #include <cstdint>
 #include <exception>
 
-#include "idl/SceneStoreFile.h"
+#include "common/files/SceneStoreFile.h"
 #include "tests/fuzz/FuzzFixtures.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
-    const rmpd::msg::Scene scene = rmpd::decodeStoredScene(rmpd::fuzz::textOf(data, size), "'fuzz.scene'");
+    const rmpd::VersionedScene scene = rmpd::decodeStoredScene(rmpd::fuzz::textOf(data, size), "'fuzz.scene'");
     scene.description.validate();
   } catch (const std::exception& e) {
     rmpd::fuzz::requireMessage(e);

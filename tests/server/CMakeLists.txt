@@ -8,11 +8,9 @@ add_executable(test_server
   ServerIdentityTest.cpp
   RequestQueueTest.cpp
   RequestValidatorTest.cpp
-  SceneManifestTest.cpp
-  SceneStoreFileTest.cpp
   SceneStoreTest.cpp
 )
-target_link_libraries(test_server PRIVATE rmpd::server rmpd::idl rmpd_idl_wire rmpd::problems rmpd::planners
+target_link_libraries(test_server PRIVATE rmpd::server rmpd::files rmpd::idl rmpd_idl_wire rmpd::problems rmpd::planners
                                           rmpd::tools GTest::gtest_main rmpd_warnings)
 target_compile_definitions(test_server PRIVATE RMPD_SHARED_DIR="${RMPD_SHARED_DIR}"
                                                RMPD_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/tests/fuzz/regressions")

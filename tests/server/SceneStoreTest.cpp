@@ -10,7 +10,7 @@
 #include "common/problems/ProblemBuilder.h"
 #include "common/problems/SceneLoader.h"
 #include "idl/RequestFailure.h"
-#include "idl/SceneStoreFile.h"
+#include "common/files/SceneStoreFile.h"
 
 namespace rmpd {
 namespace {

@@ -1,4 +1,4 @@
-#include "idl/SceneManifest.h"
+#include "common/files/SceneManifest.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "idl/SceneManifest.h"
+#include "common/files/SceneManifest.h"
 
 #include <google/protobuf/io/tokenizer.h>
 #include <google/protobuf/text_format.h>

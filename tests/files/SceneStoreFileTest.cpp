@@ -1,4 +1,4 @@
-#include "idl/SceneStoreFile.h"
+#include "common/files/SceneStoreFile.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void expectSameScene(const msg::Scene& a, const msg::Scene& b) {
+void expectSameScene(const VersionedScene& a, const VersionedScene& b) {
   const SceneDescription& x = a.description;
   const SceneDescription& y = b.description;
   EXPECT_EQ(a.version, b.version);
@@ -42,13 +42,13 @@ void expectSameScene(const msg::Scene& a, const msg::Scene& b) {
 TEST(SceneStoreFileTest, EncodesAndDecodesEveryBuiltinSceneExactly) {
   for (const auto& name : builtinSceneNames()) {
     SCOPED_TRACE(name);
-    const msg::Scene scene{builtinScene(name), 42};
+    const VersionedScene scene{builtinScene(name), 42};
     expectSameScene(decodeStoredScene(encodeStoredScene(scene), name), scene);
   }
 }
 
 TEST(SceneStoreFileTest, KeepsAbsentBoundsAndQueryAbsent) {
-  msg::Scene scene{builtinScene("wallhole"), 1};
+  VersionedScene scene{builtinScene("wallhole"), 1};
   scene.description.lowerBounds.clear();
   scene.description.upperBounds.clear();
   scene.description.defaultQuery.reset();
@@ -58,8 +58,8 @@ TEST(SceneStoreFileTest, KeepsAbsentBoundsAndQueryAbsent) {
 TEST(SceneStoreFileTest, SavesAtomicallyAndLoadsBack) {
   const fs::path dir = fs::temp_directory_path() / "rmpd-scene-store-file-test";
   fs::remove_all(dir);
-  const msg::Scene first{builtinScene("corridor"), 1};
-  msg::Scene second{builtinScene("corridor"), 2};
+  const VersionedScene first{builtinScene("corridor"), 1};
+  VersionedScene second{builtinScene("corridor"), 2};
   saveStoredScene(dir, first);
   saveStoredScene(dir, second);  // replaces the first
   std::vector<std::string> errors;

@@ -1,4 +1,4 @@
-#include "idl/SceneStoreFile.h"
+#include "common/files/SceneStoreFile.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -81,7 +81,7 @@ std::vector<double> copied(const google::protobuf::RepeatedField<double>& values
 
 }  // namespace
 
-std::string encodeStoredScene(const msg::Scene& scene) {
+std::string encodeStoredScene(const VersionedScene& scene) {
   const SceneDescription& d = scene.description;
   store::StoredScene stored;
   stored.set_format(kStoredSceneFormat);
@@ -114,14 +114,14 @@ std::string encodeStoredScene(const msg::Scene& scene) {
   return bytes;
 }
 
-msg::Scene decodeStoredScene(const std::string& bytes, const std::string& what) {
+VersionedScene decodeStoredScene(const std::string& bytes, const std::string& what) {
   store::StoredScene stored;
   if (!stored.ParseFromString(bytes)) throw std::runtime_error(what + " is not a stored scene (protobuf parse failed)");
   if (stored.format() != kStoredSceneFormat)
     throw std::runtime_error(what + " has stored-scene format " + std::to_string(stored.format()) + ", expected " +
                              std::to_string(kStoredSceneFormat));
   const store::SceneData& data = stored.scene();
-  msg::Scene scene;
+  VersionedScene scene;
   scene.version = stored.version();
   SceneDescription& d = scene.description;
   d.name = data.name();
@@ -192,7 +192,7 @@ void syncDirectory(const fs::path& dir) {
 
 }  // namespace
 
-void saveStoredScene(const fs::path& dir, const msg::Scene& scene) {
+void saveStoredScene(const fs::path& dir, const VersionedScene& scene) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create state directory '" + dir.string() + "': " + ec.message());
@@ -208,9 +208,9 @@ void saveStoredScene(const fs::path& dir, const msg::Scene& scene) {
   syncDirectory(dir);
 }
 
-std::vector<msg::Scene> loadStoredScenes(
+std::vector<VersionedScene> loadStoredScenes(
     const fs::path& dir, const std::function<void(const fs::path&, const std::string&)>& onError) {
-  std::vector<msg::Scene> scenes;
+  std::vector<VersionedScene> scenes;
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return scenes;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {

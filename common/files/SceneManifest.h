@@ -8,7 +8,7 @@
 namespace rmpd {
 
 /** Loads a .pbtxt scene manifest (protobuf text format, message rmpd.store.SceneManifest in
- * idl/scene_store.proto): mesh files relative to the manifest, state space, bounds, default query.
+ * common/files/scene_store.proto): mesh files relative to the manifest, state space, bounds, default query.
  * The name defaults to the manifest's file stem. Throws std::runtime_error naming the file when the
  * manifest or a mesh it names cannot be read, std::invalid_argument naming the manifest and the
  * problem (a syntax error with its line and column, an unknown space, no meshes, bounds or query of
