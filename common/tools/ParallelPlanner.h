@@ -28,7 +28,7 @@ struct PlanOptions {
   /// still chosen among several. 0: the first path wins; infinity: every instance finishes, and the
   /// result is reproducible from the seed (with a finite grace, which instances finish depends on
   /// timing).
-  double raceGrace = 0.5;
+  double raceGrace = 0.25;
   std::uint64_t seed = 0;
   bool postProcess = true;
   /// Robot padding every instance's planning and post-processing keep (CountingValidityChecker).
