@@ -6,6 +6,8 @@
 #   loadgen/  rmpd-loadgen: service overhead, throughput and lost/duplicated results on loopback
 add_library(rmpd_client
   Client.cpp
+  PendingRequests.cpp
+  ServerDirectory.cpp
 )
 add_library(rmpd::client ALIAS rmpd_client)
 target_include_directories(rmpd_client PUBLIC ${PROJECT_SOURCE_DIR})

@@ -5,15 +5,14 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <deque>
 #include <condition_variable>
-#include <map>
 #include <mutex>
 #include <random>
-#include <set>
 #include <sstream>
 #include <thread>
-#include <unordered_map>
+
+#include "client/PendingRequests.h"
+#include "client/ServerDirectory.h"
 
 #include "idl/DdsReader.h"
 #include "idl/DdsSecurity.h"
@@ -35,27 +34,8 @@ constexpr auto kStaleStatus = 3 * dds::kStatusLease;
 constexpr auto kServerLossGrace = dds::kStatusLease;
 // How long a client waits for every live server's request reader to match before it sends anyway.
 constexpr auto kAllServersMatchWait = std::chrono::seconds(2);
-// Failed request ids remembered, to tell a late result from a duplicate.
-constexpr std::size_t kFailedMemory = 4096;
 // Budgets beyond this are the server's BAD_REQUEST; the client just must not overflow its deadline.
 constexpr double kMaxReplyWait = 24.0 * 3600.0;
-
-std::string describeServers(const std::map<std::string, msg::ServerStatus>& servers,
-                            const std::string& scene) {
-  if (servers.empty()) return "no server is alive";
-  std::ostringstream text;
-  for (const auto& [id, status] : servers) {
-    text << (text.tellp() > 0 ? "; " : "") << "server " << id << " lists ";
-    bool any = false;
-    for (const auto& info : status.scenes) {
-      if (info.name != scene) continue;
-      text << scene << '@' << info.version << (info.ready ? " ready" : " not ready yet");
-      any = true;
-    }
-    if (!any) text << "no scene '" << scene << "'";
-  }
-  return text.str();
-}
 
 const std::string& checkedClientId(const std::string& id) {
   if (dds::hasPartitionWildcard(id))
@@ -99,10 +79,17 @@ class Client::Impl {
         waitSet_(participant_),
         wake_(participant_),
         resultsReady_(resultReader_),
-        statusReady_(statusReader_) {
+        statusReady_(statusReader_),
+        pending_(clientId_, firstRequestId_) {
     waitSet_.attach(resultsReady_.handle(), kResultToken);
     waitSet_.attach(statusReady_.handle(), kStatusToken);
     waitSet_.attach(wake_.handle(), kWakeToken);
+    // The writers trigger the loop when their readers match or unmatch, so that waitForServers()
+    // waits for an event instead of polling Cyclone.
+    requestWriter_.notifyMatches();
+    cancelWriter_.notifyMatches();
+    waitSet_.attach(requestWriter_.handle(), kMatchToken);
+    waitSet_.attach(cancelWriter_.handle(), kMatchToken);
     loop_ = std::thread([this] { run(); });
   }
 
@@ -115,38 +102,30 @@ class Client::Impl {
     }
     loop_.join();
     std::lock_guard lock(mutex_);
-    for (auto& [id, pending] : pending_)
-      pending.promise.set_exception(std::make_exception_ptr(
-          ServiceUnavailable("client shut down before request " + std::to_string(id) + " was answered")));
+    pending_.abandonAll();
   }
 
   const std::string& clientId() const { return clientId_; }
 
   std::vector<msg::ServerStatus> servers() const {
     std::lock_guard lock(mutex_);
-    std::vector<msg::ServerStatus> out;
-    for (const auto& [id, entry] : servers_) out.push_back(entry.status);
-    return out;
+    return servers_.statuses();
   }
 
   std::vector<msg::ServerStatus> waitForServers(std::chrono::duration<double> timeout) const {
     const auto start = Clock::now();
     const auto deadline = start + std::chrono::duration_cast<Clock::duration>(timeout);
+    const auto allMatchedBy = start + std::chrono::duration_cast<Clock::duration>(kAllServersMatchWait);
     std::unique_lock lock(mutex_);
     while (true) {
-      // Matching is polled: Cyclone reports it as a status on the writers, not to our loop. A server
-      // seen alive whose readers are not yet matched would make the first write vanish (VOLATILE).
-      // Every live server must read the request, not only the one that plans it: the others plan it
-      // again if that one dies. A server whose reader stays unmatched (another configuration) is not
-      // waited for beyond kAllServersMatchWait.
-      const auto matched = static_cast<std::size_t>(std::max(requestWriter_.matchedReaders(), 0));
-      const bool allMatched = matched >= servers_.size() || Clock::now() - start > kAllServersMatchWait;
-      if (!servers_.empty() && matched > 0 && allMatched && cancelWriter_.matchedReaders() > 0) {
-        std::vector<msg::ServerStatus> out;
-        for (const auto& [id, entry] : servers_) out.push_back(entry.status);
-        return out;
-      }
-      if (Clock::now() >= deadline) {
+      // A server seen alive whose readers are not yet matched would make the first write vanish
+      // (VOLATILE). Every live server must read the request, not only the one that plans it: the
+      // others plan it again if that one dies. A server whose reader stays unmatched (another
+      // configuration) is not waited for beyond kAllServersMatchWait.
+      const auto now = Clock::now();
+      const bool allMatched = requestMatches_ >= servers_.size() || now >= allMatchedBy;
+      if (!servers_.empty() && requestMatches_ > 0 && allMatched && cancelMatches_ > 0) return servers_.statuses();
+      if (now >= deadline) {
         std::ostringstream text;
         text << "no rmpd server found on DDS domain " << options_.domain << " within " << timeout.count()
              << " s";
@@ -155,7 +134,8 @@ class Client::Impl {
              << " and the same Cyclone configuration (CYCLONEDDS_URI)?";
         throw ServiceUnavailable(text.str());
       }
-      changed_.wait_for(lock, std::chrono::milliseconds(10));
+      // Woken by a status or a match; the match wait's end is a deadline of its own.
+      changed_.wait_until(lock, now < allMatchedBy ? std::min(deadline, allMatchedBy) : deadline);
     }
   }
 
@@ -171,18 +151,12 @@ class Client::Impl {
     const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(timeout);
     std::unique_lock lock(mutex_);
     while (true) {
-      for (const auto& [id, entry] : servers_)
-        for (const auto& info : entry.status.scenes)
-          if (info.name == name && info.version >= version && info.ready) return entry.status;
-      for (const auto& [id, entry] : servers_)
-        for (const auto& rejection : entry.status.rejectedScenes)
-          if (rejection.name == name && rejection.version == version)
-            throw SceneRejected("server " + id + " rejected scene " + name + "@" + std::to_string(version) +
-                                ": " + rejection.reason);
+      if (auto holder = servers_.holdingReady(name, version)) return std::move(*holder);
+      if (auto rejection = servers_.rejection(name, version)) throw SceneRejected(*rejection);
       if (changed_.wait_until(lock, deadline) == std::cv_status::timeout) {
         std::ostringstream text;
         text << "no server reported scene " << name << '@' << version << " ready within " << timeout.count()
-             << " s: " << describeServers(currentServers(), name);
+             << " s: " << servers_.describe(name);
         throw ServiceUnavailable(text.str());
       }
     }
@@ -190,13 +164,10 @@ class Client::Impl {
 
   std::uint64_t nextSceneVersion(const std::string& name) const {
     const auto now = std::chrono::system_clock::now().time_since_epoch();
-    std::uint64_t version =
+    const auto milliseconds =
         static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::milliseconds>(now).count());
     std::lock_guard lock(mutex_);
-    for (const auto& [id, entry] : servers_)
-      for (const auto& info : entry.status.scenes)
-        if (info.name == name) version = std::max(version, info.version + 1);
-    return version;
+    return servers_.nextSceneVersion(name, milliseconds);
   }
 
   PendingPlan submit(msg::PlanRequest request, FeedbackCallback onFeedback) {
@@ -205,29 +176,24 @@ class Client::Impl {
     if (request.streamFeedback) subscribeToFeedback();
     request.clientId = clientId_;
     request.requestId = nextRequestId_.fetch_add(1);
-    if (request.server.empty() && options_.spreadLoad) request.server = pickServer(request);
     double wait = std::isfinite(request.timeBudget) && request.timeBudget > 0.0 ? request.timeBudget : 0.0;
     wait = std::min(wait + options_.replyGrace, kMaxReplyWait);
+    const auto deadline =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(wait));
 
     PendingPlan out;
     out.requestId = request.requestId;
     {
       // Registered before the write: the answer may come back before write() returns.
       std::lock_guard lock(mutex_);
-      Pending& pending = pending_[request.requestId];
-      pending.deadline =
-          Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(wait));
-      pending.key.clientId = clientId_;
-      pending.key.requestId = request.requestId;
-      pending.onFeedback = std::move(onFeedback);
-      out.result = pending.promise.get_future();
-      ++stats_.submitted;
+      if (request.server.empty() && options_.spreadLoad) request.server = servers_.pick(request, random_);
+      out.result = pending_.add(request, deadline, std::move(onFeedback));
     }
     try {
       requestWriter_.write(request);
     } catch (const std::exception& e) {
       std::lock_guard lock(mutex_);
-      fail(request.requestId, std::string("sending request failed: ") + e.what());
+      pending_.fail(request.requestId, std::string("sending request failed: ") + e.what());
     }
     return out;
   }
@@ -242,7 +208,7 @@ class Client::Impl {
 
   Statistics statistics() const {
     std::lock_guard lock(mutex_);
-    return stats_;
+    return pending_.counts();
   }
 
  private:
@@ -250,13 +216,7 @@ class Client::Impl {
   static constexpr dds::WaitToken kStatusToken = 2;
   static constexpr dds::WaitToken kWakeToken = 3;
   static constexpr dds::WaitToken kFeedbackToken = 4;
-
-  struct Pending {
-    std::promise<msg::PlanResult> promise;
-    Clock::time_point deadline;
-    msg::PlanRequest key;  ///< for unregistering the request's instance once answered
-    FeedbackCallback onFeedback;
-  };
+  static constexpr dds::WaitToken kMatchToken = 5;
 
   /** Creates the feedback reader on the first streaming request: a client that never streams does
    * not subscribe. */
@@ -276,13 +236,11 @@ class Client::Impl {
     if (!feedbackOn_.load(std::memory_order_acquire)) return;
     for (auto samples = feedbackReader_->take(); !samples.empty(); samples = feedbackReader_->take()) {
       for (auto& sample : samples) {
-        if (!sample.validData || !sample.error.empty()) continue;
+        if (!sample.validData || !sample.error.empty() || sample.message.clientId != clientId_) continue;
         FeedbackCallback callback;
         {
           std::lock_guard lock(mutex_);
-          const auto it = pending_.find(sample.message.requestId);
-          if (sample.message.clientId != clientId_ || it == pending_.end()) continue;  // answered already
-          callback = it->second.onFeedback;
+          callback = pending_.feedbackFor(sample.message.requestId);  // empty once answered
         }
         if (!callback) continue;
         try {
@@ -292,38 +250,6 @@ class Client::Impl {
         }
       }
     }
-  }
-
-  struct ServerEntry {
-    msg::ServerStatus status;
-    Clock::time_point lastSeen;
-    unsigned sentSinceStatus = 0;  ///< requests this client sent the server since `status`
-  };
-
-  /** "Power of two choices" (Mitzenmacher 2001): of two servers drawn at random among those holding
-   * the request's scene ready, the one with fewer requests per worker thread, counting those this
-   * client sent it since its last status. Empty when no server holds the scene: the servers then
-   * assign the request among themselves (and answer UNKNOWN_SCENE). */
-  std::string pickServer(const msg::PlanRequest& request) {
-    std::lock_guard lock(mutex_);
-    std::vector<ServerEntry*> holding;
-    for (auto& [id, entry] : servers_)
-      for (const auto& info : entry.status.scenes)
-        if (info.name == request.scene && info.ready && info.version >= request.sceneVersion) {
-          holding.push_back(&entry);
-          break;
-        }
-    if (holding.empty()) return {};
-    const auto load = [](const ServerEntry* entry) {
-      const auto& s = entry->status;
-      return static_cast<double>(s.queueDepth + s.activeRequests + entry->sentSinceStatus) / std::max(s.threads, 1u);
-    };
-    std::uniform_int_distribution<std::size_t> draw(0, holding.size() - 1);
-    ServerEntry* first = holding[draw(random_)];
-    ServerEntry* second = holding[draw(random_)];
-    ServerEntry* chosen = load(second) < load(first) ? second : first;
-    ++chosen->sentSinceStatus;
-    return chosen->status.serverId;
   }
 
   /** Created on the first upload: most clients never publish a scene, and under DDS Security only
@@ -350,17 +276,12 @@ class Client::Impl {
     return *sceneWriter_;
   }
 
-  std::map<std::string, msg::ServerStatus> currentServers() const {
-    std::map<std::string, msg::ServerStatus> out;
-    for (const auto& [id, entry] : servers_) out[id] = entry.status;
-    return out;
-  }
-
   void run() {
     while (!stop_.load()) {
       try {
         waitSet_.wait(kPollPeriod);
         wake_.take();
+        takeMatches();
         takeStatus();
         takeFeedback();
         takeResults();
@@ -373,16 +294,25 @@ class Client::Impl {
     }
   }
 
+  /** Reads the writers' match counts, which also clears their trigger. */
+  void takeMatches() {
+    const auto requests = static_cast<std::size_t>(std::max(requestWriter_.matchedReaders(), 0));
+    const auto cancels = static_cast<std::size_t>(std::max(cancelWriter_.matchedReaders(), 0));
+    std::lock_guard lock(mutex_);
+    if (requests == requestMatches_ && cancels == cancelMatches_) return;
+    requestMatches_ = requests;
+    cancelMatches_ = cancels;
+    changed_.notify_all();
+  }
+
   void takeStatus() {
     for (auto samples = statusReader_.take(); !samples.empty(); samples = statusReader_.take()) {
       std::lock_guard lock(mutex_);
       for (auto& sample : samples) {
-        const std::string id = sample.message.serverId;
-        if (sample.instanceState != dds::InstanceState::ALIVE) {
-          servers_.erase(id);
-        } else if (sample.validData && sample.error.empty()) {
-          servers_[id] = ServerEntry{std::move(sample.message), Clock::now()};
-        }
+        if (sample.instanceState != dds::InstanceState::ALIVE)
+          servers_.lost(sample.message.serverId);
+        else if (sample.validData && sample.error.empty())
+          servers_.seen(std::move(sample.message), Clock::now());
       }
       changed_.notify_all();
     }
@@ -400,19 +330,7 @@ class Client::Impl {
           result.status = msg::PlanStatus::SERVER_ERROR;
           result.message = "malformed result from the server: " + sample.error;
         }
-        const auto it = pending_.find(result.requestId);
-        if (result.clientId != clientId_ || it == pending_.end()) {
-          if (result.clientId == clientId_ && result.requestId >= firstRequestId_ &&
-              result.requestId < nextRequestId_.load())
-            ++(failed_.count(result.requestId) ? stats_.late : stats_.duplicates);
-          else
-            ++stats_.strays;
-          continue;
-        }
-        it->second.promise.set_value(std::move(result));
-        answered.push_back(it->second.key);
-        pending_.erase(it);
-        ++stats_.answered;
+        if (auto key = pending_.answer(std::move(result), nextRequestId_.load())) answered.push_back(std::move(*key));
       }
     }
     // Outside the lock: the writer may block briefly.
@@ -424,45 +342,16 @@ class Client::Impl {
     std::vector<msg::PlanRequest> expiredKeys;
     {
       std::lock_guard lock(mutex_);
-      for (auto it = servers_.begin(); it != servers_.end();)
-        it = now - it->second.lastSeen > kStaleStatus ? servers_.erase(it) : std::next(it);
+      servers_.forgetStale(now, kStaleStatus);
       if (servers_.empty()) {
         if (!noServerSince_) noServerSince_ = now;
       } else {
         noServerSince_.reset();
       }
       const bool serversLost = noServerSince_ && now - *noServerSince_ > kServerLossGrace;
-      std::vector<std::uint64_t> expired;
-      for (const auto& [id, pending] : pending_)
-        if (serversLost || now >= pending.deadline) expired.push_back(id);
-      for (const auto id : expired) {
-        expiredKeys.push_back(pending_.at(id).key);
-        std::ostringstream why;
-        if (serversLost)
-          why << "every rmpd server disappeared before request " << id << " was answered";
-        else
-          why << "no result for request " << id << " within its time budget plus " << options_.replyGrace
-              << " s";
-        fail(id, why.str());
-      }
+      expiredKeys = pending_.expire(now, serversLost, options_.replyGrace);
     }
     for (const auto& key : expiredKeys) requestWriter_.unregisterInstance(key);
-  }
-
-  /** Completes request `id` with ServiceUnavailable. Holds mutex_. */
-  void fail(std::uint64_t id, const std::string& why) {
-    const auto it = pending_.find(id);
-    if (it == pending_.end()) return;
-    it->second.promise.set_exception(std::make_exception_ptr(ServiceUnavailable(why)));
-    pending_.erase(it);
-    // Bounded: a long-lived client must not grow with every request that ever failed. A result that
-    // comes later than the last kFailedMemory failures is counted as a duplicate instead of late.
-    if (failed_.insert(id).second) failedOrder_.push_back(id);
-    while (failedOrder_.size() > kFailedMemory) {
-      failed_.erase(failedOrder_.front());
-      failedOrder_.pop_front();
-    }
-    ++stats_.failed;
   }
 
   Options options_;
@@ -489,21 +378,23 @@ class Client::Impl {
   std::mutex sceneMutex_;
   std::unique_ptr<dds::Topic<msg::Scene>> sceneTopic_;    // with sceneWriter_, on the first upload
   std::unique_ptr<dds::Writer<msg::Scene>> sceneWriter_;
-  mutable std::mutex mutex_;
-  mutable std::condition_variable changed_;
-  std::map<std::string, ServerEntry> servers_;
-  std::optional<Clock::time_point> noServerSince_;
-  std::unordered_map<std::uint64_t, Pending> pending_;
-  std::set<std::uint64_t> failed_;
-  std::deque<std::uint64_t> failedOrder_;
+
   // Ids are never reused under one client id (rmpd.idl): they start at the construction time in
   // microseconds, so a client restarted under the same id (a secured robot's identity name) does not
   // repeat the ids of its previous run.
   const std::uint64_t firstRequestId_ = static_cast<std::uint64_t>(
       std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
   std::atomic<std::uint64_t> nextRequestId_{firstRequestId_};
+
+  mutable std::mutex mutex_;  // guards everything below
+  mutable std::condition_variable changed_;  // a server's status, or a writer's matches, changed
+  ServerDirectory servers_;
+  std::size_t requestMatches_ = 0;
+  std::size_t cancelMatches_ = 0;
+  std::optional<Clock::time_point> noServerSince_;
+  PendingRequests pending_;
   std::mt19937_64 random_{std::random_device{}()};
-  Statistics stats_;
+
   std::atomic<bool> stop_{false};
   std::thread loop_;  // last: started once every member above exists
 };

@@ -49,9 +49,14 @@ int Writer<M>::matchedReaders() const {
 }
 
 template <class M>
+void Writer<M>::notifyMatches() const {
+  check(dds_set_status_mask(writer_.handle(), DDS_PUBLICATION_MATCHED_STATUS), "dds_set_status_mask");
+}
+
+template <class M>
 bool Writer<M>::waitForReaders(int count, std::chrono::nanoseconds timeout) const {
   const dds_time_t deadline = dds_time() + static_cast<dds_duration_t>(timeout.count());
-  check(dds_set_status_mask(writer_.handle(), DDS_PUBLICATION_MATCHED_STATUS), "dds_set_status_mask");
+  notifyMatches();
   WaitSet waitSet(dds_get_participant(writer_.handle()));
   waitSet.attach(writer_.handle(), 0);
   while (matchedReaders() < count) {

@@ -31,8 +31,11 @@ class Writer {
   /** Asserts liveliness without writing (MANUAL_BY_TOPIC topics). */
   void assertLiveliness();
 
-  /** Readers currently matched (DDS publication-matched status). */
+  /** Readers currently matched (DDS publication-matched status); clears the trigger notifyMatches() set. */
   int matchedReaders() const;
+  /** From now on the writer triggers a waitset it is attached to (WaitSet::attach(handle(), ...)) when
+   * a reader matches or unmatches, until matchedReaders() is read. */
+  void notifyMatches() const;
   /** Waits until at least `count` readers are matched; false on timeout. */
   bool waitForReaders(int count, std::chrono::nanoseconds timeout) const;
 

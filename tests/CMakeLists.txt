@@ -17,6 +17,7 @@ add_subdirectory(benchmarks)
 # The DDS service: the server's parts, then the real binaries as processes on loopback.
 if(RMPD_BUILD_SERVICE)
   add_subdirectory(server)
+  add_subdirectory(client)
   add_subdirectory(integration)
   add_subdirectory(fuzz)
 endif()

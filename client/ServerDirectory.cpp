@@ -1,0 +1,91 @@
+#include "client/ServerDirectory.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace rmpd {
+
+namespace {
+
+bool listsReady(const msg::ServerStatus& status, const std::string& scene, std::uint64_t version) {
+  return std::any_of(status.scenes.begin(), status.scenes.end(), [&](const msg::SceneInfo& info) {
+    return info.name == scene && info.ready && info.version >= version;
+  });
+}
+
+}  // namespace
+
+void ServerDirectory::seen(msg::ServerStatus status, Clock::time_point now) {
+  const std::string id = status.serverId;
+  servers_[id] = Entry{std::move(status), now};
+}
+
+void ServerDirectory::lost(const std::string& serverId) { servers_.erase(serverId); }
+
+void ServerDirectory::forgetStale(Clock::time_point now, Clock::duration staleAfter) {
+  std::erase_if(servers_, [&](const auto& server) { return now - server.second.lastSeen > staleAfter; });
+}
+
+std::vector<msg::ServerStatus> ServerDirectory::statuses() const {
+  std::vector<msg::ServerStatus> out;
+  out.reserve(servers_.size());
+  for (const auto& [id, entry] : servers_) out.push_back(entry.status);
+  return out;
+}
+
+std::optional<msg::ServerStatus> ServerDirectory::holdingReady(const std::string& scene, std::uint64_t version) const {
+  for (const auto& [id, entry] : servers_)
+    if (listsReady(entry.status, scene, version)) return entry.status;
+  return std::nullopt;
+}
+
+std::optional<std::string> ServerDirectory::rejection(const std::string& scene, std::uint64_t version) const {
+  for (const auto& [id, entry] : servers_)
+    for (const auto& rejected : entry.status.rejectedScenes)
+      if (rejected.name == scene && rejected.version == version)
+        return "server " + id + " rejected scene " + scene + "@" + std::to_string(version) + ": " + rejected.reason;
+  return std::nullopt;
+}
+
+std::uint64_t ServerDirectory::nextSceneVersion(const std::string& scene, std::uint64_t atLeast) const {
+  std::uint64_t version = atLeast;
+  for (const auto& [id, entry] : servers_)
+    for (const auto& info : entry.status.scenes)
+      if (info.name == scene) version = std::max(version, info.version + 1);
+  return version;
+}
+
+std::string ServerDirectory::pick(const msg::PlanRequest& request, std::mt19937_64& random) {
+  std::vector<Entry*> holding;
+  for (auto& [id, entry] : servers_)
+    if (listsReady(entry.status, request.scene, request.sceneVersion)) holding.push_back(&entry);
+  if (holding.empty()) return {};
+  const auto load = [](const Entry* entry) {
+    const auto& s = entry->status;
+    return static_cast<double>(s.queueDepth + s.activeRequests + entry->sentSinceStatus) / std::max(s.threads, 1u);
+  };
+  std::uniform_int_distribution<std::size_t> draw(0, holding.size() - 1);
+  Entry* first = holding[draw(random)];
+  Entry* second = holding[draw(random)];
+  Entry* chosen = load(second) < load(first) ? second : first;
+  ++chosen->sentSinceStatus;
+  return chosen->status.serverId;
+}
+
+std::string ServerDirectory::describe(const std::string& scene) const {
+  if (servers_.empty()) return "no server is alive";
+  std::ostringstream text;
+  for (const auto& [id, entry] : servers_) {
+    text << (text.tellp() > 0 ? "; " : "") << "server " << id << " lists ";
+    bool any = false;
+    for (const auto& info : entry.status.scenes) {
+      if (info.name != scene) continue;
+      text << scene << '@' << info.version << (info.ready ? " ready" : " not ready yet");
+      any = true;
+    }
+    if (!any) text << "no scene '" << scene << "'";
+  }
+  return text.str();
+}
+
+}  // namespace rmpd
