@@ -43,6 +43,8 @@ find_package(fcl REQUIRED)
 find_package(assimp REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+# Command lines (common/cmdline and the five tools): header-only, Debian's config exports CLI11::CLI11.
+find_package(CLI11 2.1 REQUIRED)
 find_package(Threads REQUIRED)
 
 # OMPL 1.5's CMake config exports variables, not a target: wrap it once here.

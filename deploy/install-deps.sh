@@ -16,6 +16,7 @@ packages=(
   clang libclang-rt-14-dev
   liburdfdom-dev
   nlohmann-json3-dev
+  libcli11-dev
 )
 # The viewer's build needs node and npm; any install of them will do (Debian's, or NodeSource's,
 # which brings npm inside its nodejs package).
