@@ -6,6 +6,7 @@
 #   planners/  RMPD, cRMPD and the complete cRMPD variant, and the planner registry
 #   arms/      URDF arms: kinematics and collision checks
 #   tools/     post-processing, path metrics, the parallel best-of-N runner, OMPL-to-spdlog logging
+#   cmdline/   what the command-line tools share on top of CLI11 (number syntax, parse errors)
 add_subdirectory(core)
 add_subdirectory(bitmap)
 add_subdirectory(geometry)
@@ -13,3 +14,4 @@ add_subdirectory(problems)
 add_subdirectory(planners)
 add_subdirectory(tools)
 add_subdirectory(arms)
+add_subdirectory(cmdline)

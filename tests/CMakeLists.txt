@@ -12,6 +12,7 @@ add_subdirectory(planners)
 add_subdirectory(tools)
 add_subdirectory(arms)
 add_subdirectory(benchmarks)
+add_subdirectory(cmdline)
 
 # The DDS service: the server's parts, then the real binaries as processes on loopback.
 if(RMPD_BUILD_SERVICE)
