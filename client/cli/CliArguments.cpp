@@ -1,254 +1,244 @@
 #include "client/cli/CliArguments.h"
 
-#include <charconv>
-#include <cstdlib>
+#include <CLI/CLI.hpp>
 #include <limits>
+#include <memory>
+
+#include "common/cmdline/CommandLine.h"
+#include "common/cmdline/DecimalInteger.h"
+#include "common/cmdline/RealInterval.h"
 
 namespace rmpd {
 
 namespace {
 
-std::uint64_t parseUnsigned(const std::string& text, const std::string& option) {
-  std::uint64_t v = 0;
-  const auto result = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size())
-    throw UsageError(option + " expects a non-negative integer, got '" + text + "'");
-  return v;
-}
+using cmdline::DecimalInteger;
+using cmdline::RealInterval;
 
-double parseDouble(const std::string& text, const std::string& option) {
-  // strtod rather than from_chars: it also reads "nan", "inf" and "1e-3" the way users type them.
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size())
-    throw UsageError(option + " expects a number, got '" + text + "'");
-  return v;
-}
+constexpr const char* kKnownCommands = "scene put, plan, status, view";
 
-/** Walks the arguments; every option's value is taken with value(). */
-class ArgumentCursor {
- public:
-  explicit ArgumentCursor(const std::vector<std::string>& args) : args_(args) {}
-  bool done() const { return i_ >= args_.size(); }
-  const std::string& next() { return args_[i_++]; }
-  const std::string& value(const std::string& option) {
-    if (done()) throw UsageError(option + " needs a value");
-    return next();
-  }
+constexpr const char* kStatesNote =
+    "states are in OMPL's matrix format: R2 \"x y\", SE2 \"x y yaw\", SE3 \"x y z qx qy qz qw\".";
 
- private:
-  const std::vector<std::string>& args_;
-  std::size_t i_ = 0;
-};
+constexpr const char* kExitNote =
+    "exit status: 0 solved / scene ready / a server seen; 1 the server answered with another status;\n"
+    "             2 the command line or a file it names is wrong (usage, unreadable or rejected scene,\n"
+    "             unwritable --out); 3 no server, no acknowledgement or answer in time, a DDS failure.";
 
-/** Options every command takes; false when `option` is none of them. */
-bool parseCommonOption(const std::string& option, ArgumentCursor& cursor, CliArguments& out) {
-  if (option == "--domain") {
-    const auto domain = parseUnsigned(cursor.value(option), option);
-    // The RTPS port mapping leaves room for domain ids 0..232 only.
-    if (domain > 232) throw UsageError("--domain must be between 0 and 232, got " + std::to_string(domain));
-    out.domain = static_cast<int>(domain);
-    return true;
-  }
-  if (option == "--config") {
-    out.configFile = cursor.value(option);
-    if (out.configFile.empty()) throw UsageError("--config needs a Cyclone XML file");
-    return true;
-  }
-  if (option == "--security") {
-    out.securityDir = cursor.value(option);
-    if (out.securityDir.empty()) throw UsageError("--security needs an identity directory");
-    return true;
-  }
-  if (option == "--wait") {
-    out.waitSeconds = parseDouble(cursor.value(option), option);
-    if (!(out.waitSeconds > 0.0) || out.waitSeconds > 3600.0)
-      throw UsageError("--wait expects seconds in (0, 3600]");
-    return true;
-  }
-  if (option == "--help" || option == "-h") {
-    out.command = CliArguments::Command::HELP;
-    return true;
-  }
-  return false;
-}
+constexpr const char* kCommonOptionsNote =
+    "--domain, --wait, --config and --security (rmpd --help) may also come after the command.";
 
-void parseScenePut(ArgumentCursor& cursor, CliArguments& out) {
-  while (!cursor.done()) {
-    const std::string arg = cursor.next();
-    if (parseCommonOption(arg, cursor, out)) continue;
-    if (arg == "--name") {
-      out.sceneName = cursor.value(arg);
-      if (out.sceneName.empty()) throw UsageError("--name must not be empty");
-    } else if (arg == "--version") {
-      out.sceneVersion = parseUnsigned(cursor.value(arg), arg);
-      if (*out.sceneVersion == 0) throw UsageError("--version must be positive (0 means 'any' on the wire)");
-    } else if (arg.rfind("--", 0) == 0) {
-      throw UsageError("scene put: unknown option '" + arg + "'");
-    } else if (out.sceneSpec.empty()) {
-      out.sceneSpec = arg;
-    } else {
-      throw UsageError("scene put takes one scene (got '" + out.sceneSpec + "' and '" + arg + "')");
-    }
-  }
-  if (out.sceneSpec.empty() && out.command != CliArguments::Command::HELP)
-    throw UsageError("scene put needs a scene: FILE.cfg, FILE.pbtxt or builtin:NAME");
-}
-
-void parsePlan(ArgumentCursor& cursor, CliArguments& out) {
-  while (!cursor.done()) {
-    const std::string arg = cursor.next();
-    if (parseCommonOption(arg, cursor, out)) continue;
-    if (arg == "--scene") {
-      out.scene = cursor.value(arg);
-    } else if (arg == "--start") {
-      out.start = parseStateValues(cursor.value(arg), arg);
-    } else if (arg == "--goal") {
-      out.goal = parseStateValues(cursor.value(arg), arg);
-    } else if (arg == "--planner") {
-      out.planner = cursor.value(arg);
-    } else if (arg == "--instances") {
-      const auto k = parseUnsigned(cursor.value(arg), arg);
-      if (k > std::numeric_limits<unsigned>::max()) throw UsageError("--instances is too large");
-      out.instances = static_cast<unsigned>(k);
-    } else if (arg == "--time") {
-      out.timeBudget = parseDouble(cursor.value(arg), arg);
-    } else if (arg == "--objective") {
-      out.objective = cursor.value(arg);
-      if (out.objective != "length" && out.objective != "smoothness")
-        throw UsageError("--objective expects length or smoothness, got '" + out.objective + "'");
-    } else if (arg == "--seed") {
-      out.seed = parseUnsigned(cursor.value(arg), arg);
-    } else if (arg == "--scene-version") {
-      out.sceneVersion = parseUnsigned(cursor.value(arg), arg);
-    } else if (arg == "--no-post-process") {
-      out.postProcess = false;
-    } else if (arg == "--margin") {
-      out.clearanceMargin = parseDouble(cursor.value(arg), arg);
-    } else if (arg == "--server") {
-      out.server = cursor.value(arg);
-      if (out.server.empty()) throw UsageError("--server needs a server id (see rmpd status)");
-    } else if (arg == "--progress") {
-      out.progress = true;
-    } else if (arg == "--json") {
-      out.json = true;
-    } else if (arg == "--out") {
-      out.outFile = cursor.value(arg);
-      if (out.outFile.empty()) throw UsageError("--out needs a file name");
-    } else {
-      throw UsageError("plan: unknown argument '" + arg + "'");
-    }
-  }
-  if (out.scene.empty() && out.command != CliArguments::Command::HELP)
-    throw UsageError("plan needs --scene NAME");
-  if (out.start.empty() != out.goal.empty() && out.command != CliArguments::Command::HELP)
-    throw UsageError(
-        "plan: give both --start and --goal, or neither (then the scene's default query is used)");
-}
-
-void parseStatus(ArgumentCursor& cursor, CliArguments& out) {
-  while (!cursor.done()) {
-    const std::string arg = cursor.next();
-    if (parseCommonOption(arg, cursor, out)) continue;
-    if (arg == "--json") {
-      out.json = true;
-    } else {
-      throw UsageError("status: unknown argument '" + arg + "'");
-    }
-  }
-}
-
-void parseView(ArgumentCursor& cursor, CliArguments& out) {
-  while (!cursor.done()) {
-    const std::string arg = cursor.next();
-    if (parseCommonOption(arg, cursor, out)) continue;
-    if (arg == "--out") {
-      out.outFile = cursor.value(arg);
-      if (out.outFile.empty()) throw UsageError("--out needs a file name");
-    } else if (!arg.empty() && arg[0] == '-') {
-      throw UsageError("view: unknown argument '" + arg + "'");
-    } else if (out.sceneSpec.empty()) {
-      out.sceneSpec = arg;
-    } else {
-      out.pathFiles.push_back(arg);
-    }
-  }
-  if (out.sceneSpec.empty()) throw UsageError("view needs a scene: builtin:NAME, FILE.cfg or FILE.pbtxt");
-  if (out.pathFiles.empty()) throw UsageError("view needs at least one path file (OMPL's matrix format)");
-  if (out.outFile.empty()) throw UsageError("view needs --out FILE.html");
-}
-
-}  // namespace
-
-std::vector<double> parseStateValues(const std::string& text, const std::string& option) {
-  std::vector<double> values;
+/** "v1 v2 ..." (spaces or commas) into `values`, each number read as every real option is ("nan" and
+ * "inf" too: the server reports them as a bad request). Returns what is wrong, or nothing. */
+std::string readStateValues(const std::string& text, std::vector<double>& values) {
+  values.clear();
   std::size_t i = 0;
   while (i < text.size()) {
     const auto begin = text.find_first_not_of(" \t,", i);
     if (begin == std::string::npos) break;
     const auto end = text.find_first_of(" \t,", begin);
     const std::string field = text.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
-    values.push_back(parseDouble(field, option));
+    const auto value = RealInterval::read(field);
+    if (!value) return "expects a number, got '" + field + "'";
+    values.push_back(*value);
     i = end == std::string::npos ? text.size() : end;
   }
-  if (values.empty()) throw UsageError(option + " expects the state's values, e.g. \"1 2 0\"");
-  return values;
+  if (values.empty()) return "expects the state's values, e.g. \"1 2 0\"";
+  return {};
 }
+
+CLI::Validator stateValues() {
+  return CLI::Validator(
+      [](std::string& text) {
+        std::vector<double> values;
+        return readStateValues(text, values);
+      },
+      "");
+}
+
+/** A text option that must not be empty: `what` says what it needs ("a file name"). */
+CLI::Validator nonEmpty(const std::string& what) {
+  return CLI::Validator([what](std::string& text) { return text.empty() ? "needs " + what : std::string(); },
+                        "");
+}
+
+/** Texts converted once parsing is done. */
+struct StateTexts {
+  std::string start;
+  std::string goal;
+};
+
+/** Every command as a CLI11 app bound to `out`. Subcommands fall through to the top-level app, so that
+ * the common options may follow the command; whatever nobody knows lands in the top-level app's
+ * extras, which parseCliArguments names itself (unknown command, sub-command or argument). */
+std::unique_ptr<CLI::App> makeApp(CliArguments& out, StateTexts& states) {
+  auto app = std::make_unique<CLI::App>("rmpd: the command-line client of rmpd servers", "rmpd");
+  cmdline::useProjectDefaults(*app);
+  app->require_subcommand(0, 1);  // none is named by parseCliArguments, with the known commands
+  app->allow_extras();
+  app->footer(std::string(kStatesNote) + "\n" + kExitNote);
+
+  // The RTPS port mapping leaves room for domain ids 0..232 only.
+  app->add_option("--domain", out.domain, "DDS domain, 0..232 (default 0)")
+      ->type_name("N")
+      ->transform(DecimalInteger())
+      ->check(CLI::Range(0, 232).description(""));
+  app->add_option("--wait", out.waitSeconds, "seconds to wait for a server, in (0, 3600] (default 10)")
+      ->type_name("S")
+      ->check(RealInterval::positive(3600.0));
+  app->add_option("--config", out.configFile,
+                  "a Cyclone XML, e.g. deploy/cyclonedds-lan.xml (default: CYCLONEDDS_URI)")
+      ->type_name("FILE")
+      ->check(nonEmpty("a Cyclone XML file"));
+  app->add_option("--security", out.securityDir,
+                  "DDS Security as the identity in DIR, e.g. PKI/client-1: see\n"
+                  "deploy/security/make-pki.sh; the client id is then the identity's name")
+      ->type_name("DIR")
+      ->check(nonEmpty("an identity directory"));
+
+  auto* scene = app->add_subcommand("scene", "scene commands: scene put");
+  scene->require_subcommand(0, 1);  // none is named by parseCliArguments
+  scene->fallthrough();
+  auto* put = scene->add_subcommand("put", "publish a scene and wait until a server reports it ready");
+  put->fallthrough();
+  put->footer(std::string(kCommonOptionsNote) + "\n" + kExitNote);
+  put->add_option("SCENE", out.sceneSpec, "FILE.cfg (OMPL.app), FILE.pbtxt (a manifest) or builtin:NAME")
+      ->required();
+  put->add_option("--name", out.sceneName,
+                  "the scene's name (default: the file's stem or the built-in's name)")
+      ->type_name("NAME")
+      ->check(nonEmpty("a scene name"));
+  put->add_option_function<std::uint64_t>(
+         "--version", [&out](const std::uint64_t& v) { out.sceneVersion = v; },
+         "the version to publish, from 1 (default: the next one)")
+      ->type_name("V")
+      ->transform(DecimalInteger())
+      ->check([](const std::string& text) {
+        return text == "0" ? std::string("must be positive (0 means 'any' on the wire)") : std::string();
+      });
+
+  auto* plan = app->add_subcommand("plan", "plan a path on a server's scene");
+  plan->fallthrough();
+  plan->footer(std::string(kStatesNote) + "\n" + kCommonOptionsNote + "\n" + kExitNote);
+  plan->add_option("--scene", out.scene, "the scene's name")->type_name("NAME")->required();
+  plan->add_option("--start", states.start, "the start state (default: the scene's query)")
+      ->type_name("\"v1 v2 ...\"")
+      ->check(stateValues());
+  plan->add_option("--goal", states.goal, "the goal state (give both or neither)")
+      ->type_name("\"...\"")
+      ->check(stateValues());
+  plan->add_option("--planner", out.planner, "the planner (default: the server's)")->type_name("NAME");
+  plan->add_option("--instances", out.instances, "planner instances racing (default: the server's)")
+      ->type_name("K")
+      ->transform(DecimalInteger())
+      ->check(CLI::Range(0u, std::numeric_limits<unsigned>::max()).description(""));
+  // A number, judged by the server (as is --margin): one place decides what makes sense.
+  plan->add_option("--time", out.timeBudget, "the time budget in seconds (default 10)")
+      ->type_name("T")
+      ->check(RealInterval::anyNumber());
+  plan->add_option("--objective", out.objective, "what the best path is best by (default length)")
+      ->type_name("length|smoothness")
+      ->check(CLI::IsMember({"length", "smoothness"}).description(""));
+  plan->add_option("--seed", out.seed, "the planners' seed (default 0)")
+      ->type_name("S")
+      ->transform(DecimalInteger());
+  plan->add_option_function<std::uint64_t>(
+          "--scene-version", [&out](const std::uint64_t& v) { out.sceneVersion = v; },
+          "the scene version required (default: any)")
+      ->type_name("V")
+      ->transform(DecimalInteger());
+  plan->add_flag_callback(
+      "--no-post-process", [&out] { out.postProcess = false; }, "no post-processing: the planner's own path");
+  plan->add_option("--margin", out.clearanceMargin,
+                   "robot padding kept by planning and post-processing (default 0)")
+      ->type_name("M")
+      ->check(RealInterval::anyNumber());
+  plan->add_option("--server", out.server, "the server that is to plan it (default: the less loaded)")
+      ->type_name("ID")
+      ->check(nonEmpty("a server id (see rmpd status)"));
+  plan->add_flag("--progress", out.progress,
+                 "live progress on stderr: elapsed, instances solved, best length so far");
+  plan->add_flag("--json", out.json, "the result as one JSON object");
+  plan->add_option("--out", out.outFile, "write the path in OMPL's matrix format")
+      ->type_name("FILE.path")
+      ->check(nonEmpty("a file name"));
+
+  auto* status = app->add_subcommand("status", "list the servers seen: queue, active requests, scenes");
+  status->fallthrough();
+  status->footer(std::string(kCommonOptionsNote) + "\n" + kExitNote);
+  status->add_flag("--json", out.json, "as one JSON object");
+
+  auto* view = app->add_subcommand(
+      "view", "a self-contained 3D page: the scene, each path, the robot animated along the chosen one");
+  view->fallthrough();
+  view->footer(kExitNote);
+  view->add_option("SCENE", out.sceneSpec, "builtin:NAME, FILE.cfg or FILE.pbtxt")->required();
+  view->add_option("PATH", out.pathFiles, "path files (OMPL's matrix format)")->required();
+  view->add_option("--out", out.outFile, "the page to write")
+      ->type_name("FILE.html")
+      ->required()
+      ->check(nonEmpty("a file name"));
+  return app;
+}
+
+/** The arguments nobody took, named as the hand-written parser named them. */
+std::string extrasMessage(const CLI::App& app, const std::vector<std::string>& extras) {
+  const std::string& first = extras.front();
+  const bool option = !first.empty() && first[0] == '-';
+  if (app.get_subcommands().empty() && !option)
+    return "unknown command '" + first + "' (known: " + kKnownCommands + ")";
+  if (app.get_subcommand("scene")->parsed() &&
+      !app.get_subcommand("scene")->get_subcommand("put")->parsed() && !option)
+    return "unknown scene sub-command '" + first + "' (known: put)";
+  return (option ? "unknown option '" : "unexpected argument '") + first + "'";
+}
+
+}  // namespace
 
 CliArguments parseCliArguments(const std::vector<std::string>& args) {
   CliArguments out;
-  ArgumentCursor cursor(args);
-  while (!cursor.done()) {
-    const std::string arg = cursor.next();
-    if (arg == "--help" || arg == "-h") return out;  // command stays HELP
-    if (parseCommonOption(arg, cursor, out)) continue;
-    if (arg == "scene") {
-      if (cursor.done()) throw UsageError("scene needs a sub-command: scene put ...");
-      const std::string sub = cursor.next();
-      if (sub != "put") throw UsageError("unknown scene sub-command '" + sub + "' (known: put)");
-      out.command = CliArguments::Command::SCENE_PUT;
-      parseScenePut(cursor, out);
-      return out;
-    }
-    if (arg == "plan") {
-      out.command = CliArguments::Command::PLAN;
-      parsePlan(cursor, out);
-      return out;
-    }
-    if (arg == "view") {
-      out.command = CliArguments::Command::VIEW;
-      parseView(cursor, out);
-      return out;
-    }
-    if (arg == "status") {
-      out.command = CliArguments::Command::STATUS;
-      parseStatus(cursor, out);
-      return out;
-    }
-    throw UsageError("unknown command '" + arg + "' (known: scene put, plan, status, view)");
+  StateTexts states;
+  const auto app = makeApp(out, states);
+  const auto usageError = [&app](const std::string& message) { return UsageError(message, app->help()); };
+  cmdline::ParseOutcome outcome{};
+  try {
+    outcome = cmdline::parseCommandLine(*app, args);
+  } catch (const std::invalid_argument& e) {
+    throw usageError(e.what());
   }
-  throw UsageError("no command given (known: scene put, plan, status, view)");
+  if (outcome == cmdline::ParseOutcome::HELP) {
+    out.command = CliArguments::Command::HELP;
+    out.helpText = app->help();
+    return out;
+  }
+  if (!app->remaining().empty()) throw usageError(extrasMessage(*app, app->remaining()));
+
+  const auto* scene = app->get_subcommand("scene");
+  if (scene->parsed()) {
+    if (!scene->get_subcommand("put")->parsed()) throw usageError("scene needs a sub-command: scene put ...");
+    out.command = CliArguments::Command::SCENE_PUT;
+  } else if (app->get_subcommand("plan")->parsed()) {
+    out.command = CliArguments::Command::PLAN;
+    if (states.start.empty() != states.goal.empty())
+      throw usageError(
+          "plan: give both --start and --goal, or neither (then the scene's default query is used)");
+    // Checked already (stateValues()): these only convert.
+    if (!states.start.empty()) readStateValues(states.start, out.start);
+    if (!states.goal.empty()) readStateValues(states.goal, out.goal);
+  } else if (app->get_subcommand("status")->parsed()) {
+    out.command = CliArguments::Command::STATUS;
+  } else if (app->get_subcommand("view")->parsed()) {
+    out.command = CliArguments::Command::VIEW;
+  } else {
+    throw usageError(std::string("no command given (known: ") + kKnownCommands + ")");
+  }
+  return out;
 }
 
 std::string cliUsage() {
-  return R"(usage:
-  rmpd --domain N scene put (FILE.cfg | FILE.pbtxt | builtin:NAME) [--name NAME] [--version V]
-  rmpd --domain N plan --scene NAME [--start "v1 v2 ..."] [--goal "..."] [--planner NAME]
-       [--instances K] [--time T] [--objective length|smoothness] [--seed S] [--json]
-       [--out FILE.path] [--scene-version V] [--no-post-process] [--margin M] [--server ID]
-       [--progress]   (live progress on stderr: elapsed, instances solved, best length so far)
-  rmpd --domain N status [--json]
-  rmpd view (builtin:NAME | FILE.cfg | FILE.pbtxt) PATH [PATH...] --out FILE.html
-       (a self-contained 3D page: the scene, each path, the robot animated along the chosen one)
-common options: --domain N (DDS domain, default 0), --wait S (seconds to wait for a server, default 10),
-                --config FILE (a Cyclone XML, e.g. deploy/cyclonedds-lan.xml; default: CYCLONEDDS_URI),
-                --security DIR (DDS Security as the identity in DIR, e.g. PKI/client-1: see
-                deploy/security/make-pki.sh; the client id is then the identity's name)
-states are in OMPL's matrix format: R2 "x y", SE2 "x y yaw", SE3 "x y z qx qy qz qw".
-exit status: 0 solved / scene ready / a server seen; 1 the server answered with another status;
-             2 the command line or a file it names is wrong (usage, unreadable or rejected scene,
-             unwritable --out); 3 no server, no acknowledgement or answer in time, a DDS failure.
-)";
+  CliArguments unused;
+  StateTexts states;
+  return makeApp(unused, states)->help();
 }
 
 }  // namespace rmpd

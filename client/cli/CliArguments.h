@@ -4,6 +4,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rmpd {
@@ -12,7 +13,13 @@ namespace rmpd {
  * names the option and what was expected; the CLI prints it with the usage and exits with 2. */
 class UsageError : public std::invalid_argument {
  public:
-  using std::invalid_argument::invalid_argument;
+  explicit UsageError(const std::string& message, std::string usage = "")
+      : std::invalid_argument(message), usage_(std::move(usage)) {}
+  /** The help of the command the error is about (rmpd plan's for a bad plan option); empty: cliUsage(). */
+  const std::string& usage() const { return usage_; }
+
+ private:
+  std::string usage_;
 };
 
 /** The parsed command line of `rmpd`. The forms (acceptance checks use them verbatim):
@@ -25,11 +32,13 @@ class UsageError : public std::invalid_argument {
  * and on every command `--wait S`: how long to wait for a server (and, for `scene put`, for a
  * server to report the scene ready), and `--config FILE`: a Cyclone XML file (deploy/) instead of
  * CYCLONEDDS_URI, and `--security DIR`: a DDS Security identity. Options may come in any order after
- * the command; --domain, --wait, --config and --security also before it.
+ * the command; --domain, --wait, --config and --security also before it. `--help` (or `-h`) on any
+ * command prints that command's help (CLI11 writes it from the options' descriptions).
  *
  * Only syntax is checked here: a number must be a number. Whether a value makes sense (a zero
  * budget, a start of the wrong dimension, NaN) is the server's call, so that there is one place that
- * decides and the CLI shows the server's own message. */
+ * decides and the CLI shows the server's own message. The exceptions are the CLI's own settings:
+ * --domain (0..232), --wait ((0, 3600] s) and a scene put's --version (not 0). */
 struct CliArguments {
   enum class Command { HELP, SCENE_PUT, PLAN, STATUS, VIEW };
 
@@ -62,16 +71,14 @@ struct CliArguments {
 
   // view (sceneSpec: builtin:NAME, FILE.cfg or FILE.pbtxt)
   std::vector<std::string> pathFiles;
+
+  std::string helpText;  ///< HELP: the help of the command asked about (`rmpd plan --help`: plan's)
 };
 
 /** `args` excludes the program name. Throws UsageError. */
 CliArguments parseCliArguments(const std::vector<std::string>& args);
 
-/** The usage text printed for `rmpd --help` and after a UsageError. */
+/** The top-level help, printed for `rmpd --help` and after a UsageError that carries no usage. */
 std::string cliUsage();
-
-/** "v1 v2 ..." (spaces or commas) as numbers; throws UsageError naming `option` on a non-number.
- * "nan" and "inf" are accepted: the server reports them as a bad request. */
-std::vector<double> parseStateValues(const std::string& text, const std::string& option);
 
 }  // namespace rmpd

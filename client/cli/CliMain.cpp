@@ -21,13 +21,13 @@ int runCli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   try {
     args = parseCliArguments(std::vector<std::string>(argv + 1, argv + argc));
   } catch (const UsageError& e) {
-    err << "rmpd: " << e.what() << "\n\n" << cliUsage();
+    err << "rmpd: " << e.what() << "\n\n" << (e.usage().empty() ? cliUsage() : e.usage());
     return CLI_BAD_INPUT;
   }
   try {
     switch (args.command) {
       case CliArguments::Command::HELP:
-        out << cliUsage();
+        out << (args.helpText.empty() ? cliUsage() : args.helpText);
         return CLI_OK;
       case CliArguments::Command::SCENE_PUT:
         return runScenePut(args, out, err);

@@ -5,10 +5,11 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 
 #include "client/cli/CliArguments.h"
-#include "common/tools/MatrixPathFile.h"
 #include "client/cli/ResultJson.h"
+#include "common/tools/MatrixPathFile.h"
 #include "tests/integration/Json.h"
 
 namespace {
@@ -92,8 +93,9 @@ TEST(CliArguments, ParsesViewAndPlanProgress) {
   EXPECT_EQ(v.pathFiles, (std::vector<std::string>{"a.path", "b.path"}));
   EXPECT_EQ(v.outFile, "w.html");
   EXPECT_TRUE(parseCliArguments({"plan", "--scene", "s", "--progress"}).progress);
-  EXPECT_NE(usageMessage({"view"}).find("needs a scene"), std::string::npos);
-  EXPECT_NE(usageMessage({"view", "builtin:wallhole", "--out", "w.html"}).find("at least one path"), std::string::npos);
+  EXPECT_NE(usageMessage({"view"}).find("SCENE is required"), std::string::npos);
+  EXPECT_NE(usageMessage({"view", "builtin:wallhole", "--out", "w.html"}).find("PATH is required"),
+            std::string::npos);
   EXPECT_NE(usageMessage({"view", "builtin:wallhole", "a.path"}).find("--out"), std::string::npos);
   EXPECT_NE(usageMessage({"view", "builtin:wallhole", "a.path", "--out", "w.html", "--frob"}).find("'--frob'"),
             std::string::npos);
@@ -103,20 +105,82 @@ TEST(CliArguments, NamesTheProblemInEveryUsageError) {
   EXPECT_NE(usageMessage({}).find("no command"), std::string::npos);
   EXPECT_NE(usageMessage({"frobnicate"}).find("unknown command 'frobnicate'"), std::string::npos);
   EXPECT_NE(usageMessage({"--domain", "x", "status"}).find("--domain"), std::string::npos);
-  EXPECT_NE(usageMessage({"--domain", "999", "status"}).find("0 and 232"), std::string::npos);
-  EXPECT_NE(usageMessage({"scene", "put"}).find("needs a scene"), std::string::npos);
+  EXPECT_NE(usageMessage({"--domain", "999", "status"}).find("--domain: Value 999 not in range 0 to 232"),
+            std::string::npos);
+  EXPECT_NE(usageMessage({"scene", "put"}).find("SCENE is required"), std::string::npos);
+  EXPECT_NE(usageMessage({"scene"}).find("scene needs a sub-command"), std::string::npos);
   EXPECT_NE(usageMessage({"scene", "get", "x"}).find("unknown scene sub-command"), std::string::npos);
   EXPECT_NE(usageMessage({"plan"}).find("--scene"), std::string::npos);
   EXPECT_NE(usageMessage({"plan", "--scene", "s", "--start", "1 2"}).find("both --start and --goal"),
             std::string::npos);
   EXPECT_NE(usageMessage({"plan", "--scene", "s", "--start", "1 a", "--goal", "1 2"}).find("'a'"),
             std::string::npos);
-  EXPECT_NE(usageMessage({"plan", "--scene", "s", "--objective", "speed"}).find("length or smoothness"),
-            std::string::npos);
+  EXPECT_NE(
+      usageMessage({"plan", "--scene", "s", "--objective", "speed"}).find("speed not in {length,smoothness}"),
+      std::string::npos);
   EXPECT_NE(usageMessage({"plan", "--scene", "s", "--instances", "-1"}).find("--instances"),
             std::string::npos);
-  EXPECT_NE(usageMessage({"plan", "--scene", "s", "--time"}).find("--time needs a value"), std::string::npos);
+  EXPECT_NE(usageMessage({"plan", "--scene", "s", "--time"}).find("--time: 1 required"), std::string::npos);
+  EXPECT_NE(
+      usageMessage({"plan", "--scene", "s", "--time", "soon"}).find("--time: expects a number, got 'soon'"),
+      std::string::npos);
   EXPECT_NE(usageMessage({"plan", "--scene", "s", "--bogus"}).find("'--bogus'"), std::string::npos);
+}
+
+TEST(CliArguments, TakesTheCommonOptionsAfterTheCommandToo) {
+  const auto a =
+      parseCliArguments({"plan", "--scene", "s", "--domain", "5", "--wait", "2.5", "--config", "c.xml"});
+  EXPECT_EQ(a.command, CliArguments::Command::PLAN);
+  EXPECT_EQ(a.domain, 5);
+  EXPECT_DOUBLE_EQ(a.waitSeconds, 2.5);
+  EXPECT_EQ(a.configFile, "c.xml");
+  const auto put = parseCliArguments({"scene", "put", "builtin:wallhole", "--wait", "3", "--version", "4"});
+  EXPECT_EQ(put.command, CliArguments::Command::SCENE_PUT);
+  EXPECT_DOUBLE_EQ(put.waitSeconds, 3.0);
+  EXPECT_EQ(put.sceneVersion, std::optional<std::uint64_t>(4));
+  // As before CLI11: a repeated option's last value wins.
+  EXPECT_EQ(parseCliArguments({"--domain", "1", "status", "--domain", "2"}).domain, 2);
+}
+
+TEST(CliArguments, ReadsIntegersAsDecimalAndChecksTheCliOwnRanges) {
+  EXPECT_EQ(parseCliArguments({"plan", "--scene", "s", "--seed", "010"}).seed, 10u);  // not octal
+  EXPECT_NE(usageMessage({"plan", "--scene", "s", "--seed", "0x10"})
+                .find("--seed: expects a non-negative integer, got '0x10'"),
+            std::string::npos);
+  EXPECT_NE(usageMessage({"plan", "--scene", "s", "--seed", "-1"}).find("got '-1'"), std::string::npos);
+  EXPECT_NE(usageMessage({"plan", "--scene", "s", "--instances", "4294967296"}).find("--instances"),
+            std::string::npos);
+  EXPECT_NE(usageMessage({"scene", "put", "x.cfg", "--version", "0"}).find("0 means 'any'"),
+            std::string::npos);
+  EXPECT_NE(
+      usageMessage({"--wait", "0", "status"}).find("--wait: expects a finite number in (0, 3600], got '0'"),
+      std::string::npos);
+  EXPECT_NE(usageMessage({"--wait", "nan", "status"}).find("--wait"), std::string::npos);
+  EXPECT_NE(usageMessage({"--config", "", "status"}).find("--config: needs a Cyclone XML file"),
+            std::string::npos);
+  EXPECT_NE(usageMessage({"plan", "--scene", "s", "--start", "", "--goal", "1"}).find("--start"),
+            std::string::npos);
+  // The server judges these: any number passes.
+  EXPECT_DOUBLE_EQ(
+      parseCliArguments({"plan", "--scene", "s", "--time", "-1", "--margin", "-0.5"}).clearanceMargin, -0.5);
+}
+
+TEST(CliArguments, HelpIsTheHelpOfTheCommandAskedAbout) {
+  const auto top = parseCliArguments({"--help"});
+  EXPECT_EQ(top.command, CliArguments::Command::HELP);
+  EXPECT_NE(top.helpText.find("plan"), std::string::npos);
+  EXPECT_NE(top.helpText.find("exit status"), std::string::npos);
+  const auto plan = parseCliArguments({"plan", "-h"});  // --scene is not required for help
+  EXPECT_EQ(plan.command, CliArguments::Command::HELP);
+  EXPECT_NE(plan.helpText.find("--objective"), std::string::npos);
+  EXPECT_NE(parseCliArguments({"scene", "put", "--help"}).helpText.find("--version"), std::string::npos);
+  EXPECT_NE(rmpd::cliUsage().find("--domain"), std::string::npos);
+  try {
+    parseCliArguments({"plan", "--scene", "s", "--objective", "speed"});
+    FAIL() << "a bad --objective must be refused";
+  } catch (const UsageError& e) {
+    EXPECT_NE(e.usage().find("--objective"), std::string::npos) << "the error carries plan's help";
+  }
 }
 
 TEST(ResultJson, HasExactlyTheAcceptanceKeysWithTheirTypes) {

@@ -226,7 +226,7 @@ TEST_F(ServiceBadInput, TheCliShowsTheServersVerdict) {
   EXPECT_NE(dimension.out.find("BAD_REQUEST"), std::string::npos) << dimension.out;
   const auto usage = service_->cli({"plan", "--scene", "wallhole", "--time", "soon"});
   EXPECT_EQ(usage.exitCode, 2);
-  EXPECT_NE(usage.err.find("--time expects a number, got 'soon'"), std::string::npos) << usage.err;
+  EXPECT_NE(usage.err.find("--time: expects a number, got 'soon'"), std::string::npos) << usage.err;
 }
 
 }  // namespace
