@@ -30,7 +30,7 @@ add_library(rmpd::server ALIAS rmpd_server)
 target_include_directories(rmpd_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rmpd_server
   PUBLIC rmpd::idl rmpd::core spdlog::spdlog Threads::Threads
-  PRIVATE rmpd::tools rmpd::problems rmpd::planners rmpd_warnings)
+  PRIVATE rmpd::cmdline rmpd::tools rmpd::problems rmpd::planners rmpd_warnings)
 
 add_executable(rmpd-server ServerMain.cpp)
 target_link_libraries(rmpd-server PRIVATE rmpd::server rmpd::tools rmpd_warnings)

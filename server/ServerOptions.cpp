@@ -1,122 +1,106 @@
 #include "server/ServerOptions.h"
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
-#include <charconv>
-#include <cmath>
+#include <memory>
 #include <stdexcept>
-#include <string_view>
 #include <thread>
+
+#include "common/cmdline/CommandLine.h"
+#include "common/cmdline/DecimalInteger.h"
+#include "common/cmdline/RealInterval.h"
 
 namespace rmpd {
 
 namespace {
 
+using cmdline::DecimalInteger;
+using cmdline::RealInterval;
+
 unsigned machineCores() {
   return std::max(1u, std::thread::hardware_concurrency());
 }
 
+/** An integer option within [min, max]: decimal, then CLI11's range check (without its description, so
+ * that --help shows `placeholder` alone; the help text states the range). */
 template <class T>
-T parseNumber(std::string_view option, std::string_view text, T min, T max) {
-  T value{};
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size() || value < min || value > max)
-    throw std::invalid_argument(std::string(option) + " needs a number in " + std::to_string(min) + ".." +
-                                std::to_string(max) + ", got '" + std::string(text) + "'");
-  return value;
+CLI::Option* addCount(CLI::App& app, const std::string& name, const std::string& placeholder, T& value, T min,
+                      T max, const std::string& help) {
+  return app.add_option(name, value, help)
+      ->type_name(placeholder)
+      ->transform(DecimalInteger())
+      ->check(CLI::Range(min, max).description(""));
+}
+
+/** rmpd-server's options, bound to `options`; the help texts are its --help. */
+std::unique_ptr<CLI::App> makeApp(ServerOptions& options) {
+  auto app = std::make_unique<CLI::App>("rmpd-server: the planning service", "rmpd-server");
+  cmdline::useProjectDefaults(*app);
+  // The RTPS port mapping leaves room for domain ids 0..232 only.
+  addCount(*app, "--domain", "N", options.domain, 0, 232, "DDS domain id (0..232)")->required();
+  addCount(*app, "--threads", "T", options.threads, 1u, 256u,
+           "worker threads: requests planned at once, 1..256 (default 2)");
+  app->add_option("--state-dir", options.stateDir,
+                  "scene store directory; scenes found there are served at start")
+      ->type_name("DIR")
+      ->required();
+  app->add_option("--config", options.configFile,
+                  "Cyclone DDS XML (deploy/cyclonedds-loopback.xml, -lan.xml); default CYCLONEDDS_URI")
+      ->type_name("FILE");
+  app->add_option("--security", options.securityDir,
+                  "DDS Security with the identity in DIR (deploy/security/make-pki.sh writes it,\n"
+                  "e.g. PKI/server-1): authenticated, access-controlled, encrypted")
+      ->type_name("DIR");
+  app->add_option("--server-id", options.serverId,
+                  "name in ServerStatus and results (default: kept in DIR/server-id, made\n"
+                  "rmpd-server@HOST-XXXXXXXX on the first start, so a restart keeps it)")
+      ->type_name("ID");
+  addCount(*app, "--queue-capacity", "Q", options.queueCapacity, 1u, 1'000'000u,
+           "waiting requests beyond Q are answered OVERLOADED, 1..1000000 (default 64)");
+  addCount(*app, "--default-instances", "K", options.defaultInstances, 1u, 1024u,
+           "instances of a request that asks for none, 1..1024, at most --max-instances (default 1)");
+  addCount(*app, "--max-instances", "K", options.maxInstances, 1u, 1024u,
+           "a request asking for more instances is a BAD_REQUEST, 1..1024 (default 64)");
+  addCount(*app, "--cores", "C", options.cores, 1u, 1024u,
+           "cores to plan with, one a planner instance, shared by the requests planned\n"
+           "at once: a request gets as many instances as it asks and cores are free,\n"
+           "and at least one, 1..1024 (default: the machine's, here " +
+               std::to_string(machineCores()) + ")");
+  app->add_option("--max-budget", options.maxBudget,
+                  "a request with a longer time budget is a BAD_REQUEST, > 0 (default 3600)")
+      ->type_name("SECONDS")
+      ->check(RealInterval::positive());
+  addCount(*app, "--max-triangles", "N", options.maxTriangles, std::size_t{1}, std::size_t{2'000'000},
+           "a scene with more triangles (environment and robot) is rejected (default and\nmost 2000000)");
+  addCount(*app, "--max-scene-bytes", "N", options.maxSceneBytes, std::size_t{1}, std::size_t{2'147'483'647},
+           "a Scene message of more bytes is rejected, at most 2^31 - 1 (default 268435456, 256 MiB)");
+  addCount(*app, "--max-scenes", "N", options.maxScenes, std::size_t{1}, std::size_t{100'000},
+           "scene names held at most; a new one beyond is rejected, 1..100000 (default 256)");
+  addCount(*app, "--max-client-requests", "N", options.maxClientRequests, 1u, 1'000'000u,
+           "one client's requests in flight here at most; more are OVERLOADED, 1..1000000\n(default 1024)");
+  app->add_flag_callback(
+      "--no-republish", [&options] { options.republishScenes = false; },
+      "do not re-publish held scenes for late-joining servers");
+  // Checked by main() against spdlog's names, which it hands the level to.
+  app->add_option("--log-level", options.logLevel, "(default info)")
+      ->type_name("trace|debug|info|warn|error");
+  return app;
 }
 
 }  // namespace
 
 std::string serverUsage() {
-  return "usage: rmpd-server --domain N --threads T --state-dir DIR [--config FILE] [--security DIR] [--server-id ID]\n"
-         "                   [--queue-capacity Q] [--default-instances K] [--max-instances K]\n"
-         "                   [--max-budget SECONDS] [--max-triangles N] [--max-scene-bytes N] [--max-scenes N] [--max-client-requests N]\n"
-         "                   [--no-republish] [--log-level trace|debug|info|warn|error]\n"
-         "  --domain N          DDS domain id (0..232)\n"
-         "  --threads T         worker threads: requests planned at once (default 2)\n"
-         "  --state-dir DIR     scene store directory; scenes found there are served at start\n"
-         "  --config FILE       Cyclone DDS XML (deploy/cyclonedds-loopback.xml, -lan.xml); default CYCLONEDDS_URI\n"
-         "  --security DIR      DDS Security with the identity in DIR (deploy/security/make-pki.sh writes it,\n"
-         "                      e.g. PKI/server-1): authenticated, access-controlled, encrypted\n"
-         "  --server-id ID      name in ServerStatus and results (default: kept in DIR/server-id, made\n"
-         "                      rmpd-server@HOST-XXXXXXXX on the first start, so a restart keeps it)\n"
-         "  --queue-capacity Q  waiting requests beyond Q are answered OVERLOADED (default 64)\n"
-         "  --cores C           cores to plan with, one a planner instance, shared by the requests planned\n"
-         "                      at once: a request gets as many instances as it asks and cores are free,\n"
-         "                      and at least one (default: the machine's, here " +
-         std::to_string(machineCores()) + ")\n"
-         "  --max-triangles N   a scene with more triangles (environment and robot) is rejected (default and\n"
-         "                      most 2000000)\n"
-         "  --max-scene-bytes N a Scene message of more bytes is rejected (default 268435456, 256 MiB)\n"
-         "  --max-scenes N      scene names held at most; a new one beyond is rejected (default 256)\n"
-         "  --max-client-requests N\n"
-         "                      one client's requests in flight here at most; more are OVERLOADED (default 1024)\n"
-         "  --no-republish      do not re-publish held scenes for late-joining servers\n";
+  ServerOptions unused;
+  return makeApp(unused)->help();
 }
 
 ServerOptions parseServerOptions(int argc, const char* const* argv) {
   ServerOptions options;
-  bool haveDomain = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view option = argv[i];
-    const auto value = [&]() -> std::string_view {
-      if (i + 1 >= argc) throw std::invalid_argument(std::string(option) + " needs a value");
-      return argv[++i];
-    };
-    if (option == "--help" || option == "-h") {
-      options.help = true;
-    } else if (option == "--domain") {
-      options.domain = parseNumber<int>(option, value(), 0, 232);
-      haveDomain = true;
-    } else if (option == "--threads") {
-      options.threads = parseNumber<unsigned>(option, value(), 1, 256);
-    } else if (option == "--state-dir") {
-      options.stateDir = value();
-    } else if (option == "--config") {
-      options.configFile = value();
-    } else if (option == "--security") {
-      options.securityDir = value();
-    } else if (option == "--server-id") {
-      options.serverId = value();
-    } else if (option == "--queue-capacity") {
-      options.queueCapacity = parseNumber<unsigned>(option, value(), 1, 1'000'000);
-    } else if (option == "--default-instances") {
-      options.defaultInstances = parseNumber<unsigned>(option, value(), 1, 1024);
-    } else if (option == "--cores") {
-      options.cores = parseNumber<unsigned>(option, value(), 1, 1024);
-    } else if (option == "--max-instances") {
-      options.maxInstances = parseNumber<unsigned>(option, value(), 1, 1024);
-    } else if (option == "--max-budget") {
-      const std::string text(value());
-      std::size_t used = 0;
-      double budget = 0.0;
-      try {
-        budget = std::stod(text, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != text.size() || !std::isfinite(budget) || budget <= 0.0)
-        throw std::invalid_argument("--max-budget needs a positive number of seconds, got '" + text + "'");
-      options.maxBudget = budget;
-    } else if (option == "--max-triangles") {
-      options.maxTriangles = parseNumber<std::size_t>(option, value(), 1, 2'000'000);
-    } else if (option == "--max-scene-bytes") {
-      options.maxSceneBytes = parseNumber<std::size_t>(option, value(), 1, 2'147'483'647);
-    } else if (option == "--max-scenes") {
-      options.maxScenes = parseNumber<std::size_t>(option, value(), 1, 100'000);
-    } else if (option == "--max-client-requests") {
-      options.maxClientRequests = parseNumber<unsigned>(option, value(), 1, 1'000'000);
-    } else if (option == "--no-republish") {
-      options.republishScenes = false;
-    } else if (option == "--log-level") {
-      options.logLevel = value();
-    } else {
-      throw std::invalid_argument("unknown option '" + std::string(option) + "'");
-    }
+  const auto app = makeApp(options);
+  if (cmdline::parseCommandLine(*app, argc, argv) == cmdline::ParseOutcome::HELP) {
+    options.help = true;
+    return options;
   }
-  if (options.help) return options;
-  if (!haveDomain) throw std::invalid_argument("--domain is required");
-  if (options.stateDir.empty()) throw std::invalid_argument("--state-dir is required");
   if (options.defaultInstances > options.maxInstances)
     throw std::invalid_argument("--default-instances exceeds --max-instances");
   if (options.cores == 0) options.cores = machineCores();

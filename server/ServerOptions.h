@@ -32,9 +32,10 @@ struct ServerOptions {
 /** What a request may ask of this server. */
 RequestLimits requestLimits(const ServerOptions& options);
 
-/** Parses argv. Throws std::invalid_argument naming the bad or missing option. */
+/** Parses argv. Throws std::invalid_argument naming the bad or missing option; `--help` sets help. */
 ServerOptions parseServerOptions(int argc, const char* const* argv);
 
+/** The help CLI11 writes from the options (--help, and after a bad command line). */
 std::string serverUsage();
 
 }  // namespace rmpd

@@ -11,6 +11,7 @@ add_executable(test_server
   SceneManifestTest.cpp
   SceneStoreFileTest.cpp
   SceneStoreTest.cpp
+  ServerOptionsTest.cpp
 )
 target_link_libraries(test_server PRIVATE rmpd::server rmpd::idl rmpd_idl_wire rmpd::problems rmpd::planners
                                           rmpd::tools GTest::gtest_main rmpd_warnings)
