@@ -1,45 +1,21 @@
 #include "tests/benchmarks/BenchOptions.h"
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
-#include <charconv>
-#include <cmath>
-#include <cstdlib>
-#include <sstream>
+#include <limits>
+#include <memory>
 #include <stdexcept>
+
+#include "common/cmdline/CommandLine.h"
+#include "common/cmdline/DecimalInteger.h"
+#include "common/cmdline/RealInterval.h"
 
 namespace rmpd::bench {
 
 namespace {
 
-std::vector<std::string> splitList(const std::string& flag, const std::string& text) {
-  std::vector<std::string> items;
-  std::stringstream stream(text);
-  std::string item;
-  while (std::getline(stream, item, ','))
-    if (!item.empty()) items.push_back(item);
-  if (items.empty()) throw std::invalid_argument(flag + " needs a comma-separated list, got '" + text + "'");
-  return items;
-}
-
-std::uint64_t parseUnsigned(const std::string& flag, const std::string& text, std::uint64_t minimum) {
-  std::uint64_t value = 0;
-  const char* last = text.data() + text.size();
-  const auto result = std::from_chars(text.data(), last, value);
-  if (text.empty() || result.ec != std::errc() || result.ptr != last)
-    throw std::invalid_argument(flag + " needs a non-negative integer, got '" + text + "'");
-  if (value < minimum)
-    throw std::invalid_argument(flag + " must be at least " + std::to_string(minimum) + ", got " + text);
-  return value;
-}
-
-double parsePositiveSeconds(const std::string& flag, const std::string& text) {
-  double value = 0.0;
-  const char* last = text.data() + text.size();
-  const auto result = std::from_chars(text.data(), last, value);
-  if (text.empty() || result.ec != std::errc() || result.ptr != last || !std::isfinite(value) || value <= 0.0)
-    throw std::invalid_argument(flag + " needs a positive number of seconds, got '" + text + "'");
-  return value;
-}
+using cmdline::DecimalInteger;
+using cmdline::RealInterval;
 
 /** "PLANNER.KEY=VALUE" into options.plannerParams. Planner names have no '.', keys no '='. */
 void addPlannerParam(BenchOptions& options, const std::string& flag, const std::string& text) {
@@ -54,64 +30,104 @@ void addPlannerParam(BenchOptions& options, const std::string& flag, const std::
   params[key] = text.substr(equals + 1);
 }
 
+/** Texts and counts that parseBenchOptions() turns into BenchOptions once CLI11 is done. */
+struct Pending {
+  std::vector<std::string> optimizeUntilLimit;
+  std::vector<std::string> params;
+};
+
+/** rmpd-bench's options, bound to `options`; the help texts are its --help. */
+std::unique_ptr<CLI::App> makeApp(BenchOptions& options, Pending& pending) {
+  auto app = std::make_unique<CLI::App>(
+      "rmpd-bench: the paper's benchmark, every planner through the same Problem, checker and "
+      "post-processing",
+      "rmpd-bench");
+  cmdline::useProjectDefaults(*app);
+  app->add_option("--problem", options.problem,
+                  "built-in narrow2d, wallhole, corridor, or an OMPL.app rigid-body .cfg")
+      ->type_name("NAME|FILE")
+      ->required();
+  app->add_option("--planners", options.planners,
+                  "comma-separated, e.g. crmpd-rrt,crmpd-par,crmpd,rmpd,rrtconnect,rrt,rrtstar,prm\n"
+                  "(any registered planner; crmpd-par = best-of-N over the default planner;\n"
+                  "ompl-rrtconnect = OMPL's RRT-Connect as OMPL.app runs it, the user's baseline)")
+      ->type_name("LIST")
+      ->delimiter(',')
+      ->required();
+  app->add_option("--runs", options.runs, "runs per planner, at least 1 (default 30)")
+      ->type_name("R")
+      ->transform(DecimalInteger())
+      ->check(CLI::Range(1u, std::numeric_limits<unsigned>::max()).description(""));
+  app->add_option_function<double>(
+         "--time", [&options](const double& t) { options.timeLimit = t; },
+         "seconds per run, > 0 (default 0.5 for 2D bitmaps, 60 for rigid bodies)")
+      ->type_name("T")
+      ->check(RealInterval::positive());
+  app->add_option("--seed", options.seed,
+                  "base seed; run i of every planner uses a seed derived from S and i (default 1)")
+      ->type_name("S")
+      ->transform(DecimalInteger());
+  app->add_option("--instances", options.instances, "instances of crmpd-par, at least 1 (default 4)")
+      ->type_name("N")
+      ->transform(DecimalInteger())
+      ->check(CLI::Range(1u, std::numeric_limits<unsigned>::max()).description(""));
+  app->add_option("--margin", options.margin,
+                  "robot padding every planner and post-processing keep, >= 0 (default 0; not on bitmaps)")
+      ->type_name("M")
+      ->check(RealInterval::closed(0.0));
+  app->add_option("--optimize-until-limit", pending.optimizeUntilLimit,
+                  "planners that keep improving until the time limit (default rrtstar;\n"
+                  "\"none\" for none); all others stop at their first exact solution")
+      ->type_name("LIST")
+      ->delimiter(',');
+  app->add_option("--param", pending.params,
+                  "a planner parameter (its declareParam name), repeatable; for crmpd-par it\n"
+                  "goes to every instance, e.g. --param crmpd-rrt.k=5")
+      ->type_name("PLANNER.KEY=VALUE")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app->add_option("--json", options.jsonFile,
+                  "summary: times over every run (unsolved at the limit), path medians over solved runs")
+      ->type_name("FILE");
+  app->add_option("--log", options.logFile, "OMPL benchmark log (ompl_benchmark_statistics FILE -d out.db)")
+      ->type_name("FILE");
+  app->add_option("--plot", options.plotFile,
+                  "box plots of time and length; for 2D bitmaps the map with each best path\n"
+                  "(FILE.html: the same in a page, and for 3D problems each planner's shortest\n"
+                  "path in the 3D viewer)")
+      ->type_name("FILE.svg");
+  app->add_option("--save-paths", options.savePathsDir,
+                  "every solved post-processed path as DIR/<planner>-<run>.path")
+      ->type_name("DIR");
+  app->add_flag_callback(
+      "--no-recheck", [&options] { options.recheck = false; },
+      "skip the independent continuous re-check of every solved path (column\n"
+      "\"clipped\": paths with a motion it cannot prove free / paths re-checked)");
+  app->add_flag("--quiet", options.quiet, "no progress line on stderr");
+  app->add_flag("--verbose", options.verbose, "OMPL's informational messages too");
+  return app;
+}
+
 }  // namespace
 
 BenchOptions parseBenchOptions(int argc, const char* const* argv) {
   BenchOptions options;
-  bool plannersGiven = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
-      return argv[++i];
-    };
-    if (flag == "--help" || flag == "-h") {
-      options.help = true;
-    } else if (flag == "--problem") {
-      options.problem = value();
-    } else if (flag == "--planners") {
-      options.planners = splitList(flag, value());
-      plannersGiven = true;
-    } else if (flag == "--runs") {
-      options.runs = static_cast<unsigned>(parseUnsigned(flag, value(), 1));
-    } else if (flag == "--time") {
-      options.timeLimit = parsePositiveSeconds(flag, value());
-    } else if (flag == "--seed") {
-      options.seed = parseUnsigned(flag, value(), 0);
-    } else if (flag == "--margin") {
-      const std::string text = value();
-      char* end = nullptr;
-      options.margin = std::strtod(text.c_str(), &end);
-      if (end == text.c_str() || *end != '\0' || !std::isfinite(options.margin) || options.margin < 0.0)
-        throw std::invalid_argument("--margin needs a finite distance of at least 0, got '" + text + "'");
-    } else if (flag == "--instances") {
-      options.instances = static_cast<unsigned>(parseUnsigned(flag, value(), 1));
-    } else if (flag == "--optimize-until-limit") {
-      const std::string text = value();
-      options.optimizeUntilLimit = text == "none" ? std::vector<std::string>{} : splitList(flag, text);
-    } else if (flag == "--param") {
-      addPlannerParam(options, flag, value());
-    } else if (flag == "--json") {
-      options.jsonFile = value();
-    } else if (flag == "--log") {
-      options.logFile = value();
-    } else if (flag == "--plot") {
-      options.plotFile = value();
-    } else if (flag == "--save-paths") {
-      options.savePathsDir = value();
-    } else if (flag == "--no-recheck") {
-      options.recheck = false;
-    } else if (flag == "--quiet") {
-      options.quiet = true;
-    } else if (flag == "--verbose") {
-      options.verbose = true;
-    } else {
-      throw std::invalid_argument("unknown option '" + flag + "' (see --help)");
-    }
+  Pending pending;
+  const auto app = makeApp(options, pending);
+  if (cmdline::parseCommandLine(*app, argc, argv) == cmdline::ParseOutcome::HELP) {
+    options.help = true;
+    return options;
   }
-  if (options.help) return options;
-  if (options.problem.empty()) throw std::invalid_argument("--problem is required (see --help)");
-  if (!plannersGiven) throw std::invalid_argument("--planners is required (see --help)");
+  // CLI11 drops a list's empty items: ",," is no planner at all.
+  if (options.planners.empty()) throw std::invalid_argument("--planners needs a comma-separated list");
+  if (app->count("--optimize-until-limit") > 0) {
+    if (pending.optimizeUntilLimit == std::vector<std::string>{"none"})
+      options.optimizeUntilLimit.clear();
+    else if (pending.optimizeUntilLimit.empty())
+      throw std::invalid_argument("--optimize-until-limit needs a comma-separated list or none");
+    else
+      options.optimizeUntilLimit = pending.optimizeUntilLimit;
+  }
+  for (const auto& param : pending.params) addPlannerParam(options, "--param", param);
   for (const auto& [planner, params] : options.plannerParams)
     if (std::find(options.planners.begin(), options.planners.end(), planner) == options.planners.end())
       throw std::invalid_argument("--param names planner '" + planner + "', which is not in --planners");
@@ -119,36 +135,9 @@ BenchOptions parseBenchOptions(int argc, const char* const* argv) {
 }
 
 std::string benchUsage() {
-  return R"(rmpd-bench: the paper's benchmark, every planner through the same Problem, checker and post-processing
-
-usage: rmpd-bench --problem NAME|FILE.cfg --planners LIST [options]
-
-  --problem NAME|FILE     built-in narrow2d, wallhole, corridor, or an OMPL.app rigid-body .cfg
-  --planners LIST         comma-separated, e.g. crmpd-rrt,crmpd-par,crmpd,rmpd,rrtconnect,rrt,rrtstar,prm
-                          (any registered planner; crmpd-par = best-of-N over the default planner;
-                          ompl-rrtconnect = OMPL's RRT-Connect as OMPL.app runs it, the user's baseline)
-  --runs R                runs per planner (default 30)
-  --time T                seconds per run (default 0.5 for 2D bitmaps, 60 for rigid bodies)
-  --seed S                base seed; run i of every planner uses a seed derived from S and i (default 1)
-  --instances N           instances of crmpd-par (default 4)
-  --margin M              robot padding every planner and post-processing keep (default 0; not on bitmaps)
-  --optimize-until-limit LIST
-                          planners that keep improving until the time limit (default rrtstar;
-                          "none" for none); all others stop at their first exact solution
-  --param PLANNER.KEY=VALUE
-                          a planner parameter (its declareParam name), repeatable; for crmpd-par it
-                          goes to every instance, e.g. --param crmpd-rrt.k=5
-  --json FILE             summary: times over every run (unsolved at the limit), path medians over solved runs
-  --log FILE              OMPL benchmark log (ompl_benchmark_statistics FILE -d out.db)
-  --plot FILE.svg         box plots of time and length; for 2D bitmaps the map with each best path
-                          (FILE.html: the same in a page, and for 3D problems each planner's shortest
-                          path in the 3D viewer)
-  --save-paths DIR        every solved post-processed path as DIR/<planner>-<run>.path
-  --no-recheck            skip the independent continuous re-check of every solved path (column
-                          "clipped": paths with a motion it cannot prove free / paths re-checked)
-  --quiet                 no progress line on stderr
-  --verbose               OMPL's informational messages too
-)";
+  BenchOptions unused;
+  Pending pending;
+  return makeApp(unused, pending)->help();
 }
 
 }  // namespace rmpd::bench

@@ -48,10 +48,11 @@ struct BenchOptions {
   bool help = false;
 };
 
-/** Parses argv. Throws std::invalid_argument naming the offending flag or value. Planner names are
- * checked later, against the registry (see BenchmarkRunner). */
+/** Parses argv. Throws std::invalid_argument naming the offending flag or value; `--help` sets help.
+ * Planner names are checked later, against the registry (see BenchmarkRunner). */
 BenchOptions parseBenchOptions(int argc, const char* const* argv);
 
+/** The help CLI11 writes from the options (--help). */
 std::string benchUsage();
 
 }  // namespace rmpd::bench

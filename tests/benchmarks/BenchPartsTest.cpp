@@ -87,6 +87,27 @@ TEST(BenchOptions, NamesTheBadFlag) {
   EXPECT_NE(parseError({"--problem", "x", "--planners", "rrt", "--json"}).find("--json"), std::string::npos);
 }
 
+TEST(BenchOptions, ReadsListsRangesAndHelp) {
+  const auto none = parse({"--problem", "x", "--planners", "rrt,,prm", "--optimize-until-limit", "none"});
+  EXPECT_EQ(none.planners, (std::vector<std::string>{"rrt", "prm"}));
+  EXPECT_TRUE(none.optimizeUntilLimit.empty());
+  EXPECT_EQ(parse({"--problem", "x", "--planners", "rrt"}).optimizeUntilLimit,
+            (std::vector<std::string>{"rrtstar"}));
+  EXPECT_EQ(
+      parse({"--problem", "x", "--planners", "rrt", "--optimize-until-limit", "rrt,prm"}).optimizeUntilLimit,
+      (std::vector<std::string>{"rrt", "prm"}));
+  EXPECT_EQ(parse({"--problem", "x", "--planners", "rrt", "--runs", "010"}).runs, 10u);  // decimal, not octal
+  EXPECT_NE(parseError({"--problem", "x", "--planners", "rrt", "--seed", "-1"}).find("--seed"),
+            std::string::npos);
+  EXPECT_NE(parseError({"--problem", "x", "--planners", "rrt", "--margin", "-0.1"}).find("--margin"),
+            std::string::npos);
+  EXPECT_NE(parseError({"--problem", "x", "--planners", "rrt", "--time", "nan"}).find("--time"),
+            std::string::npos);
+  EXPECT_NE(parseError({"--problem", "x", "--planners", ","}).find("--planners"), std::string::npos);
+  EXPECT_TRUE(parse({"--help"}).help);  // no --problem needed
+  EXPECT_NE(rb::benchUsage().find("--optimize-until-limit"), std::string::npos);
+}
+
 TEST(BenchOptions, ParsesPlannerParameters) {
   const auto options = parse({"--problem", "x", "--planners", "crmpd-rrt,crmpd-par", "--param",
                               "crmpd-rrt.k=5", "--param", "crmpd-par.range=0.5=x"});
