@@ -4,9 +4,8 @@
 //
 //   rmpd-planner-measure --problem narrow2d|wallhole|corridor|FILE.cfg [--planners a,b,...] [--runs 20]
 //                        [--time 10] [--seed 1] [--param key=value ...] [--verbose] [--profile] [--post]
-// Medians are over solved runs; a second line gives time and #CC medians over all runs.
-// --post also post-processes every solution with rmpd::PathPostProcessor (the benchmark's) and
-// reports the median post-processed length and post-processing time.
+// (PlannerMeasureOptions.cpp; --help lists them). Exit status: 0 measured, 2 a bad command line or any
+// failure while measuring.
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
@@ -15,8 +14,6 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
-#include <map>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -27,60 +24,12 @@
 #include "common/problems/ProblemBuilder.h"
 #include "common/problems/SceneLoader.h"
 #include "common/tools/PathPostProcessor.h"
+#include "tests/planners/PlannerMeasureOptions.h"
 
 namespace {
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
-
-struct Options {
-  std::string problem;
-  std::vector<std::string> planners{"rmpd", "crmpd", "crmpd-rrt", "rrtconnect"};
-  unsigned runs = 20;
-  double time = 10.0;
-  std::uint64_t seed = 1;
-  std::map<std::string, std::string> params;
-  bool verbose = false;
-  bool profile = false;
-  bool post = false;
-};
-
-std::vector<std::string> split(const std::string& text, char sep) {
-  std::vector<std::string> parts;
-  std::stringstream in(text);
-  for (std::string part; std::getline(in, part, sep);)
-    if (!part.empty()) parts.push_back(part);
-  return parts;
-}
-
-Options parse(int argc, char** argv) {
-  Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
-      return argv[++i];
-    };
-    if (arg == "--problem") o.problem = value();
-    else if (arg == "--planners") o.planners = split(value(), ',');
-    else if (arg == "--runs") o.runs = static_cast<unsigned>(std::stoul(value()));
-    else if (arg == "--time") o.time = std::stod(value());
-    else if (arg == "--seed") o.seed = std::stoull(value());
-    else if (arg == "--verbose") o.verbose = true;
-    else if (arg == "--profile") o.profile = true;
-    else if (arg == "--post") o.post = true;
-    else if (arg == "--param") {
-      const auto kv = value();
-      const auto eq = kv.find('=');
-      if (eq == std::string::npos) throw std::invalid_argument("--param wants key=value, got " + kv);
-      o.params[kv.substr(0, eq)] = kv.substr(eq + 1);
-    } else {
-      throw std::invalid_argument("unknown argument " + arg);
-    }
-  }
-  if (o.problem.empty()) throw std::invalid_argument("--problem is required");
-  return o;
-}
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -93,7 +42,11 @@ double median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   try {
-    const Options o = parse(argc, argv);
+    const rmpd::PlannerMeasureOptions o = rmpd::parsePlannerMeasureOptions(argc, argv);
+    if (o.help) {
+      std::cout << rmpd::plannerMeasureUsage();
+      return 0;
+    }
     ompl::msg::setLogLevel(o.verbose ? ompl::msg::LOG_DEBUG : ompl::msg::LOG_ERROR);
     const auto build0 = std::chrono::steady_clock::now();
     const auto problem = rmpd::buildProblem(rmpd::loadScene(o.problem));
