@@ -10,7 +10,7 @@
 
 namespace rmpd {
 
-/** What rmpd-loadgen measures, on a running server (see main.cpp for the command line). */
+/** What rmpd-loadgen measures, on a running server (LoadCommandLine.cpp reads it from the command line). */
 struct LoadOptions {
   Client::Options client;
   std::string planner = "rrtconnect";  ///< for the trivial requests: a straight line solves them at once

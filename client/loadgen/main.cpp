@@ -11,49 +11,22 @@
 // server's requests_served rose by; Apartment upload-until-ready time. Scale-out: --kill-pid kills a
 // server (SIGKILL) a third of the way into the integrity phase and reports the requests planned
 // again and the time from the kill to the first of them; --cpu-scene measures CPU-bound
-// throughput (deploy/fleet-bench.sh runs the whole scale-out measurement).
+// throughput (deploy/fleet-bench.sh runs the whole scale-out measurement). `--help` lists the options
+// (LoadCommandLine.cpp). Exit status: 0 measured, 1 results lost or duplicated, 2 a bad command line,
+// 3 any failure while measuring (no server, a DDS error).
 #include <algorithm>
-#include <charconv>
 #include <cstdio>
 #include <iostream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "client/loadgen/LoadCommandLine.h"
 #include "client/loadgen/LoadGenerator.h"
 #include "common/problems/SceneLoader.h"
 
 namespace {
-
-constexpr const char* kUsage = R"(usage: rmpd-loadgen [--domain N] [--config FILE.xml] [--security DIR] [--planner NAME] [--budget S]
-                    [--overhead-requests N] [--throughput-clients 1,4,16] [--throughput-seconds S]
-                    [--integrity-requests N] [--integrity-clients C] [--window W]
-                    [--apartment FILE.cfg] [--skip overhead,throughput,integrity]
-                    [--kill-pid PID [--kill-at FRACTION]]
-                    [--cpu-scene BUILTIN [--cpu-clients K] [--cpu-seconds S]]
-                    [--soak-seconds S [--soak-server-pid PID] [--soak-sample-seconds S]]
-                    [--stream] [--stream-scene SCENE [--stream-runs N] [--stream-instances K]]
-  --stream: the overhead's trivial requests ask for streamed feedback; --stream-scene (builtin:NAME
-  or FILE.cfg): time to the first streamed path against time to the result, one request at a time
-)";
-
-unsigned toUnsigned(const std::string& text, const std::string& option) {
-  unsigned v = 0;
-  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size())
-    throw std::invalid_argument(option + " expects a non-negative integer, got '" + text + "'");
-  return v;
-}
-
-std::vector<std::string> split(const std::string& text) {
-  std::vector<std::string> parts;
-  std::stringstream in(text);
-  for (std::string part; std::getline(in, part, ',');)
-    if (!part.empty()) parts.push_back(part);
-  return parts;
-}
 
 void printCounts(const char* label, const std::map<std::string, std::uint64_t>& counts) {
   std::printf("  %s:", label);
@@ -69,78 +42,19 @@ void print(const char* label, const rmpd::Percentiles& p) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  rmpd::LoadOptions options;
-  std::vector<std::string> skip;
+  rmpd::LoadCommandLine line;
   try {
-    const std::vector<std::string> args(argv + 1, argv + argc);
-    for (std::size_t i = 0; i < args.size(); ++i) {
-      const std::string& a = args[i];
-      const auto value = [&]() -> const std::string& {
-        if (i + 1 >= args.size()) throw std::invalid_argument(a + " needs a value");
-        return args[++i];
-      };
-      if (a == "--domain")
-        options.client.domain = static_cast<int>(toUnsigned(value(), a));
-      else if (a == "--config")
-        options.client.configFile = value();
-      else if (a == "--security")
-        options.client.securityDir = value();
-      else if (a == "--planner")
-        options.planner = value();
-      else if (a == "--overhead-requests")
-        options.overheadRequests = toUnsigned(value(), a);
-      else if (a == "--throughput-seconds")
-        options.throughputSeconds = std::stod(value());
-      else if (a == "--integrity-requests")
-        options.integrityRequests = toUnsigned(value(), a);
-      else if (a == "--integrity-clients")
-        options.integrityClients = toUnsigned(value(), a);
-      else if (a == "--window")
-        options.integrityWindow = std::max(1u, toUnsigned(value(), a));
-      else if (a == "--apartment")
-        options.apartment = value();
-      else if (a == "--budget")
-        options.requestBudget = std::stod(value());
-      else if (a == "--kill-pid")
-        options.killPid = static_cast<int>(toUnsigned(value(), a));
-      else if (a == "--kill-at")
-        options.killAt = std::stod(value());
-      else if (a == "--soak-seconds")
-        options.soakSeconds = std::stod(value());
-      else if (a == "--soak-server-pid")
-        options.soakServerPid = static_cast<int>(toUnsigned(value(), a));
-      else if (a == "--soak-sample-seconds")
-        options.soakSampleSeconds = std::stod(value());
-      else if (a == "--cpu-scene")
-        options.cpuScene = value();
-      else if (a == "--cpu-clients")
-        options.cpuClients = std::max(1u, toUnsigned(value(), a));
-      else if (a == "--cpu-seconds")
-        options.cpuSeconds = std::stod(value());
-      else if (a == "--stream")
-        options.streamOverhead = true;
-      else if (a == "--stream-scene")
-        options.streamScene = value();
-      else if (a == "--stream-runs")
-        options.streamRuns = std::max(1u, toUnsigned(value(), a));
-      else if (a == "--stream-instances")
-        options.streamInstances = std::max(1u, toUnsigned(value(), a));
-      else if (a == "--skip")
-        skip = split(value());
-      else if (a == "--throughput-clients") {
-        options.throughputClients.clear();
-        for (const auto& c : split(value())) options.throughputClients.push_back(toUnsigned(c, a));
-      } else if (a == "--help" || a == "-h") {
-        std::cout << kUsage;
-        return 0;
-      } else {
-        throw std::invalid_argument("unknown argument '" + a + "'");
-      }
-    }
+    line = rmpd::parseLoadCommandLine(argc, argv);
   } catch (const std::exception& e) {
-    std::cerr << "rmpd-loadgen: " << e.what() << "\n" << kUsage;
+    std::cerr << "rmpd-loadgen: " << e.what() << "\n" << rmpd::loadgenUsage();
     return 2;
   }
+  if (line.help) {
+    std::cout << rmpd::loadgenUsage();
+    return 0;
+  }
+  const rmpd::LoadOptions& options = line.options;
+  const std::vector<std::string>& skip = line.skip;
   const auto skipped = [&](const std::string& phase) {
     return std::find(skip.begin(), skip.end(), phase) != skip.end();
   };

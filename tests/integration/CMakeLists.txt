@@ -1,10 +1,12 @@
 # Loopback integration tests: the real rmpd-server and `rmpd` binaries as separate processes, each
 # test on a DDS domain id of its own (171..) and, through a Cyclone discovery tag, invisible to any
-# other test run on the machine. Plus the CLI's parsing and output (no DDS, fast).
+# other test run on the machine. Plus the CLI's and rmpd-loadgen's parsing and the CLI's output (no DDS, fast).
 add_executable(test_cli
   CliTest.cpp
+  LoadCommandLineTest.cpp
 )
-target_link_libraries(test_cli PRIVATE rmpd::cli nlohmann_json::nlohmann_json GTest::gtest_main rmpd_warnings)
+target_link_libraries(test_cli PRIVATE rmpd::cli rmpd_loadgen_options nlohmann_json::nlohmann_json GTest::gtest_main
+                                       rmpd_warnings)
 gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
 
 add_executable(test_integration
