@@ -7,6 +7,7 @@
 #   arms/      URDF arms: kinematics and collision checks
 #   files/     files at rest (protobuf): the scene store's files and the .pbtxt scene manifest
 #   tools/     post-processing, path metrics, the parallel best-of-N runner, OMPL-to-spdlog logging
+#   cmdline/   what the command-line tools share on top of CLI11 (number syntax, parse errors)
 add_subdirectory(core)
 add_subdirectory(bitmap)
 add_subdirectory(geometry)
@@ -15,3 +16,4 @@ add_subdirectory(planners)
 add_subdirectory(tools)
 add_subdirectory(arms)
 add_subdirectory(files)
+add_subdirectory(cmdline)

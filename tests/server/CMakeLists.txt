@@ -9,6 +9,7 @@ add_executable(test_server
   RequestQueueTest.cpp
   RequestValidatorTest.cpp
   SceneStoreTest.cpp
+  ServerOptionsTest.cpp
 )
 target_link_libraries(test_server PRIVATE rmpd::server rmpd::files rmpd::idl rmpd_idl_wire rmpd::problems rmpd::planners
                                           rmpd::tools GTest::gtest_main rmpd_warnings)
