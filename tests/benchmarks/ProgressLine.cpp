@@ -12,7 +12,8 @@ double seconds(std::chrono::steady_clock::duration d) { return std::chrono::dura
 
 }  // namespace
 
-ProgressLine::ProgressLine(bool enabled) : enabled_(enabled), terminal_(enabled && isatty(fileno(stderr)) == 1) {
+ProgressLine::ProgressLine(bool enabled, unsigned runs)
+    : enabled_(enabled), terminal_(enabled && isatty(fileno(stderr)) == 1), runs_(runs) {
   if (terminal_) ticker_ = std::thread([this] { tick(); });
 }
 
@@ -25,18 +26,9 @@ ProgressLine::~ProgressLine() {
   if (ticker_.joinable()) ticker_.join();
 }
 
-void ProgressLine::beginPlanner(const std::string& planner, unsigned runs) {
+void ProgressLine::beginRun(const std::string& planner, unsigned runIndex) {
   std::lock_guard<std::mutex> lock(mutex_);
   planner_ = planner;
-  runs_ = runs;
-  run_ = 0;
-  solved_ = 0;
-  done_ = 0;
-  plannerStart_ = Clock::now();
-}
-
-void ProgressLine::beginRun(unsigned runIndex) {
-  std::lock_guard<std::mutex> lock(mutex_);
   run_ = runIndex + 1;
   runStart_ = Clock::now();
   active_ = true;
@@ -45,8 +37,9 @@ void ProgressLine::beginRun(unsigned runIndex) {
 
 void ProgressLine::endRun(bool solved) {
   std::lock_guard<std::mutex> lock(mutex_);
-  ++done_;
-  if (solved) ++solved_;
+  Tally& tally = tallies_[planner_];
+  ++tally.done;
+  if (solved) ++tally.solved;
   active_ = false;
   lastRun_ = seconds(Clock::now() - runStart_);
   if (!enabled_) return;
@@ -55,21 +48,23 @@ void ProgressLine::endRun(bool solved) {
   } else {
     std::fprintf(stderr, "[rmpd-bench] %s  run %u/%u  %s in %.3f s  elapsed %.1f s  solved %u/%u\n",
                  planner_.c_str(), run_, runs_, solved ? "solved" : "failed", lastRun_,
-                 seconds(Clock::now() - plannerStart_), solved_, done_);
+                 seconds(Clock::now() - start_), tally.solved, tally.done);
   }
 }
 
-void ProgressLine::endPlanner() {
+void ProgressLine::finish() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (enabled_ && terminal_) std::fputc('\n', stderr);
 }
 
 std::string ProgressLine::text() const {
+  const auto found = tallies_.find(planner_);
+  const Tally tally = found == tallies_.end() ? Tally{} : found->second;
   char buffer[256];
   const auto now = Clock::now();
   std::snprintf(buffer, sizeof buffer, "[rmpd-bench] %s  run %u/%u  %s %.1f s  elapsed %.1f s  solved %u/%u",
                 planner_.c_str(), run_, runs_, active_ ? "running" : "last", active_ ? seconds(now - runStart_) : lastRun_,
-                seconds(now - plannerStart_), solved_, done_);
+                seconds(now - start_), tally.solved, tally.done);
   return buffer;
 }
 

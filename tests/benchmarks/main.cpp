@@ -41,8 +41,7 @@ std::string displayName(const std::string& planner, const BenchOptions& options)
   return planner + " (" + std::to_string(options.instances) + "x " + defaultPlannerName() + ")";
 }
 
-/** Writes whatever outputs were asked for; called after every planner so that a long benchmark that
- * is stopped keeps the planners it finished. */
+/** Writes whatever outputs were asked for, from the runs done so far. */
 void writeOutputs(const BenchOptions& options, const SceneDescription& scene, const Problem& problem,
                   double timeLimit, const std::vector<PlannerRuns>& results, const ExperimentInfo& info) {
   std::vector<PlannerSummary> summaries;
@@ -109,15 +108,20 @@ int runBenchmark(const BenchOptions& options) {
   std::optional<ContinuousRecheck> recheck;
   if (options.recheck) recheck.emplace(scene, problem);
   std::vector<PlannerRuns> results;
-  ProgressLine progress(!options.quiet);
   for (const auto& name : options.planners) {
     PlannerRuns planner;
     planner.name = name;
     planner.settings = runner.plannerSettings(name);
-    progress.beginPlanner(name, options.runs);
-    for (unsigned i = 0; i < options.runs; ++i) {
-      progress.beginRun(i);
-      RunRecord record = runner.run(name, i);
+    results.push_back(std::move(planner));
+  }
+  // Interleaved: run i of every planner, then run i + 1. A slow spell of a shared machine then falls
+  // on every planner alike, and the ratios between them, which are what the tables compare, hold.
+  ProgressLine progress(!options.quiet, options.runs);
+  auto lastWrite = std::chrono::steady_clock::now();
+  for (unsigned i = 0; i < options.runs; ++i) {
+    for (auto& planner : results) {
+      progress.beginRun(planner.name, i);
+      RunRecord record = runner.run(planner.name, i);
       progress.endRun(record.solved);
       if (record.solved && recheck) {
         const ContinuousRecheck::Outcome outcome = recheck->check(record.path);
@@ -127,15 +131,20 @@ int runBenchmark(const BenchOptions& options) {
                                   " at " + std::to_string(outcome.failure->fraction);
       }
       if (record.solved && !options.savePathsDir.empty())
-        writeMatrixPath((std::filesystem::path(options.savePathsDir) / (name + "-" + std::to_string(i) + ".path")).string(),
-                      record.path);
+        writeMatrixPath(
+            (std::filesystem::path(options.savePathsDir) / (planner.name + "-" + std::to_string(i) + ".path")).string(),
+            record.path);
       planner.runs.push_back(std::move(record));
     }
-    progress.endPlanner();
-    results.push_back(std::move(planner));
-    info.totalDuration = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
-    writeOutputs(options, scene, *problem, timeLimit, results, info);
+    const auto now = std::chrono::steady_clock::now();
+    info.totalDuration = std::chrono::duration<double>(now - wallStart).count();
+    // The outputs so far, once a minute: a long benchmark that is stopped keeps its finished rounds.
+    if (i + 1 == options.runs || now - lastWrite > std::chrono::minutes(1)) {
+      writeOutputs(options, scene, *problem, timeLimit, results, info);
+      lastWrite = now;
+    }
   }
+  progress.finish();
 
   std::vector<PlannerSummary> summaries;
   for (const auto& planner : results) {
