@@ -8,6 +8,7 @@
 #include <cmath>
 #include <exception>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <system_error>
 #include <thread>
@@ -73,13 +74,27 @@ std::vector<std::vector<double>> pathValues(const Problem& problem, const ob::Sp
   return values;
 }
 
+double objectiveValue(const InstanceOutcome& o, Objective objective) {
+  return objective == Objective::SMOOTHNESS ? o.qsmt : o.length;
+}
+
 void runInstance(unsigned index, Instance& instance, const Problem& problem, const PlanOptions& options,
                  const std::string& name, const ob::PlannerTerminationCondition& planPtc,
                  const ob::PlannerTerminationCondition& finishPtc, RaceDeadline& race, PlanEventStream& events) {
   const auto begin = Clock::now();
   InstanceOutcome& out = instance.outcome;
   std::uint64_t planningChecks = 0;  // set once planning is over and post-processing starts
+  // The length of this instance's shortcut path: smoothing, the stage after it, changes the length by
+  // a percent or so, so once another instance has finished a shorter path this one cannot win, and
+  // its core is better given back than spent on the rest of the grace. (Smoothing is what a q_smt
+  // objective is decided by: there the grace runs its course; and with an infinite grace every instance
+  // finishes, for results reproducible from the seed.)
+  double shortcutLength = std::numeric_limits<double>::infinity();
+  const bool byLength = options.objective == Objective::LENGTH && std::isfinite(options.raceGrace);
+  const ob::PlannerTerminationCondition postPtc(
+      [&] { return finishPtc() || (byLength && race.decided() && shortcutLength > race.best()); });
   const auto stageDone = [&](const std::string& stage, const og::PathGeometric& path) {
+    if (stage == "shortcut") shortcutLength = pathLength(path);
     if (events.active())
       events.stageDone(index, stage, pathValues(problem, instance.si, path), pathLength(path), smoothnessQsmt(path),
                        collisionChecks(*instance.si));
@@ -95,7 +110,7 @@ void runInstance(unsigned index, Instance& instance, const Problem& problem, con
       og::PathGeometric path(*solution);
       planningChecks = collisionChecks(*instance.si);
       events.firstSolution(index, planningChecks);
-      const PathPostProcessor::Result processed = options.postProcess ? processor.process(path, finishPtc, stageDone)
+      const PathPostProcessor::Result processed = options.postProcess ? processor.process(path, postPtc, stageDone)
                                                                 : processor.certify(path, finishPtc);
       if (!options.postProcess && processed.valid) stageDone("proved", processed.path);
       const bool valid = processed.valid;
@@ -107,7 +122,7 @@ void runInstance(unsigned index, Instance& instance, const Problem& problem, con
         out.qsmt = smoothnessQsmt(path);
         out.path = pathValues(problem, instance.si, path);
         instance.path = path;
-        race.finished();
+        race.finished(objectiveValue(out, options.objective));
       } else {
         out.message = processed.message;
       }
@@ -137,9 +152,6 @@ void runInstance(unsigned index, Instance& instance, const Problem& problem, con
   out.time = secondsSince(begin);
 }
 
-double objectiveValue(const InstanceOutcome& o, Objective objective) {
-  return objective == Objective::SMOOTHNESS ? o.qsmt : o.length;
-}
 
 /** The status of a run in which no instance solved and no cancel came: the most telling one. */
 ob::PlannerStatus::StatusType failureStatus(const std::vector<Instance>& instances) {

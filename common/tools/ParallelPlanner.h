@@ -24,11 +24,13 @@ struct PlanOptions {
   /// are post-processing a path have until (1 + raceGrace) * t to finish it (never past the budget),
   /// then the best finished path wins and the rest stop; the others still planning stop at once (one
   /// that has no path yet when another is done rarely has a finished one within the grace, and its
-  /// core is better given back). So more instances mean a sooner answer (the fastest of N) that is
-  /// still chosen among several. 0: the first path wins; infinity: every instance finishes, and the
+  /// core is better given back), and so does one whose shortcut path is already longer than a finished
+  /// one (by the LENGTH objective: smoothing, what is left, hardly changes the length). So more
+  /// instances mean a sooner answer (the fastest of N) that is still chosen among several. 0: the
+  /// first path wins; infinity: every instance finishes, and the
   /// result is reproducible from the seed (with a finite grace, which instances finish depends on
   /// timing).
-  double raceGrace = 0.25;
+  double raceGrace = 0.1;
   std::uint64_t seed = 0;
   bool postProcess = true;
   /// Robot padding every instance's planning and post-processing keep (CountingValidityChecker).

@@ -4,7 +4,10 @@
 
 namespace rmpd {
 
-void RaceDeadline::finished() {
+void RaceDeadline::finished(double value) {
+  double best = best_.load(std::memory_order_relaxed);
+  while (value < best && !best_.compare_exchange_weak(best, value, std::memory_order_relaxed)) {
+  }
   if (!std::isfinite(grace_)) return;
   const std::chrono::duration<double> first = Clock::now() - begin_;
   const auto deadline = begin_ + std::chrono::duration_cast<Clock::duration>(first * (1.0 + grace_));

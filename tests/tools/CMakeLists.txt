@@ -5,6 +5,7 @@ add_executable(test_tools
   PathClearanceTest.cpp
   PathProofTest.cpp
   PathValidityLedgerTest.cpp
+  RaceDeadlineTest.cpp
   SpdlogOutputHandlerTest.cpp
 )
 target_link_libraries(test_tools PRIVATE rmpd::tools rmpd::bitmap rmpd::planners rmpd::problems spdlog::spdlog Eigen3::Eigen

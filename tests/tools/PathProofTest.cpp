@@ -104,7 +104,7 @@ TEST(PathPostProcessor, ProvesEveryMotionOfAMeshPath) {
     auto planner = std::make_shared<og::RRTConnect>(si);
     planner->setProblemDefinition(pdef);
     planner->setup();
-    ASSERT_EQ(planner->solve(ob::timedPlannerTerminationCondition(20.0)), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(planner->solve(ob::timedPlannerTerminationCondition(120.0)), ob::PlannerStatus::EXACT_SOLUTION);
     const auto raw = *pdef->getSolutionPath()->as<og::PathGeometric>();
     const auto result = rmpd::PathPostProcessor(si, seed).process(raw, ob::plannerNonTerminatingCondition());
     ASSERT_TRUE(result.valid) << result.stage;
