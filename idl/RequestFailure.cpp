@@ -7,7 +7,7 @@ StatusReport statusOf(const std::exception_ptr& failure) {
     if (failure) std::rethrow_exception(failure);
     return {msg::PlanStatus::SERVER_ERROR, "internal error: no failure to report"};
   } catch (const RequestFailure& e) {
-    return {e.status(), e.what()};
+    return statusOf(e);
   } catch (const std::invalid_argument& e) {
     return {msg::PlanStatus::BAD_REQUEST, e.what()};
   } catch (const std::exception& e) {
@@ -16,5 +16,7 @@ StatusReport statusOf(const std::exception_ptr& failure) {
     return {msg::PlanStatus::SERVER_ERROR, "server error: unknown exception"};
   }
 }
+
+StatusReport statusOf(const RequestFailure& failure) { return {failure.status(), failure.what()}; }
 
 }  // namespace rmpd

@@ -38,6 +38,10 @@ struct Overloaded : RequestFailure {
 struct Cancelled : RequestFailure {
   explicit Cancelled(const std::string& m) : RequestFailure(msg::PlanStatus::CANCELLED, m) {}
 };
+/** The server stopped before the request was done: not the client's doing. */
+struct ShuttingDown : RequestFailure {
+  explicit ShuttingDown(const std::string& m) : RequestFailure(msg::PlanStatus::SERVER_ERROR, m) {}
+};
 /** The budget ran out before planning could start (e.g. while queued). */
 struct DeadlineExpired : RequestFailure {
   explicit DeadlineExpired(const std::string& m) : RequestFailure(msg::PlanStatus::TIMEOUT, m) {}
@@ -52,5 +56,7 @@ struct StatusReport {
  * (the core's "bad input") -> BAD_REQUEST; anything else -> SERVER_ERROR. The message names the
  * problem (the exception's what()). */
 StatusReport statusOf(const std::exception_ptr& failure);
+/** The same for a failure at hand: its status and its message. */
+StatusReport statusOf(const RequestFailure& failure);
 
 }  // namespace rmpd

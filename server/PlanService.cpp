@@ -35,9 +35,9 @@ msg::PlanResult PlanService::execute(PendingRequest& pending) const {
   }
   // However the planners ended, a stopped request reports why it stopped.
   if (pending.control().stopRequested()) {
-    const bool shutdown = pending.control().shuttingDown;
-    result = resultOf(pending.request(), StatusReport{shutdown ? msg::PlanStatus::SERVER_ERROR : msg::PlanStatus::CANCELLED,
-                                                      stopMessage(pending)});
+    const std::string why = stopMessage(pending);
+    result = resultOf(pending.request(),
+                      pending.control().shuttingDown ? statusOf(ShuttingDown(why)) : statusOf(Cancelled(why)));
   }
   result.sceneVersion = sceneVersion;
   return result;

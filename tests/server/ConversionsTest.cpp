@@ -191,6 +191,8 @@ TEST(StatusMappingTest, FailuresMapToWireStatusesInOnePlace) {
   EXPECT_EQ(statusFor(BadRequest("b")).status, msg::PlanStatus::BAD_REQUEST);
   EXPECT_EQ(statusFor(Overloaded("o")).status, msg::PlanStatus::OVERLOADED);
   EXPECT_EQ(statusFor(Cancelled("c")).status, msg::PlanStatus::CANCELLED);
+  EXPECT_EQ(statusFor(ShuttingDown("s")).status, msg::PlanStatus::SERVER_ERROR);
+  EXPECT_EQ(statusOf(Cancelled("named")).message, "named");
   EXPECT_EQ(statusFor(DeadlineExpired("d")).status, msg::PlanStatus::TIMEOUT);
   // The core's "bad input" is the client's fault; anything else is the server's.
   EXPECT_EQ(statusFor(std::invalid_argument("planner 'x' has no parameter 'y'")).status, msg::PlanStatus::BAD_REQUEST);
