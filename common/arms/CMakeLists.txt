@@ -2,8 +2,10 @@
 find_package(urdfdom REQUIRED)
 add_library(rmpd_arms
   ArmCollisionChecker.cpp
+  ArmIk.cpp
   ArmModel.cpp
   JointSpace.cpp
+  PoseGoal.cpp
   Ur5Arm.cpp
   UrdfLoader.cpp
 )

@@ -1,5 +1,6 @@
 add_executable(test_arms
   ArmCollisionCheckerTest.cpp
+  ArmIkTest.cpp
   ArmModelTest.cpp
   JointSpaceTest.cpp
   UrdfLoaderTest.cpp
