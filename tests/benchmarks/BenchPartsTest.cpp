@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "tests/cmdline/CommandLineForTest.h"
 #include "common/problems/SceneLoader.h"
 #include "tests/benchmarks/BenchOptions.h"
 #include "tests/benchmarks/HtmlPlot.h"
@@ -23,17 +24,11 @@ using Json = nlohmann::ordered_json;
 namespace {
 
 rb::BenchOptions parse(std::vector<const char*> args) {
-  args.insert(args.begin(), "rmpd-bench");
-  return rb::parseBenchOptions(static_cast<int>(args.size()), args.data());
+  return rmpd::test::parseCommandLine(rb::parseBenchOptions, "rmpd-bench", std::move(args));
 }
 
 std::string parseError(std::vector<const char*> args) {
-  try {
-    parse(std::move(args));
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return rmpd::test::commandLineError(rb::parseBenchOptions, "rmpd-bench", std::move(args));
 }
 
 }  // namespace

@@ -5,22 +5,17 @@
 #include <string>
 #include <vector>
 
+#include "tests/cmdline/CommandLineForTest.h"
 #include "client/loadgen/LoadCommandLine.h"
 
 namespace {
 
 rmpd::LoadCommandLine parse(std::vector<const char*> args) {
-  args.insert(args.begin(), "rmpd-loadgen");
-  return rmpd::parseLoadCommandLine(static_cast<int>(args.size()), args.data());
+  return rmpd::test::parseCommandLine(rmpd::parseLoadCommandLine, "rmpd-loadgen", std::move(args));
 }
 
 std::string parseError(std::vector<const char*> args) {
-  try {
-    parse(std::move(args));
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return rmpd::test::commandLineError(rmpd::parseLoadCommandLine, "rmpd-loadgen", std::move(args));
 }
 
 TEST(LoadCommandLine, ParsesTheOptions) {

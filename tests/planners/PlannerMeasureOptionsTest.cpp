@@ -5,22 +5,17 @@
 #include <string>
 #include <vector>
 
+#include "tests/cmdline/CommandLineForTest.h"
 #include "tests/planners/PlannerMeasureOptions.h"
 
 namespace {
 
 rmpd::PlannerMeasureOptions parse(std::vector<const char*> args) {
-  args.insert(args.begin(), "rmpd-planner-measure");
-  return rmpd::parsePlannerMeasureOptions(static_cast<int>(args.size()), args.data());
+  return rmpd::test::parseCommandLine(rmpd::parsePlannerMeasureOptions, "rmpd-planner-measure", std::move(args));
 }
 
 std::string parseError(std::vector<const char*> args) {
-  try {
-    parse(std::move(args));
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return rmpd::test::commandLineError(rmpd::parsePlannerMeasureOptions, "rmpd-planner-measure", std::move(args));
 }
 
 TEST(PlannerMeasureOptions, ParsesTheOptionsAndKeepsTheDefaults) {

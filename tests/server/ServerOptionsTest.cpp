@@ -5,22 +5,17 @@
 #include <string>
 #include <vector>
 
+#include "tests/cmdline/CommandLineForTest.h"
 #include "server/ServerOptions.h"
 
 namespace {
 
 rmpd::ServerOptions parse(std::vector<const char*> args) {
-  args.insert(args.begin(), "rmpd-server");
-  return rmpd::parseServerOptions(static_cast<int>(args.size()), args.data());
+  return rmpd::test::parseCommandLine(rmpd::parseServerOptions, "rmpd-server", std::move(args));
 }
 
 std::string parseError(std::vector<const char*> args) {
-  try {
-    parse(std::move(args));
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return rmpd::test::commandLineError(rmpd::parseServerOptions, "rmpd-server", std::move(args));
 }
 
 TEST(ServerOptions, ParsesEveryOption) {
