@@ -30,7 +30,8 @@ std::future<msg::PlanResult> PendingRequests::add(const msg::PlanRequest& reques
 std::optional<msg::PlanRequest> PendingRequests::answer(msg::PlanResult result, std::uint64_t nextRequestId) {
   const auto it = pending_.find(result.requestId);
   if (result.clientId != clientId_ || it == pending_.end()) {
-    if (result.clientId == clientId_ && result.requestId >= firstRequestId_ && result.requestId < nextRequestId)
+    if (result.clientId == clientId_ && result.requestId >= firstRequestId_ &&
+        result.requestId < nextRequestId)
       ++(failed_.count(result.requestId) ? counts_.late : counts_.duplicates);
     else
       ++counts_.strays;
@@ -58,7 +59,8 @@ void PendingRequests::fail(std::uint64_t id, const std::string& why) {
   ++counts_.failed;
 }
 
-std::vector<msg::PlanRequest> PendingRequests::expire(Clock::time_point now, bool serversLost, double replyGrace) {
+std::vector<msg::PlanRequest> PendingRequests::expire(Clock::time_point now, bool serversLost,
+                                                      double replyGrace) {
   std::vector<std::uint64_t> expired;
   for (const auto& [id, pending] : pending_)
     if (serversLost || now >= pending.deadline) expired.push_back(id);

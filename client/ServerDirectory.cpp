@@ -20,7 +20,9 @@ void ServerDirectory::seen(msg::ServerStatus status, Clock::time_point now) {
   servers_[id] = Entry{std::move(status), now};
 }
 
-void ServerDirectory::lost(const std::string& serverId) { servers_.erase(serverId); }
+void ServerDirectory::lost(const std::string& serverId) {
+  servers_.erase(serverId);
+}
 
 void ServerDirectory::forgetStale(Clock::time_point now, Clock::duration staleAfter) {
   std::erase_if(servers_, [&](const auto& server) { return now - server.second.lastSeen > staleAfter; });
@@ -33,7 +35,8 @@ std::vector<msg::ServerStatus> ServerDirectory::statuses() const {
   return out;
 }
 
-std::optional<msg::ServerStatus> ServerDirectory::holdingReady(const std::string& scene, std::uint64_t version) const {
+std::optional<msg::ServerStatus> ServerDirectory::holdingReady(const std::string& scene,
+                                                               std::uint64_t version) const {
   for (const auto& [id, entry] : servers_)
     if (listsReady(entry.status, scene, version)) return entry.status;
   return std::nullopt;
@@ -43,7 +46,8 @@ std::optional<std::string> ServerDirectory::rejection(const std::string& scene, 
   for (const auto& [id, entry] : servers_)
     for (const auto& rejected : entry.status.rejectedScenes)
       if (rejected.name == scene && rejected.version == version)
-        return "server " + id + " rejected scene " + scene + "@" + std::to_string(version) + ": " + rejected.reason;
+        return "server " + id + " rejected scene " + scene + "@" + std::to_string(version) + ": " +
+               rejected.reason;
   return std::nullopt;
 }
 
@@ -62,7 +66,8 @@ std::string ServerDirectory::pick(const msg::PlanRequest& request, std::mt19937_
   if (holding.empty()) return {};
   const auto load = [](const Entry* entry) {
     const auto& s = entry->status;
-    return static_cast<double>(s.queueDepth + s.activeRequests + entry->sentSinceStatus) / std::max(s.threads, 1u);
+    return static_cast<double>(s.queueDepth + s.activeRequests + entry->sentSinceStatus) /
+           std::max(s.threads, 1u);
   };
   std::uniform_int_distribution<std::size_t> draw(0, holding.size() - 1);
   Entry* first = holding[draw(random)];

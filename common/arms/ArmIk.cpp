@@ -10,9 +10,12 @@ namespace rmpd {
 ArmIk::ArmIk(const ArmModel& arm, int toolLink, Settings settings)
     : arm_(arm), tool_(toolLink), settings_(settings), movesTool_(arm.dimension(), false) {
   if (toolLink < 0 || static_cast<std::size_t>(toolLink) >= arm.links().size())
-    throw std::invalid_argument("inverse kinematics: arm '" + arm.name() + "' has no link " + std::to_string(toolLink));
-  if (!(settings.damping > 0.0) || !(settings.maxStep > 0.0) || settings.maxIterations == 0 || settings.restarts == 0)
-    throw std::invalid_argument("inverse kinematics: damping and max step must be positive, iterations and restarts at least 1");
+    throw std::invalid_argument("inverse kinematics: arm '" + arm.name() + "' has no link " +
+                                std::to_string(toolLink));
+  if (!(settings.damping > 0.0) || !(settings.maxStep > 0.0) || settings.maxIterations == 0 ||
+      settings.restarts == 0)
+    throw std::invalid_argument(
+        "inverse kinematics: damping and max step must be positive, iterations and restarts at least 1");
   for (int link = toolLink; link >= 0; link = arm.links()[static_cast<std::size_t>(link)].parent)
     if (const int joint = arm.links()[static_cast<std::size_t>(link)].joint; joint >= 0)
       movesTool_[static_cast<std::size_t>(joint)] = true;
@@ -42,7 +45,8 @@ Eigen::Matrix<double, 6, 1> ArmIk::errorTwist(const PoseTarget& target, const Ei
 }
 
 ArmIk::PoseError ArmIk::error(const PoseTarget& target, const std::vector<double>& q) const {
-  const Eigen::Matrix<double, 6, 1> e = errorTwist(target, arm_.linkPoses(q)[static_cast<std::size_t>(tool_)]);
+  const Eigen::Matrix<double, 6, 1> e =
+      errorTwist(target, arm_.linkPoses(q)[static_cast<std::size_t>(tool_)]);
   return {e.head<3>().norm(), e.tail<3>().norm()};
 }
 
@@ -87,10 +91,12 @@ std::optional<std::vector<double>> ArmIk::solveFrom(const PoseTarget& target, st
   for (unsigned iteration = 0; iteration <= settings_.maxIterations; ++iteration) {
     const std::vector<Eigen::Isometry3d> poses = arm_.linkPoses(q);
     const Eigen::Matrix<double, 6, 1> e = errorTwist(target, poses[static_cast<std::size_t>(tool_)]);
-    if (e.head<3>().norm() <= target.positionTolerance && e.tail<3>().norm() <= target.angleTolerance) return q;
+    if (e.head<3>().norm() <= target.positionTolerance && e.tail<3>().norm() <= target.angleTolerance)
+      return q;
     if (iteration == settings_.maxIterations) break;
     const Eigen::MatrixXd j = jacobian(poses);
-    const Eigen::Matrix<double, 6, 6> jjt = j * j.transpose() + lambda2 * Eigen::Matrix<double, 6, 6>::Identity();
+    const Eigen::Matrix<double, 6, 6> jjt =
+        j * j.transpose() + lambda2 * Eigen::Matrix<double, 6, 6>::Identity();
     Eigen::VectorXd step = j.transpose() * jjt.ldlt().solve(e);
     const double largest = step.cwiseAbs().maxCoeff();
     if (largest > settings_.maxStep) step *= settings_.maxStep / largest;

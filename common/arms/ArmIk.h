@@ -20,8 +20,8 @@ namespace rmpd {
 class ArmIk {
  public:
   struct Settings {
-    double damping = 0.05;        ///< lambda of (J J^T + lambda^2 I): stability near singularities
-    double maxStep = 0.3;         ///< radians (or metres) a joint moves at most per iteration
+    double damping = 0.05;         ///< lambda of (J J^T + lambda^2 I): stability near singularities
+    double maxStep = 0.3;          ///< radians (or metres) a joint moves at most per iteration
     unsigned maxIterations = 150;  ///< per start
     unsigned restarts = 40;        ///< random starts solve() tries
   };

@@ -18,8 +18,9 @@ namespace rmpd {
  * sampling planners too): RRT-Connect and PRM grow from each, the single-query planners take the
  * first usable one (EndpointValidity), so ours and OMPL's plan to the same goal set. Empty when IK
  * found no valid state: planners then answer INVALID_GOAL. `si` must be over makeJointSpace(ik.arm()). */
-std::shared_ptr<ompl::base::GoalStates> makePoseGoal(const ompl::base::SpaceInformationPtr& si, const ArmIk& ik,
-                                                     const PoseTarget& target, unsigned count, std::uint64_t seed,
+std::shared_ptr<ompl::base::GoalStates> makePoseGoal(const ompl::base::SpaceInformationPtr& si,
+                                                     const ArmIk& ik, const PoseTarget& target,
+                                                     unsigned count, std::uint64_t seed,
                                                      unsigned attempts = 100);
 
 }  // namespace rmpd

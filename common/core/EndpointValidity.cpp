@@ -61,7 +61,8 @@ std::string boundsProblem(const ob::StateSpace& space, const ob::State* state) {
         message << kAxes[i];
       else
         message << "coordinate " << i;
-      message << " = " << t.values[i] << " is outside [" << t.bounds->low[i] << ", " << t.bounds->high[i] << "]";
+      message << " = " << t.values[i] << " is outside [" << t.bounds->low[i] << ", " << t.bounds->high[i]
+              << "]";
       return message.str();
     }
     // The translation is inside: what is out is the rotation (SO(3) checks the quaternion's norm).

@@ -57,7 +57,8 @@ struct Grid {
   /// The node nearest `q`, clamped to the grid.
   std::size_t nearestNode(const Eigen::Vector3d& q) const {
     int c[3];
-    for (int a = 0; a < 3; ++a) c[a] = std::clamp(static_cast<int>(std::lround((q[a] - origin[a]) / h)), 0, n[a] - 1);
+    for (int a = 0; a < 3; ++a)
+      c[a] = std::clamp(static_cast<int>(std::lround((q[a] - origin[a]) / h)), 0, n[a] - 1);
     return index(c);
   }
   /// The node range [first, last] whose coordinate along `axis` lies in [lo, hi] (empty: first > last).
@@ -70,9 +71,9 @@ struct Grid {
   }
 };
 
-/// Step 1, the narrow band: exact distances (and the nearest triangle) for every node within the band of a triangle.
-/// Per triangle only the nodes in a slab around its plane are visited, along its dominant normal axis,
-/// so large oblique triangles cost their area, not their bounding box's volume.
+/// Step 1, the narrow band: exact distances (and the nearest triangle) for every node within the band of a
+/// triangle. Per triangle only the nodes in a slab around its plane are visited, along its dominant normal
+/// axis, so large oblique triangles cost their area, not their bounding box's volume.
 void computeBand(const TriangleMesh& mesh, const Grid& g, std::vector<float>& dist,
                  std::vector<std::int32_t>& nearest) {
   const double band = kBandCells * g.h;
@@ -159,8 +160,9 @@ struct Crossing {
   float t;  ///< position along the line, in cells from the grid's origin
 };
 
-/// Step 2, inside/outside, first half: for grid lines along `axis`, where triangles cross them. Then per node the parity of the
-/// crossings below it (a vote for "inside"), and a flag on each grid edge that a triangle cuts.
+/// Step 2, inside/outside, first half: for grid lines along `axis`, where triangles cross them. Then per node
+/// the parity of the crossings below it (a vote for "inside"), and a flag on each grid edge that a triangle
+/// cuts.
 void castRays(const TriangleMesh& mesh, const Grid& g, int axis, std::vector<std::uint8_t>& flags,
               std::vector<std::uint8_t>& votes) {
   const int u = (axis + 1) % 3;
@@ -240,17 +242,17 @@ void castRays(const TriangleMesh& mesh, const Grid& g, int axis, std::vector<std
   }
 }
 
-/// Step 2, inside/outside, second half, by regions: the nodes that no surface separates (connected by uncut grid
-/// edges). A region is inside when the parities of the lines through its nodes mostly say so (the
-/// ray stabbing vote of Nooruddin & Turk, "Simplification and repair of polygonal models using
-/// volumetric techniques", 2003, pooled over the region), counting only lines that cross the surface
-/// an even number of times: a single open sheet such as a floor, or a hole a line slips through,
-/// spoils a line's parity on one side. Pooling makes a region's label independent of where the grid
-/// lines happen to fall. A region that reaches the grid's border is open space unless its votes are
-/// overwhelming (90%: a solid that the grid's box cuts through); there only the nodes that two lines
-/// agree on (and none contradicts) are inside. That keeps the walls solid whose inside a hole joins
-/// to the open space (common in the shared Apartment), and where it does not, the wall stays hollow
-/// and its faces become sheets (step 3) rather than the open space becoming solid.
+/// Step 2, inside/outside, second half, by regions: the nodes that no surface separates (connected by uncut
+/// grid edges). A region is inside when the parities of the lines through its nodes mostly say so (the ray
+/// stabbing vote of Nooruddin & Turk, "Simplification and repair of polygonal models using volumetric
+/// techniques", 2003, pooled over the region), counting only lines that cross the surface an even number of
+/// times: a single open sheet such as a floor, or a hole a line slips through, spoils a line's parity on one
+/// side. Pooling makes a region's label independent of where the grid lines happen to fall. A region that
+/// reaches the grid's border is open space unless its votes are overwhelming (90%: a solid that the grid's
+/// box cuts through); there only the nodes that two lines agree on (and none contradicts) are inside. That
+/// keeps the walls solid whose inside a hole joins to the open space (common in the shared Apartment), and
+/// where it does not, the wall stays hollow and its faces become sheets (step 3) rather than the open space
+/// becoming solid.
 void labelNodes(const Grid& g, std::vector<std::uint8_t>& flags, const std::vector<std::uint8_t>& votes,
                 std::vector<std::int32_t>& parent) {
   // Regions by union-find in one linear scan, over the uncut edges to the previous node along each
@@ -329,7 +331,8 @@ void labelNodes(const Grid& g, std::vector<std::uint8_t>& flags, const std::vect
   }
 }
 
-/// Step 4, the far field: squared grid distance from every node to the nearest band node, and which node that is.
+/// Step 4, the far field: squared grid distance from every node to the nearest band node, and which node that
+/// is.
 void transformFarField(const Grid& g, std::vector<float>& f, std::vector<std::int32_t>& nearest) {
   const int maxN = g.n.maxCoeff();
   std::vector<float> inF(static_cast<std::size_t>(maxN)), outF(static_cast<std::size_t>(maxN));
@@ -401,17 +404,17 @@ void markSheets(const TriangleMesh& mesh, const Grid& g, const std::vector<float
 
 /// What the steps found, per node, before it is combined into the field's values.
 struct NodeFindings {
-  std::vector<float> band;           ///< exact distance within the band, infinity beyond it
-  std::vector<std::uint8_t> flags;   ///< kInsideBit, kSheetBit
-  std::vector<float> far;            ///< squared grid distance to the nearest band node
-  std::vector<std::int32_t> site;    ///< that band node, -1 when the grid has none
+  std::vector<float> band;          ///< exact distance within the band, infinity beyond it
+  std::vector<std::uint8_t> flags;  ///< kInsideBit, kSheetBit
+  std::vector<float> far;           ///< squared grid distance to the nearest band node
+  std::vector<std::int32_t> site;   ///< that band node, -1 when the grid has none
 };
 
 /// The signed value of node `k`: a band node its exact distance (less the skin at a sheet), a far
 /// node the distance to its band node plus that node's value, and a node with no surface in the grid
 /// the distance to the mesh's bounding box (a lower bound).
-double nodeValue(const Grid& g, const NodeFindings& found, std::size_t k, double skin, const Eigen::Vector3d& meshLo,
-                 const Eigen::Vector3d& meshHi) {
+double nodeValue(const Grid& g, const NodeFindings& found, std::size_t k, double skin,
+                 const Eigen::Vector3d& meshLo, const Eigen::Vector3d& meshHi) {
   const auto band = static_cast<float>(kBandCells * g.h);
   const auto outsideValue = [&](std::size_t j) {
     return (found.flags[j] & kSheetBit) ? found.band[j] - skin : static_cast<double>(found.band[j]);

@@ -152,7 +152,6 @@ void runInstance(unsigned index, Instance& instance, const Problem& problem, con
   out.time = secondsSince(begin);
 }
 
-
 /** The status of a run in which no instance solved and no cancel came: the most telling one. */
 ob::PlannerStatus::StatusType failureStatus(const std::vector<Instance>& instances) {
   for (auto status : {ob::PlannerStatus::CRASH, ob::PlannerStatus::INVALID_START,

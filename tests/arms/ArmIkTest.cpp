@@ -1,10 +1,9 @@
 // Inverse kinematics of the UR5's flange, and pose goals that OMPL's planners reach.
-#include "common/arms/ArmIk.h"
-
 #include <gtest/gtest.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 
+#include "common/arms/ArmIk.h"
 #include "common/arms/JointSpace.h"
 #include "common/arms/PoseGoal.h"
 #include "common/arms/Ur5Arm.h"
@@ -76,7 +75,8 @@ TEST(ArmIkTest, RrtConnectPlansToAPoseGoalAroundAPost) {
   auto arm = std::make_shared<const ArmModel>(armFromUrdf(ur5Urdf(), ".", "ur5"));
   const int tool = arm->linkIndex("ee_link");
   // A post at x = 0.6, in the way of the arm stretched along x (as in JointSpaceTest).
-  const auto checker = std::make_shared<const ArmCollisionChecker>(arm, makeBox({0.55, -0.3, -0.5}, {0.65, 0.3, 0.5}));
+  const auto checker =
+      std::make_shared<const ArmCollisionChecker>(arm, makeBox({0.55, -0.3, -0.5}, {0.65, 0.3, 0.5}));
   const ob::SpaceInformationPtr si = makeArmSpaceInformation(checker);
   const ArmIk ik(*arm, tool);
   PoseTarget target = targetAt(*arm, tool, {M_PI / 2, 0, 0, 0, 0, 0});
@@ -86,7 +86,8 @@ TEST(ArmIkTest, RrtConnectPlansToAPoseGoalAroundAPost) {
   ASSERT_GE(goal->getStateCount(), 1u);
   for (std::size_t i = 0; i < goal->getStateCount(); ++i) {
     EXPECT_TRUE(si->isValid(goal->getState(i)));
-    EXPECT_TRUE(ik.error(target, jointValues(*si->getStateSpace(), goal->getState(i))).meets(target)) << "goal " << i;
+    EXPECT_TRUE(ik.error(target, jointValues(*si->getStateSpace(), goal->getState(i))).meets(target))
+        << "goal " << i;
   }
 
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
@@ -105,7 +106,8 @@ TEST(ArmIkTest, RrtConnectPlansToAPoseGoalAroundAPost) {
 
 TEST(ArmIkTest, AnUnreachablePoseGivesAnEmptyGoal) {
   auto arm = std::make_shared<const ArmModel>(armFromUrdf(ur5Urdf(), ".", "ur5"));
-  const auto checker = std::make_shared<const ArmCollisionChecker>(arm, makeBox({2.0, 2.0, 2.0}, {2.1, 2.1, 2.1}));
+  const auto checker =
+      std::make_shared<const ArmCollisionChecker>(arm, makeBox({2.0, 2.0, 2.0}, {2.1, 2.1, 2.1}));
   const ob::SpaceInformationPtr si = makeArmSpaceInformation(checker);
   const ArmIk ik(*arm, arm->linkIndex("ee_link"), ArmIk::Settings{0.05, 0.3, 50, 2});
   PoseTarget far;

@@ -1,8 +1,7 @@
-#include "client/PendingRequests.h"
-
 #include <gtest/gtest.h>
 
 #include "client/Client.h"
+#include "client/PendingRequests.h"
 
 namespace rmpd {
 namespace {
@@ -67,7 +66,8 @@ TEST(PendingRequests, ExpiresOnlyWhatIsPastItsDeadlineUnlessEveryServerIsLost) {
 TEST(PendingRequests, KnowsEachRequestsFeedbackCallbackUntilItIsAnswered) {
   PendingRequests pending("robot", 1);
   int heard = 0;
-  auto future = pending.add(request(1), Clock::now() + std::chrono::hours(1), [&](const msg::PlanFeedback&) { ++heard; });
+  auto future = pending.add(request(1), Clock::now() + std::chrono::hours(1),
+                            [&](const msg::PlanFeedback&) { ++heard; });
   auto callback = pending.feedbackFor(1);
   ASSERT_TRUE(callback);
   callback(msg::PlanFeedback{});

@@ -1,8 +1,8 @@
-#include "client/ServerDirectory.h"
-
 #include <gtest/gtest.h>
 
 #include <map>
+
+#include "client/ServerDirectory.h"
 
 namespace rmpd {
 namespace {

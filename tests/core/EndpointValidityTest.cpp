@@ -1,5 +1,3 @@
-#include "common/core/EndpointValidity.h"
-
 #include <gtest/gtest.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalState.h>
@@ -9,6 +7,8 @@
 #include <ompl/base/spaces/SE3StateSpace.h>
 
 #include <memory>
+
+#include "common/core/EndpointValidity.h"
 
 namespace ob = ompl::base;
 
@@ -26,7 +26,9 @@ ob::SpaceInformationPtr makeSpace(std::shared_ptr<Space> space, unsigned transla
   si->setStateValidityChecker([](const ob::State* state) {
     const auto* se3 = dynamic_cast<const ob::SE3StateSpace::StateType*>(state);
     const auto* se2 = dynamic_cast<const ob::SE2StateSpace::StateType*>(state);
-    const double x = se3 ? se3->getX() : se2 ? se2->getX() : state->as<ob::RealVectorStateSpace::StateType>()->values[0];
+    const double x = se3   ? se3->getX()
+                     : se2 ? se2->getX()
+                           : state->as<ob::RealVectorStateSpace::StateType>()->values[0];
     return x < 4.0 || x > 6.0;
   });
   return si;

@@ -1,9 +1,9 @@
-#include "common/tools/RaceDeadline.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
+
+#include "common/tools/RaceDeadline.h"
 
 namespace rmpd {
 namespace {
