@@ -94,7 +94,7 @@ void runInstance(unsigned index, Instance& instance, const Problem& problem, con
   const ob::PlannerTerminationCondition postPtc(
       [&] { return finishPtc() || (byLength && race.decided() && shortcutLength > race.best()); });
   const auto stageDone = [&](const std::string& stage, const og::PathGeometric& path) {
-    if (stage == "shortcut") shortcutLength = pathLength(path);
+    if (stage == PathPostProcessor::kShortcutStage) shortcutLength = pathLength(path);
     if (events.active())
       events.stageDone(index, stage, pathValues(problem, instance.si, path), pathLength(path), smoothnessQsmt(path),
                        collisionChecks(*instance.si));
@@ -112,7 +112,7 @@ void runInstance(unsigned index, Instance& instance, const Problem& problem, con
       events.firstSolution(index, planningChecks);
       const PathPostProcessor::Result processed = options.postProcess ? processor.process(path, postPtc, stageDone)
                                                                 : processor.certify(path, finishPtc);
-      if (!options.postProcess && processed.valid) stageDone("proved", processed.path);
+      if (!options.postProcess && processed.valid) stageDone(PathPostProcessor::kProvedStage, processed.path);
       const bool valid = processed.valid;
       out.stage = processed.stage;
       path = processed.path;

@@ -128,7 +128,7 @@ PathPostProcessor::Result PathPostProcessor::process(const og::PathGeometric& ra
   // motions are then free to re-check.
   ScopedCertifiedMotions proof(si_, /*remember=*/true);
   Result result = certifyInScope(raw, proof, ptc);
-  if (result.valid) report("proved", result.path);
+  if (result.valid) report(kProvedStage, result.path);
   if (!result.valid || ptc) return result;
   // Every new motion from here on is an operator's: one that grazes a wall is not worth proving.
   proof.rejectGrazingMotions();
@@ -157,7 +157,7 @@ PathPostProcessor::Result PathPostProcessor::process(const og::PathGeometric& ra
   }
   if (shortened) {
     result.path = shortcut;
-    result.stage = "shortcut";
+    result.stage = kShortcutStage;
     report(result.stage, result.path);
   }
   if (ptc) return result;
@@ -187,7 +187,7 @@ PathPostProcessor::Result PathPostProcessor::process(const og::PathGeometric& ra
     smoothedAny = true;
   if (smoothedAny) {
     result.path = smoothed;
-    result.stage = "smoothed";
+    result.stage = kSmoothedStage;
     report(result.stage, result.path);
   }
   return result;

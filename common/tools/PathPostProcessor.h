@@ -44,6 +44,11 @@ class PathPostProcessor {
     unsigned repairs = 0;  ///< raw motions replaced by detours
   };
 
+  /// The names of the stages that leave a valid path, as Result::stage and the StageObserver give them.
+  static constexpr const char* kProvedStage = "proved";
+  static constexpr const char* kShortcutStage = "shortcut";
+  static constexpr const char* kSmoothedStage = "smoothed";
+
   /** `seed` seeds the simplifier's own RNG (shortcutting picks random points), so that the same raw
    * path always gives the same result; OMPL would seed it from its process-wide generator. */
   explicit PathPostProcessor(ompl::base::SpaceInformationPtr si, std::uint64_t seed = 0);
