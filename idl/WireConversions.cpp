@@ -104,6 +104,8 @@ rmpd_wire_SpaceKind spaceToWire(SpaceKind space) {
       return rmpd_wire_SPACE_R2;
     case SpaceKind::SE2:
       return rmpd_wire_SPACE_SE2;
+    case SpaceKind::JOINTS:
+      throw std::invalid_argument("an arm's scene (joints) cannot be sent to a server yet: the Scene topic carries rigid bodies and bitmaps");
     case SpaceKind::SE3:
       break;
   }

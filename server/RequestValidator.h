@@ -24,7 +24,8 @@ std::string checkRequestFields(const msg::PlanRequest& request, const RequestLim
 unsigned resolvedInstances(const msg::PlanRequest& request, const RequestLimits& limits);
 
 /** The start and goal to plan between (the scene's default query for none), checked as values:
- * dimension and finiteness, a usable quaternion for SE3 (BadRequest). Whether they are usable
+ * dimension and finiteness, a usable quaternion for SE3, and that the planner plans in the scene's
+ * space (BadRequest). Whether they are usable
  * (bounds, collisions) is the parallel runner's to decide, as for every caller of the core
  * (EndpointValidity: it answers INVALID_START / INVALID_GOAL naming the coordinate). */
 Query checkedQuery(const msg::PlanRequest& request, const Problem& problem);

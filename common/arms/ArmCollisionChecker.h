@@ -37,6 +37,8 @@ class ArmCollisionChecker {
   const std::vector<std::pair<int, int>>& checkedPairs() const { return checkedPairs_; }
 
   const ArmModel& arm() const { return *arm_; }
+  /// The environment's BVH in the arm's root frame; nullptr for an empty environment.
+  const BvhModel* environment() const { return environment_.get(); }
 
  private:
   bool linksTouch(const std::vector<Eigen::Isometry3d>& poses, int a, int b) const;

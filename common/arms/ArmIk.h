@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "common/arms/ArmModel.h"
-#include "common/arms/PoseTarget.h"
+#include "common/core/PoseTarget.h"
 
 namespace rmpd {
 

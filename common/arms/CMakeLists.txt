@@ -4,6 +4,7 @@ add_library(rmpd_arms
   ArmCollisionChecker.cpp
   ArmIk.cpp
   ArmModel.cpp
+  ArmScene.cpp
   JointSpace.cpp
   PoseGoal.cpp
   Ur5Arm.cpp

@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "common/arms/ArmIk.h"
-#include "common/arms/PoseTarget.h"
+#include "common/core/PoseTarget.h"
 
 namespace rmpd {
 

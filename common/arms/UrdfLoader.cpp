@@ -95,23 +95,30 @@ class Builder {
     return out;
   }
 
+  /** FCL computes a shape's bounding box (aabb_local, aabb_radius) only when asked: done once here,
+   * so that every user of the read-only shape has it. */
+  static std::shared_ptr<const fcl::CollisionGeometryd> withLocalBox(std::shared_ptr<fcl::CollisionGeometryd> shape) {
+    shape->computeLocalAABB();
+    return shape;
+  }
+
   std::shared_ptr<const fcl::CollisionGeometryd> shapeOf(const urdf::Geometry& geometry, const std::string& linkName) const {
     switch (geometry.type) {
       case urdf::Geometry::SPHERE: {
         const auto& sphere = static_cast<const urdf::Sphere&>(geometry);
         if (!(sphere.radius > 0.0)) fail("link '" + linkName + "' has a sphere of radius <= 0");
-        return std::make_shared<fcl::Sphered>(sphere.radius);
+        return withLocalBox(std::make_shared<fcl::Sphered>(sphere.radius));
       }
       case urdf::Geometry::BOX: {
         const auto& box = static_cast<const urdf::Box&>(geometry);
         if (!(box.dim.x > 0.0 && box.dim.y > 0.0 && box.dim.z > 0.0)) fail("link '" + linkName + "' has a box with a side <= 0");
-        return std::make_shared<fcl::Boxd>(box.dim.x, box.dim.y, box.dim.z);
+        return withLocalBox(std::make_shared<fcl::Boxd>(box.dim.x, box.dim.y, box.dim.z));
       }
       case urdf::Geometry::CYLINDER: {
         const auto& cylinder = static_cast<const urdf::Cylinder&>(geometry);
         if (!(cylinder.radius > 0.0 && cylinder.length > 0.0))
           fail("link '" + linkName + "' has a cylinder of radius or length <= 0");
-        return std::make_shared<fcl::Cylinderd>(cylinder.radius, cylinder.length);
+        return withLocalBox(std::make_shared<fcl::Cylinderd>(cylinder.radius, cylinder.length));
       }
       case urdf::Geometry::MESH:
         return meshShape(static_cast<const urdf::Mesh&>(geometry), linkName);

@@ -24,9 +24,13 @@ namespace rmpd {
 class Problem {
  public:
   /** `resolution` is the motion-check resolution as a fraction of the space's maximum extent (OMPL's
-   * setStateValidityCheckingResolution); the builder chooses it per scene kind and says why. */
+   * setStateValidityCheckingResolution); the builder chooses it per scene kind and says why. The
+   * bounds are the translation's, or for JOINTS the joints' limits (the scene's state space holds
+   * them; these say what they are). `queries` are a benchmark's several queries (the pruning
+   * problem's), when it has more than the default one. */
   Problem(std::string name, SpaceKind space, std::vector<double> lowerBounds, std::vector<double> upperBounds,
-          std::shared_ptr<const Scene> scene, std::optional<Query> defaultQuery, double resolution);
+          std::shared_ptr<const Scene> scene, std::optional<Query> defaultQuery, double resolution,
+          std::vector<Query> queries = {});
 
   const std::string& name() const { return name_; }
   SpaceKind space() const { return space_; }
@@ -34,6 +38,9 @@ class Problem {
   const std::vector<double>& lowerBounds() const { return lower_; }
   const std::vector<double>& upperBounds() const { return upper_; }
   const std::optional<Query>& defaultQuery() const { return defaultQuery_; }
+  /** What a benchmark of this problem runs: its queries when it has several, else the default query
+   * alone (empty without one). */
+  std::vector<Query> benchmarkQueries() const;
   double resolution() const { return resolution_; }
   const std::shared_ptr<const Scene>& scene() const { return scene_; }
 
@@ -50,7 +57,9 @@ class Problem {
                                     const std::string& what = "state") const;
   std::vector<double> toValues(const ompl::base::SpaceInformationPtr& si, const ompl::base::State* state) const;
 
-  /** A problem definition on `si` holding the query's start and goal (throws like toState()). */
+  /** A problem definition on `si` holding the query's start and goal (throws like toState()); a pose
+   * goal is the scene's (Scene::makePoseGoal(); throws std::invalid_argument for a scene without a
+   * tool, or a query with both a goal state and a pose). */
   ompl::base::ProblemDefinitionPtr makeProblemDefinition(const ompl::base::SpaceInformationPtr& si,
                                                          const Query& query) const;
 
@@ -64,6 +73,7 @@ class Problem {
   std::shared_ptr<const Scene> scene_;
   std::optional<Query> defaultQuery_;
   double resolution_;
+  std::vector<Query> queries_;
 };
 
 using ProblemPtr = std::shared_ptr<const Problem>;

@@ -9,6 +9,13 @@ namespace ob = ompl::base;
 
 namespace rmpd {
 
+namespace {
+
+// The certificates of one cell a look-up weighs at most (see lowerBound()).
+constexpr std::size_t kMaxWeighed = 512;
+
+}  // namespace
+
 SafetyCertificates::SafetyCertificates(ob::SpaceInformation* si, const ClearanceOracle& oracle, double largestSlack,
                                        std::size_t capacity)
     : si_(si), oracle_(oracle), cellSize_(largestSlack), capacity_(capacity) {
@@ -40,8 +47,14 @@ SafetyCertificates::Bound SafetyCertificates::lowerBound(const ob::State* state)
       for (int dz = -1; dz <= 1; ++dz) {
         const auto cell = cells_.find(cellOf(point, dx, dy, dz));
         if (cell == cells_.end()) continue;
-        for (const std::size_t i : cell->second) {
-          const Certificate& c = certificates_[i];
+        // Newest first, and no more than kMaxWeighed of them: where a proof bisected a motion that
+        // grazes an obstacle, thousands of certificates crowd one cell, and a look-up that weighed
+        // them all would cost more than the query it saves (an arm's, on the pruning tree). The
+        // newest lie nearest the states asked about next.
+        const auto& indices = cell->second;
+        const std::size_t oldest = indices.size() > kMaxWeighed ? indices.size() - kMaxWeighed : 0;
+        for (std::size_t k = indices.size(); k-- > oldest;) {
+          const Certificate& c = certificates_[indices[k]];
           // The robot point's own displacement is a lower bound on the sweep: most certificates of a
           // neighbouring cell are ruled out before the sweep bound is computed.
           if (c.slack - (c.point - point).norm() <= std::max(best.slack, 0.0)) continue;

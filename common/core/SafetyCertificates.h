@@ -26,8 +26,7 @@ namespace rmpd {
  *
  * The certificates are indexed by the oracle's robotPoint() on a grid whose cells are as wide as the
  * largest slack kept: a certificate can only cover states whose robot point lies in its own cell or
- * a neighbouring one. Thread safe (one mutex); holds at most `capacity` certificates and ignores the
- * rest. */
+ * a neighbouring one; of a cell's certificates a look-up weighs the 512 newest. Thread safe (one mutex); holds at most `capacity` certificates and ignores the rest. */
 class SafetyCertificates {
  public:
   /** A lower bound on a state's slack. `exact` when the state is one that was measured and its slack

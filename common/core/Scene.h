@@ -1,9 +1,12 @@
 #pragma once
 
+#include <ompl/base/Goal.h>
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/State.h>
+#include <ompl/base/StateSpace.h>
 
 #include "common/core/ClearanceOracle.h"
+#include "common/core/PoseTarget.h"
 
 namespace rmpd {
 
@@ -35,6 +38,20 @@ class Scene {
    * the scene has none; then makeMotionValidator() must be exact for motions to be proved. The
    * oracle lives as long as the scene. */
   virtual const ClearanceOracle* clearanceOracle() const { return nullptr; }
+
+  /** For a scene whose configuration space is its robot's own (an arm's joints, SpaceKind::JOINTS):
+   * a new state space of it, without bounds to set; nullptr for the others, whose space the Problem
+   * makes from its kind and bounds. */
+  virtual ompl::base::StateSpacePtr makeStateSpace() const { return nullptr; }
+
+  /** The goal of reaching `target` with the robot's tool, on `si` (of this scene's problem), as goal
+   * states every planner can use; nullptr when the scene's robot has no tool (rigid bodies, point
+   * robots). Its states are the same for every call with the same target, whatever `si`'s seed, so
+   * that every planner plans to the same goal set. */
+  virtual ompl::base::GoalPtr makePoseGoal(const ompl::base::SpaceInformationPtr& /*si*/,
+                                           const PoseTarget& /*target*/) const {
+    return nullptr;
+  }
 };
 
 }  // namespace rmpd

@@ -20,14 +20,22 @@ struct SceneDescription {
   OccupancyGrid bitmap;             ///< the obstacles when space == R2 (a point robot)
   TriangleMesh environment;         ///< the obstacles when space is SE2 or SE3, world frame
   std::vector<TriangleMesh> robot;  ///< rigid parts moving together, robot frame (SE2/SE3)
+  /// JOINTS: the arm as URDF text (the environment is then in its root link's frame), the directory
+  /// its mesh file names are relative to, and the link that goal poses place (its tool).
+  std::string armUrdf;
+  std::string armDirectory;
+  std::string toolLink;
   /// Translation bounds, translationDimension(space) values each. Empty means "infer": the bitmap's
   /// extent for R2, the environment's bounding box for meshes.
   std::vector<double> lowerBounds;
   std::vector<double> upperBounds;
   std::optional<Query> defaultQuery;
+  /// A benchmark's queries when it has several (the pruning problem's 13); the first is the default.
+  std::vector<Query> benchmarkQueries;
 
   /** Throws std::invalid_argument naming the first problem (empty mesh, index out of range, bad
-   * bounds, query of the wrong dimension, non-finite numbers). */
+   * bounds, query of the wrong dimension, non-finite numbers, an arm without URDF or tool). The
+   * dimension of an arm's states is its URDF's: buildProblem() checks those. */
   void validate() const;
 };
 

@@ -55,6 +55,8 @@ store::Space toProto(SpaceKind space) {
       return store::SPACE_R2;
     case SpaceKind::SE2:
       return store::SPACE_SE2;
+    case SpaceKind::JOINTS:
+      throw std::invalid_argument("an arm's scene (joints) cannot be stored yet: the store keeps rigid bodies and bitmaps");
     case SpaceKind::SE3:
       break;
   }

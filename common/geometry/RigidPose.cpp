@@ -27,9 +27,10 @@ Eigen::Isometry3d poseFromState(SpaceKind space, const ompl::base::State* state)
       return pose;
     }
     case SpaceKind::R2:
+    case SpaceKind::JOINTS:
       break;
   }
-  throw std::invalid_argument("poseFromState: a point robot (R2) has no rigid pose");
+  throw std::invalid_argument("poseFromState: a point robot (R2) or an arm (joints) has no rigid pose");
 }
 
 double rigidSweepBound(SpaceKind space, const ompl::base::State* from, const ompl::base::State* to,
@@ -56,7 +57,8 @@ double rigidSweepBound(SpaceKind space, const ompl::base::State* from, const omp
       break;
     }
     case SpaceKind::R2:
-      throw std::invalid_argument("rigidSweepBound: a point robot (R2) has no rigid pose");
+    case SpaceKind::JOINTS:
+      throw std::invalid_argument("rigidSweepBound: a point robot (R2) or an arm (joints) has no rigid pose");
   }
   // The relative error of the arithmetic above is far below 1e-9; the absolute term covers a motion
   // of length 0 whose states differ in the last bits.

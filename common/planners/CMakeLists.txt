@@ -13,6 +13,7 @@ add_library(rmpd_planners
   PlannerRegistry.cpp
   Rmpd.cpp
   SingleQueryEndpoints.cpp
+  Stomp.cpp
 )
 add_library(rmpd::planners ALIAS rmpd_planners)
 target_include_directories(rmpd_planners PUBLIC ${PROJECT_SOURCE_DIR})

@@ -14,6 +14,7 @@
 #include "common/planners/CrmpdRrt.h"
 #include "common/planners/EndpointCheckedPlanner.h"
 #include "common/planners/Rmpd.h"
+#include "common/planners/Stomp.h"
 
 namespace rmpd {
 
@@ -29,6 +30,7 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
       {"crmpd-rrt", [](const auto& si) { return std::make_shared<CrmpdRrt>(si); }},
       {"crmpd", [](const auto& si) { return std::make_shared<Crmpd>(si); }},
       {"rmpd", [](const auto& si) { return std::make_shared<Rmpd>(si); }},
+      {"stomp", [](const auto& si) { return std::make_shared<Stomp>(si); }},
       {"rrt", [](const auto& si) { return std::make_shared<EndpointCheckedPlanner<og::RRT>>(si); }},
       {"rrtconnect", [](const auto& si) { return std::make_shared<EndpointCheckedPlanner<og::RRTConnect>>(si); }},
       {"rrtstar", [](const auto& si) { return std::make_shared<EndpointCheckedPlanner<og::RRTstar>>(si); }},
@@ -50,6 +52,10 @@ std::string defaultPlannerName() { return "crmpd-rrt"; }
 bool isKnownPlanner(const std::string& name) {
   const auto& table = registry();
   return std::any_of(table.begin(), table.end(), [&](const auto& entry) { return entry.first == name; });
+}
+
+std::string unsupportedSpace(const std::string& name, const ompl::base::StateSpace& space) {
+  return name == "stomp" ? Stomp::unsupportedSpace(space) : std::string();
 }
 
 ompl::base::PlannerPtr allocatePlanner(const std::string& name, const ompl::base::SpaceInformationPtr& si) {

@@ -16,6 +16,10 @@ std::string defaultPlannerName();
 
 bool isKnownPlanner(const std::string& name);
 
+/** Why planner `name` cannot plan in `space`, empty when it can (STOMP needs a vector space: it
+ * cannot plan in SE(3)); empty for an unknown name. For checking a request before planning it. */
+std::string unsupportedSpace(const std::string& name, const ompl::base::StateSpace& space);
+
 /** A new planner of that name on `si`, not yet set up. Throws std::invalid_argument naming the
  * planner and listing the known names when `name` is unknown. */
 ompl::base::PlannerPtr allocatePlanner(const std::string& name, const ompl::base::SpaceInformationPtr& si);

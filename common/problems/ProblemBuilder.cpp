@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/arms/ArmScene.h"
+#include "common/arms/UrdfLoader.h"
 #include "common/bitmap/BitmapScene.h"
 #include "common/geometry/MeshScene.h"
 
@@ -44,10 +46,47 @@ void inferBounds(const SceneDescription& scene, std::vector<double>& lower, std:
   }
 }
 
+/// How far a step of the discrete motion check may move a point of an arm, metres: less than the
+/// thinnest obstacle of the arm problems (the pruning tree's shoots, 8 mm and more) and the thinnest
+/// link (the tool, 20 mm) are thick together, so that a link cannot pass through a shoot between two
+/// samples; what grazes one between them, the proof finds (ContinuousMotionValidator).
+constexpr double kArmCheckStep = 0.01;
+
+void checkArmQuery(const Query& query, std::size_t joints, const std::string& what) {
+  if (query.start.size() != joints)
+    throw std::invalid_argument(what + " start has " + std::to_string(query.start.size()) + " values, the arm has " +
+                                std::to_string(joints) + " joints");
+  if (!query.goalPose && query.goal.size() != joints)
+    throw std::invalid_argument(what + " goal has " + std::to_string(query.goal.size()) + " values, the arm has " +
+                                std::to_string(joints) + " joints");
+}
+
+ProblemPtr buildArmProblem(const SceneDescription& scene) {
+  const std::string what = "scene '" + scene.name + "'";
+  auto arm = std::make_shared<const ArmModel>(armFromUrdf(scene.armUrdf, scene.armDirectory, what + " arm"));
+  auto built = std::make_shared<const ArmScene>(arm, scene.environment, scene.toolLink);
+  std::vector<double> lower, upper;
+  for (const ArmJoint& joint : arm->joints()) {
+    lower.push_back(joint.lower);
+    upper.push_back(joint.upper);
+  }
+  if (scene.defaultQuery) checkArmQuery(*scene.defaultQuery, lower.size(), what + " default");
+  for (std::size_t i = 0; i < scene.benchmarkQueries.size(); ++i)
+    checkArmQuery(scene.benchmarkQueries[i], lower.size(), what + " query " + std::to_string(i + 1));
+  // OMPL's distance in a compound space adds the joints' moves, and a move of d (radians summed)
+  // moves no point of the arm farther than d times its reach (ArmScene::sweepBound()): steps of
+  // kArmCheckStep / reach, as a fraction of the space's extent.
+  const double extent = built->makeStateSpace()->getMaximumExtent();
+  const double resolution = std::min(1.0, kArmCheckStep / built->lengthScale() / extent);
+  return std::make_shared<Problem>(scene.name, SpaceKind::JOINTS, std::move(lower), std::move(upper), std::move(built),
+                                   scene.defaultQuery, resolution, scene.benchmarkQueries);
+}
+
 }  // namespace
 
 ProblemPtr buildProblem(const SceneDescription& scene) {
   scene.validate();
+  if (scene.space == SpaceKind::JOINTS) return buildArmProblem(scene);
   std::vector<double> lower = scene.lowerBounds;
   std::vector<double> upper = scene.upperBounds;
   if (lower.empty()) inferBounds(scene, lower, upper);
@@ -73,7 +112,7 @@ ProblemPtr buildProblem(const SceneDescription& scene) {
     resolution = 0.01;
   }
   return std::make_shared<Problem>(scene.name, scene.space, std::move(lower), std::move(upper),
-                                   std::move(built), scene.defaultQuery, resolution);
+                                   std::move(built), scene.defaultQuery, resolution, scene.benchmarkQueries);
 }
 
 }  // namespace rmpd

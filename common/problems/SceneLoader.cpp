@@ -10,6 +10,7 @@
 #include "common/bitmap/Narrow2dMap.h"
 #include "common/problems/BuiltinScenes.h"
 #include "common/problems/OmplAppConfig.h"
+#include "common/problems/PruningScene.h"
 
 namespace rmpd {
 
@@ -56,7 +57,7 @@ SceneDescription loadBitmapScene(const std::string& path) {
 }  // namespace
 
 std::vector<std::string> builtinSceneNames() {
-  return {"narrow2d", "wallhole", "corridor", "cage"};
+  return {"narrow2d", "wallhole", "corridor", "cage", "pruning"};
 }
 
 SceneDescription builtinScene(const std::string& name) {
@@ -64,6 +65,7 @@ SceneDescription builtinScene(const std::string& name) {
   if (name == "wallhole") return makeWallholeScene();
   if (name == "corridor") return makeCorridorScene();
   if (name == "cage") return makeCageScene();
+  if (name == "pruning") return makePruningScene();
   std::string known;
   for (const auto& n : builtinSceneNames()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown built-in scene '" + name + "' (known: " + known + ")");

@@ -1,6 +1,7 @@
 add_executable(test_arms
   ArmCollisionCheckerTest.cpp
   ArmIkTest.cpp
+  ArmSceneTest.cpp
   ArmModelTest.cpp
   JointSpaceTest.cpp
   UrdfLoaderTest.cpp

@@ -54,13 +54,20 @@ std::unique_ptr<CLI::App> makeApp(BenchOptions& options, Pending& pending) {
       ->type_name("LIST")
       ->delimiter(',')
       ->required();
-  app->add_option("--runs", options.runs, "runs per planner, at least 1 (default 30)")
+  app->add_option("--runs", options.runs,
+                  "runs per planner, at least 1 (default 30); of every query, for a problem with several")
       ->type_name("R")
+      ->transform(DecimalInteger())
+      ->check(CLI::Range(1u, std::numeric_limits<unsigned>::max()).description(""));
+  app->add_option_function<unsigned>(
+         "--query", [&options](const unsigned& q) { options.query = q; },
+         "only query Q (from 1) of a problem with several (the pruning problem's 13)")
+      ->type_name("Q")
       ->transform(DecimalInteger())
       ->check(CLI::Range(1u, std::numeric_limits<unsigned>::max()).description(""));
   app->add_option_function<double>(
          "--time", [&options](const double& t) { options.timeLimit = t; },
-         "seconds per run, > 0 (default 0.5 for 2D bitmaps, 60 for rigid bodies)")
+         "seconds per run, > 0 (default 0.5 for 2D bitmaps, 60 for rigid bodies, 5 for arms)")
       ->type_name("T")
       ->check(RealInterval::positive());
   app->add_option("--seed", options.seed,
@@ -138,6 +145,19 @@ std::string benchUsage() {
   BenchOptions unused;
   Pending pending;
   return makeApp(unused, pending)->help();
+}
+
+double defaultTimeLimit(SpaceKind space) {
+  switch (space) {
+    case SpaceKind::R2:
+      return kDefaultTimeBitmap;
+    case SpaceKind::JOINTS:
+      return kDefaultTimeArm;
+    case SpaceKind::SE2:
+    case SpaceKind::SE3:
+      break;
+  }
+  return kDefaultTimeRigidBody;
 }
 
 }  // namespace rmpd::bench

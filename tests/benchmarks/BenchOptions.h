@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "common/core/SpaceKind.h"
+
 namespace rmpd::bench {
 
 /** The parallel best-of-N runner's name on the command line. It is not an OMPL planner: the bench
@@ -23,11 +25,17 @@ inline constexpr const char* kOmplAppRrtConnectName = "ompl-rrtconnect";
  * per problem. */
 inline constexpr double kDefaultTimeBitmap = 0.5;
 inline constexpr double kDefaultTimeRigidBody = 60.0;
+/// The paper's pruning protocol (Table 4): 5 s a query.
+inline constexpr double kDefaultTimeArm = 5.0;
+
+/** The time limit per run when --time is not given, by space kind (above). */
+double defaultTimeLimit(SpaceKind space);
 
 struct BenchOptions {
   std::string problem;                ///< built-in name or OMPL.app .cfg (anything loadScene() takes)
   std::vector<std::string> planners;  ///< in the order given
-  unsigned runs = 30;
+  unsigned runs = 30;                ///< of every query, for a problem with several
+  std::optional<unsigned> query;     ///< only this query (from 1); unset = every query
   std::optional<double> timeLimit;  ///< seconds per run; unset = by space kind (see above)
   std::uint64_t seed = 1;
   unsigned instances = 4;  ///< for crmpd-par

@@ -43,9 +43,14 @@ std::string readFile(const fs::path& file) {
   return text.str();
 }
 
-std::string allPlanners() {
+/** Every registered planner that plans in the problem's space (STOMP does not in SE(3)), and
+ * crmpd-par. */
+std::string allPlanners(const std::string& problemName) {
+  const auto problem = rmpd::buildProblem(rmpd::loadScene(problemName));
+  const auto space = problem->makeSpaceInformation()->getStateSpace();
   std::string list;
-  for (const auto& name : rmpd::plannerNames()) list += name + ",";
+  for (const auto& name : rmpd::plannerNames())
+    if (rmpd::unsupportedSpace(name, *space).empty()) list += name + ",";
   return list + "crmpd-par";
 }
 
@@ -54,7 +59,7 @@ bool onPath(const std::string& program) { return std::system(("command -v " + pr
 struct SmokeCase {
   std::string problem;
   double timeLimit;
-  std::string planners;  ///< empty: every registered planner and crmpd-par
+  std::string planners;  ///< empty: every registered planner that plans in its space, and crmpd-par
 };
 
 // Readable CTest names instead of the parameter's bytes.
@@ -83,7 +88,9 @@ class BenchSmoke : public ::testing::TestWithParam<SmokeCase> {
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
 
-  std::string planners() const { return GetParam().planners.empty() ? allPlanners() : GetParam().planners; }
+  std::string planners() const {
+    return GetParam().planners.empty() ? allPlanners(GetParam().problem) : GetParam().planners;
+  }
   std::size_t plannerCount() const {
     const std::string list = planners();
     return static_cast<std::size_t>(std::count(list.begin(), list.end(), ',')) + 1;

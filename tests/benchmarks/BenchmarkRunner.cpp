@@ -55,9 +55,12 @@ std::uint64_t checksToProve(const Problem& problem, double margin, const std::ve
 BenchmarkRunner::BenchmarkRunner(ProblemPtr problem, Settings settings)
     : problem_(std::move(problem)), settings_(std::move(settings)) {
   if (!problem_) throw std::invalid_argument("benchmark: no problem");
-  if (!problem_->defaultQuery())
+  queries_ = problem_->benchmarkQueries();
+  if (queries_.empty())
     throw std::invalid_argument("problem '" + problem_->name() + "' has no default start and goal to benchmark");
-  query_ = *problem_->defaultQuery();
+  const auto si = problem_->makeSpaceInformation(settings_.seed);
+  for (const Query& query : queries_)
+    if (query.goalPose) problem_->makeProblemDefinition(si, query);
   if (!(settings_.timeLimit > 0.0)) throw std::invalid_argument("benchmark: the time limit must be positive");
   if (settings_.instances == 0) throw std::invalid_argument("benchmark: crmpd-par needs at least one instance");
 }
@@ -72,6 +75,8 @@ void BenchmarkRunner::checkPlannerName(const std::string& name) const {
 
 void BenchmarkRunner::checkPlannerParameters(const std::string& name) const {
   checkPlannerName(name);
+  const std::string unsupported = unsupportedSpace(name, *problem_->makeSpaceInformation()->getStateSpace());
+  if (!unsupported.empty()) throw std::invalid_argument(unsupported + " (problem '" + problem_->name() + "')");
   if (paramsOf(name).empty()) return;
   if (name == kOmplAppRrtConnectName)
     throw std::invalid_argument(std::string(kOmplAppRrtConnectName) + " runs as OMPL.app does and takes no parameters");
@@ -114,21 +119,27 @@ std::map<std::string, std::string> BenchmarkRunner::plannerSettings(const std::s
   return settings;
 }
 
-RunRecord BenchmarkRunner::run(const std::string& name, unsigned runIndex) const {
+RunRecord BenchmarkRunner::run(const std::string& name, unsigned runIndex, std::size_t queryIndex) const {
   checkPlannerName(name);
-  const std::uint64_t seed = SeededSamplerAllocator::deriveSeed(settings_.seed, runIndex);
-  RunRecord record = name == kParallelPlannerName     ? runParallel(seed)
-                     : name == kOmplAppRrtConnectName ? runOmplApp(seed)
-                                                      : runPlanner(name, seed);
+  if (queryIndex >= queries_.size())
+    throw std::invalid_argument("benchmark: query " + std::to_string(queryIndex + 1) + " of " +
+                                std::to_string(queries_.size()));
+  const Query& query = queries_[queryIndex];
+  const std::uint64_t seed =
+      SeededSamplerAllocator::deriveSeed(settings_.seed, runIndex + (static_cast<std::uint64_t>(queryIndex) << 32));
+  RunRecord record = name == kParallelPlannerName     ? runParallel(query, seed)
+                     : name == kOmplAppRrtConnectName ? runOmplApp(query, seed)
+                                                      : runPlanner(name, query, seed);
+  record.query = queryIndex;
   // The paper's protocol: an unsolved run is a failure at the time limit.
   if (!record.solved) record.time = settings_.timeLimit;
   return record;
 }
 
-RunRecord BenchmarkRunner::runPlanner(const std::string& name, std::uint64_t seed) const {
+RunRecord BenchmarkRunner::runPlanner(const std::string& name, const Query& query, std::uint64_t seed) const {
   RunRecord record;
   auto si = problem_->makeSpaceInformation(seed, settings_.margin);
-  auto pdef = problem_->makeProblemDefinition(si, query_);
+  auto pdef = problem_->makeProblemDefinition(si, query);
 
   // Path length for everyone. A threshold nothing beats keeps an optimising planner improving until
   // the limit; an infinite threshold makes its first exact solution good enough (PRM would otherwise
@@ -202,13 +213,15 @@ void BenchmarkRunner::recordPath(RunRecord& record, const og::PathGeometric& pat
   record.proofChecks = checksToProve(*problem_, settings_.margin, record.path);
 }
 
-RunRecord BenchmarkRunner::runOmplApp(std::uint64_t seed) const {
+RunRecord BenchmarkRunner::runOmplApp(const Query& query, std::uint64_t seed) const {
   RunRecord record;
   auto si = problem_->makeSpaceInformation(seed, settings_.margin);
   si->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(si));
   si->setup();
   og::SimpleSetup setup(si);
-  setup.setStartAndGoalStates(problem_->toState(si, query_.start, "start"), problem_->toState(si, query_.goal, "goal"));
+  const auto pdef = problem_->makeProblemDefinition(si, query);
+  setup.getProblemDefinition()->addStartState(pdef->getStartState(0));
+  setup.setGoal(pdef->getGoal());
   auto planner = std::make_shared<og::RRTConnect>(si);
   // Its samplers are the SpaceInformation's, seeded from `seed`; the simplifier draws from OMPL's
   // global RNG, as in OMPL.app.
@@ -248,7 +261,7 @@ RunRecord BenchmarkRunner::runOmplApp(std::uint64_t seed) const {
   return record;
 }
 
-RunRecord BenchmarkRunner::runParallel(std::uint64_t seed) const {
+RunRecord BenchmarkRunner::runParallel(const Query& query, std::uint64_t seed) const {
   PlanOptions options;
   options.planner = defaultPlannerName();
   options.instances = settings_.instances;
@@ -262,7 +275,7 @@ RunRecord BenchmarkRunner::runParallel(std::uint64_t seed) const {
   RunRecord record;
   PlanOutcome outcome;
   try {
-    outcome = planParallel(*problem_, query_, options);
+    outcome = planParallel(*problem_, query, options);
     record.status = ob::PlannerStatus(outcome.status).asString();
     if (!outcome.message.empty()) record.status += ": " + outcome.message;
   } catch (const std::exception& e) {

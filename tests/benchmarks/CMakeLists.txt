@@ -8,6 +8,7 @@ add_library(rmpd_benchmarks
   HtmlPlot.cpp
   JsonReport.cpp
   OmplBenchmarkLog.cpp
+  PaperTable.cpp
   PlannerSummary.cpp
   ProgressLine.cpp
   ResultTable.cpp
@@ -17,7 +18,7 @@ add_library(rmpd::benchmarks ALIAS rmpd_benchmarks)
 target_include_directories(rmpd_benchmarks PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rmpd_benchmarks
   PUBLIC rmpd::core rmpd::planners rmpd::tools rmpd::ompl nlohmann_json::nlohmann_json
-  PRIVATE rmpd::cmdline rmpd::geometry rmpd::view fcl Threads::Threads rmpd_warnings)
+  PRIVATE rmpd::cmdline rmpd::geometry rmpd::arms rmpd::view fcl Threads::Threads rmpd_warnings)
 
 add_executable(rmpd-bench main.cpp)
 target_link_libraries(rmpd-bench PRIVATE rmpd::benchmarks rmpd::problems spdlog::spdlog rmpd_warnings)

@@ -10,6 +10,9 @@
 #include <deque>
 #include <limits>
 
+#include "common/arms/ArmScene.h"
+#include "common/arms/JointSpace.h"
+#include "common/arms/UrdfLoader.h"
 #include "common/geometry/RigidPose.h"
 
 namespace ob = ompl::base;
@@ -44,12 +47,63 @@ struct ContinuousRecheck::Models {
   std::shared_ptr<Model> environment;
   double radius = 0.0;  ///< the largest vertex distance from the frame's origin (SE3) or z axis (SE2)
   SpaceKind space = SpaceKind::SE3;
+  // An arm (JOINTS): its own model read from the URDF, the link pairs of its self-collision matrix
+  // (the robot's description, as an SRDF is MoveIt's), and per joint the farthest a point of the
+  // links it moves can be from its axis.
+  std::shared_ptr<const ArmModel> arm;
+  std::vector<std::pair<int, int>> selfPairs;
+  std::vector<double> jointReach;
 };
+
+namespace {
+
+/** Per joint, an upper bound on the distance from its axis of any point of the links it moves, over
+ * every configuration: the joint offsets down the chain to each such link (a prismatic joint's
+ * longest travel added) plus FCL's bounding sphere of each of its shapes. For a prismatic joint,
+ * 1 (a point moves as far as the joint). */
+std::vector<double> jointReach(const ArmModel& arm) {
+  std::vector<double> reach(arm.joints().size(), 0.0);
+  const auto& links = arm.links();
+  for (std::size_t l = 0; l < links.size(); ++l) {
+    double radius = 0.0;
+    for (const ArmShape& shape : links[l].shapes)
+      radius = std::max(radius, (shape.origin * shape.geometry->aabb_center).norm() + shape.geometry->aabb_radius);
+    for (int k = static_cast<int>(l); k >= 0; k = links[static_cast<std::size_t>(k)].parent) {
+      const ArmLink& link = links[static_cast<std::size_t>(k)];
+      if (link.joint >= 0) {
+        const ArmJoint& joint = arm.joints()[static_cast<std::size_t>(link.joint)];
+        const bool prismatic = joint.type == ArmJointType::PRISMATIC;
+        reach[static_cast<std::size_t>(link.joint)] = std::max(reach[static_cast<std::size_t>(link.joint)], prismatic ? 1.0 : radius);
+        if (prismatic) radius += std::max(std::abs(joint.lower), std::abs(joint.upper));
+      }
+      radius += link.parentToJoint.translation().norm();
+    }
+  }
+  return reach;
+}
+
+double exactDistance(const fcl::CollisionGeometryd& a, const Eigen::Isometry3d& poseA, const fcl::CollisionGeometryd& b,
+                     const Eigen::Isometry3d& poseB) {
+  fcl::DistanceRequestd request;
+  fcl::DistanceResultd result;
+  fcl::distance(&a, fcl::Transform3d(poseA.matrix()), &b, fcl::Transform3d(poseB.matrix()), request, result);
+  return result.min_distance;
+}
+
+}  // namespace
 
 ContinuousRecheck::ContinuousRecheck(const SceneDescription& scene, ProblemPtr problem)
     : problem_(std::move(problem)), models_(std::make_unique<Models>()) {
   models_->space = scene.space;
   if (scene.space == SpaceKind::R2) return;
+  if (scene.space == SpaceKind::JOINTS) {
+    models_->arm = std::make_shared<const ArmModel>(armFromUrdf(scene.armUrdf, scene.armDirectory, "re-check arm"));
+    models_->environment = buildModel({scene.environment});
+    models_->jointReach = jointReach(*models_->arm);
+    if (const auto* arm = dynamic_cast<const ArmScene*>(problem_->scene().get()))
+      models_->selfPairs = arm->collisionChecker().checkedPairs();
+    return;
+  }
   models_->robot = buildModel(scene.robot);
   models_->environment = buildModel({scene.environment});
   for (const auto& part : scene.robot)
@@ -69,6 +123,24 @@ ContinuousRecheck::Outcome ContinuousRecheck::check(const std::vector<std::vecto
 
   const auto distanceAt = [&](const ob::State* state) {
     ++outcome.queries;
+    if (models_->arm) {
+      // Every link against the environment, and half the distance of every pair of the matrix (both
+      // of its links move by at most the travel bound).
+      const auto poses = models_->arm->linkPoses(jointValues(*space, state));
+      const auto& links = models_->arm->links();
+      double d = std::numeric_limits<double>::infinity();
+      for (std::size_t l = 0; l < links.size(); ++l)
+        for (const ArmShape& shape : links[l].shapes)
+          d = std::min(d, exactDistance(*shape.geometry, poses[l] * shape.origin, *models_->environment,
+                                        Eigen::Isometry3d::Identity()));
+      for (const auto& [a, b] : models_->selfPairs)
+        for (const ArmShape& sa : links[static_cast<std::size_t>(a)].shapes)
+          for (const ArmShape& sb : links[static_cast<std::size_t>(b)].shapes)
+            d = std::min(d, 0.5 * exactDistance(*sa.geometry, poses[static_cast<std::size_t>(a)] * sa.origin,
+                                                *sb.geometry, poses[static_cast<std::size_t>(b)] * sb.origin));
+      outcome.minDistance = std::min(outcome.minDistance, d);
+      return d;
+    }
     const Eigen::Isometry3d pose = poseFromState(models_->space, state);
     fcl::DistanceRequestd request;
     fcl::DistanceResultd result;
@@ -80,6 +152,17 @@ ContinuousRecheck::Outcome ContinuousRecheck::check(const std::vector<std::vecto
   // The farthest any vertex moves between two poses: computed from the vertices themselves, so that
   // it depends on nothing the validators use. Linear in the fraction for OMPL's interpolation.
   const auto travel = [&](const ob::State* a, const ob::State* b) {
+    if (models_->arm) {
+      // Interpolated as the joint space does: a continuous joint the short way round.
+      const auto qa = jointValues(*space, a);
+      const auto qb = jointValues(*space, b);
+      double sum = 0.0;
+      for (std::size_t j = 0; j < qa.size(); ++j) {
+        const bool wraps = models_->arm->joints()[j].type == ArmJointType::CONTINUOUS;
+        sum += std::abs(wraps ? std::remainder(qb[j] - qa[j], 2.0 * M_PI) : qb[j] - qa[j]) * models_->jointReach[j];
+      }
+      return sum * (1.0 + 1e-9);
+    }
     const Eigen::Isometry3d pa = poseFromState(models_->space, a);
     const Eigen::Isometry3d pb = poseFromState(models_->space, b);
     const double angle = Eigen::AngleAxisd(pa.linear().transpose() * pb.linear()).angle();

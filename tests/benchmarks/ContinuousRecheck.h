@@ -15,6 +15,8 @@ namespace rmpd::bench {
  * distance (no cap, fresh result each query), its own bound on how far a robot vertex travels (the
  * largest vertex norm times the rotation angle, plus the translation), and a bisection of every
  * motion until each stretch is proved free by the distances at its ends, down to 2^-20 of a motion.
+ * An arm's path likewise: every link against the environment and the pairs of its self-collision
+ * matrix, with a travel bound of its own over the URDF's joint offsets and FCL's shape bounds.
  * Bitmap paths (R2) are left to the exact cell traversal and pass here unchecked (`checked` false).
  *
  * Slow on purpose (an exact distance is several collision checks): for benchmark outputs and tests. */

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -10,6 +11,7 @@ namespace rmpd::bench {
 /** One run of one planner, as measured. Times are wall-clock seconds from the start of the run
  * (planner set-up included). */
 struct RunRecord {
+  std::size_t query = 0;     ///< which of the problem's queries (Problem::benchmarkQueries())
   bool solved = false;       ///< an exact solution was found within the time limit
   std::string status;        ///< OMPL's PlannerStatus as text
   int statusCode = 0;        ///< the PlannerStatus::StatusType value (the log's ENUM)

@@ -1,4 +1,4 @@
-// rmpd-bench: the paper's benchmark (Section 4, Tables 1-3), every planner through the same Problem,
+// rmpd-bench: the paper's benchmark (Section 4, Tables 1-4), every planner through the same Problem,
 // validity checker, collision-check counting and post-processing. See tests/benchmarks/README.md.
 
 #include <ompl/util/RandomNumbers.h>
@@ -24,6 +24,7 @@
 #include "tests/benchmarks/ContinuousRecheck.h"
 #include "tests/benchmarks/JsonReport.h"
 #include "tests/benchmarks/OmplBenchmarkLog.h"
+#include "tests/benchmarks/PaperTable.h"
 #include "common/tools/MatrixPathFile.h"
 #include "tests/benchmarks/PlannerSummary.h"
 #include "tests/benchmarks/ProgressLine.h"
@@ -47,11 +48,11 @@ void writeOutputs(const BenchOptions& options, const SceneDescription& scene, co
   std::vector<PlannerSummary> summaries;
   for (const auto& planner : results) summaries.push_back(summarize(planner));
   if (!options.jsonFile.empty())
-    writeTextFile(options.jsonFile, makeJsonReport(options.problem, options.runs, timeLimit, summaries).dump(2));
+    writeTextFile(options.jsonFile, makeJsonReport(options.problem, info.runs, timeLimit, summaries).dump(2));
   if (!options.logFile.empty()) writeOmplBenchmarkLog(options.logFile, problem, info, results);
   if (!options.plotFile.empty()) {
     PlotInput plot;
-    plot.title = "rmpd-bench: " + problem.name() + ", " + std::to_string(options.runs) + " runs";
+    plot.title = "rmpd-bench: " + problem.name() + ", " + std::to_string(info.runs) + " runs";
     plot.timeLimit = timeLimit;
     plot.planners = results;
     if (problem.space() == SpaceKind::R2) plot.bitmap = scene.bitmap;
@@ -72,8 +73,7 @@ int runBenchmark(const BenchOptions& options) {
   const auto wallStart = std::chrono::steady_clock::now();
   const SceneDescription scene = loadScene(options.problem);
   const ProblemPtr problem = buildProblem(scene);
-  const double timeLimit = options.timeLimit.value_or(problem->space() == SpaceKind::R2 ? kDefaultTimeBitmap
-                                                                                         : kDefaultTimeRigidBody);
+  const double timeLimit = options.timeLimit.value_or(defaultTimeLimit(problem->space()));
 
   BenchmarkRunner::Settings settings;
   settings.timeLimit = timeLimit;
@@ -93,14 +93,22 @@ int runBenchmark(const BenchOptions& options) {
   ExperimentInfo info;
   info.name = "rmpd-bench " + problem->name();
   info.timeLimit = timeLimit;
-  info.runs = options.runs;
+  // A problem with several queries (the pruning problem's 13) runs each of them --runs times, or only
+  // the one --query names.
+  if (options.query && *options.query > runner.queries().size())
+    throw std::invalid_argument("--query " + std::to_string(*options.query) + ": problem '" + problem->name() + "' has " +
+                                std::to_string(runner.queries().size()) + " queries");
+  const std::size_t queries = options.query ? 1 : runner.queries().size();
+  const std::size_t firstQuery = options.query ? *options.query - 1 : 0;
+  info.runs = static_cast<unsigned>(options.runs * queries);
   info.seed = options.seed;
   info.startTime = ompl::time::now();
   info.parameters["instances INTEGER"] = std::to_string(options.instances);
   info.parameters["margin REAL"] = std::to_string(options.margin);
 
   std::cerr << "[rmpd-bench] " << problem->name() << " (" << toString(problem->space()) << "): "
-            << options.planners.size() << " planners x " << options.runs << " runs, " << timeLimit
+            << options.planners.size() << " planners x " << options.runs << " runs"
+            << (queries > 1 ? " x " + std::to_string(queries) + " queries" : std::string()) << ", " << timeLimit
             << " s per run, seed " << options.seed << "\n";
 
   // Every solved path is re-checked independently (outside the timings): a table reports how many
@@ -116,12 +124,14 @@ int runBenchmark(const BenchOptions& options) {
   }
   // Interleaved: run i of every planner, then run i + 1. A slow spell of a shared machine then falls
   // on every planner alike, and the ratios between them, which are what the tables compare, hold.
-  ProgressLine progress(!options.quiet, options.runs);
+  ProgressLine progress(!options.quiet, info.runs);
   auto lastWrite = std::chrono::steady_clock::now();
-  for (unsigned i = 0; i < options.runs; ++i) {
+  for (unsigned i = 0; i < info.runs; ++i) {
+    const unsigned run = static_cast<unsigned>(i / queries);
+    const std::size_t query = firstQuery + i % queries;
     for (auto& planner : results) {
       progress.beginRun(planner.name, i);
-      RunRecord record = runner.run(planner.name, i);
+      RunRecord record = runner.run(planner.name, run, query);
       progress.endRun(record.solved);
       if (record.solved && recheck) {
         const ContinuousRecheck::Outcome outcome = recheck->check(record.path);
@@ -130,16 +140,17 @@ int runBenchmark(const BenchOptions& options) {
           record.recheckFailure = outcome.failure->what + " in motion " + std::to_string(outcome.failure->motion) +
                                   " at " + std::to_string(outcome.failure->fraction);
       }
-      if (record.solved && !options.savePathsDir.empty())
-        writeMatrixPath(
-            (std::filesystem::path(options.savePathsDir) / (planner.name + "-" + std::to_string(i) + ".path")).string(),
-            record.path);
+      if (record.solved && !options.savePathsDir.empty()) {
+        const std::string file = planner.name + (runner.queries().size() > 1 ? "-q" + std::to_string(query + 1) : std::string()) + "-" +
+                                 std::to_string(run) + ".path";
+        writeMatrixPath((std::filesystem::path(options.savePathsDir) / file).string(), record.path);
+      }
       planner.runs.push_back(std::move(record));
     }
     const auto now = std::chrono::steady_clock::now();
     info.totalDuration = std::chrono::duration<double>(now - wallStart).count();
     // The outputs so far, once a minute: a long benchmark that is stopped keeps its finished rounds.
-    if (i + 1 == options.runs || now - lastWrite > std::chrono::minutes(1)) {
+    if (i + 1 == info.runs || now - lastWrite > std::chrono::minutes(1)) {
       writeOutputs(options, scene, *problem, timeLimit, results, info);
       lastWrite = now;
     }
@@ -152,10 +163,11 @@ int runBenchmark(const BenchOptions& options) {
     summaries.back().name = displayName(planner.name, options);
   }
   std::ostringstream title;
-  title << "rmpd-bench " << options.problem << " (" << toString(problem->space()) << "): " << options.runs
-        << " runs per planner, " << timeLimit << " s per run, seed " << options.seed
+  title << "rmpd-bench " << options.problem << " (" << toString(problem->space()) << "): " << info.runs
+        << " runs per planner" << (queries > 1 ? " (" + std::to_string(options.runs) + " of each of " + std::to_string(queries) + " queries)" : std::string()) << ", " << timeLimit << " s per run, seed " << options.seed
         << "; columns normalised to the best (*); times are medians over every run, an unsolved one at the limit, the rest medians over solved runs; wall time " << info.totalDuration << " s";
   printResultTable(std::cout, title.str(), summaries);
+  if (const auto paper = paperTableFor(options.problem)) printPaperTable(std::cout, *paper);
   return 0;
 }
 

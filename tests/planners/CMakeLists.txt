@@ -6,6 +6,7 @@ add_executable(test_planners
   PlannerContractTest.cpp
   PlannerMeasureOptionsTest.cpp
   RmpdTest.cpp
+  StompTest.cpp
 )
 target_link_libraries(test_planners
   PRIVATE rmpd::planners rmpd_planner_test_scenes rmpd_planner_measure_options GTest::gtest_main rmpd_warnings)

@@ -94,6 +94,8 @@ TEST_P(PlannerContract, SolvesInSE3) {
   PlanRun run;
   run.si = problem->makeSpaceInformation(3);
   run.pdef = problem->makeProblemDefinition(run.si, *problem->defaultQuery());
+  const std::string unsupported = unsupportedSpace(GetParam(), *run.si->getStateSpace());
+  if (!unsupported.empty()) GTEST_SKIP() << unsupported;
   auto planner = allocatePlanner(GetParam(), run.si);
   if (auto* seedable = dynamic_cast<SeedablePlanner*>(planner.get())) seedable->setLocalSeed(3);
   if (planner->params().hasParam("attempts")) planner->params().setParam("attempts", "0");

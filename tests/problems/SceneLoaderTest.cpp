@@ -14,7 +14,7 @@ namespace fs = std::filesystem;
 namespace {
 
 TEST(SceneLoaderTest, BuiltinNames) {
-  EXPECT_EQ(rmpd::builtinSceneNames(), (std::vector<std::string>{"narrow2d", "wallhole", "corridor", "cage"}));
+  EXPECT_EQ(rmpd::builtinSceneNames(), (std::vector<std::string>{"narrow2d", "wallhole", "corridor", "cage", "pruning"}));
 }
 
 TEST(SceneLoaderTest, UnknownBuiltinListsTheKnownOnes) {
