@@ -42,10 +42,15 @@ PlanOptions planOptionsOf(const msg::PlanRequest& request) {
 }
 
 Query queryOf(const msg::PlanRequest& request, const std::optional<Query>& defaultQuery) {
-  if (request.start.empty() && request.goal.empty()) {
+  if (request.start.empty() && request.goal.empty() && !request.goalPose) {
     if (!defaultQuery)
       throw BadRequest("the request gives no start and goal, and scene '" + request.scene + "' has no default query");
     return *defaultQuery;
+  }
+  if (request.goalPose) {
+    if (!request.goal.empty()) throw BadRequest("the request gives both a goal state and a goal pose");
+    if (request.start.empty()) throw BadRequest("the request gives a goal pose but no start");
+    return Query{request.start, {}, request.goalPose};
   }
   if (request.start.empty()) throw BadRequest("the request gives a goal but no start");
   if (request.goal.empty()) throw BadRequest("the request gives a start but no goal");

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "common/core/PoseTarget.h"
 #include "common/core/SceneDescription.h"
 #include "common/core/VersionedScene.h"
 #include "common/tools/Objective.h"
@@ -62,6 +63,8 @@ struct PlanRequest {
    * 0 = none; must be finite and >= 0, and needs a scene with distance queries (not a bitmap). */
   double clearanceMargin = 0.0;
   bool streamFeedback = false;  ///< publish PlanFeedback while planning it
+  /// For an arm: the goal as a pose of its tool (then goal is empty).
+  std::optional<PoseTarget> goalPose;
 };
 
 /** Topic "rmpd_PlanResult", key: (clientId, requestId), partition resultPartition(clientId). */

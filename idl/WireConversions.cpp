@@ -60,6 +60,22 @@ TriangleMesh meshFromWire(const rmpd_wire_Mesh& wire, const std::string& what) {
   return mesh;
 }
 
+/** A pose goal from its wire fields (PlanRequest's goal_pose and the Scene's default_goal_pose);
+ * empty when `pose` is. Throws std::invalid_argument naming `what` on a malformed one. */
+template <class Seq>
+std::optional<PoseTarget> poseFromWire(const Seq& pose, double positionTolerance, double angleTolerance,
+                                       const Seq& approachAxis, const std::string& what) {
+  if (pose._length == 0) return std::nullopt;
+  return poseTargetFromValues(copied<double>(pose), copied<double>(approachAxis), positionTolerance, angleTolerance,
+                              what);
+}
+
+/** The wire's values of a pose goal (none without one): x y z qx qy qz qw, and the approach axis. */
+void poseValues(const std::optional<PoseTarget>& target, std::vector<double>& pose, std::vector<double>& axis) {
+  pose = target ? rmpd::poseValues(*target) : std::vector<double>{};
+  axis = target ? approachAxisValues(*target) : std::vector<double>{};
+}
+
 /** A path of the wire (PlanResult, PlanFeedback) as states; throws std::invalid_argument beyond the limit. */
 std::vector<std::vector<double>> pathOf(const dds_sequence_rmpd_wire_State& wire) {
   if (wire._length > kMaxPathStates)
@@ -94,6 +110,8 @@ SpaceKind spaceFromWire(rmpd_wire_SpaceKind space, const std::string& what) {
       return SpaceKind::SE2;
     case rmpd_wire_SPACE_SE3:
       return SpaceKind::SE3;
+    case rmpd_wire_SPACE_JOINTS:
+      return SpaceKind::JOINTS;
   }
   throw std::invalid_argument(what + ": unknown state space " + std::to_string(static_cast<int>(space)));
 }
@@ -105,7 +123,7 @@ rmpd_wire_SpaceKind spaceToWire(SpaceKind space) {
     case SpaceKind::SE2:
       return rmpd_wire_SPACE_SE2;
     case SpaceKind::JOINTS:
-      throw std::invalid_argument("an arm's scene (joints) cannot be sent to a server yet: the Scene topic carries rigid bodies and bitmaps");
+      return rmpd_wire_SPACE_JOINTS;
     case SpaceKind::SE3:
       break;
   }
@@ -148,10 +166,18 @@ msg::Scene Traits<msg::Scene>::fromWire(const Wire& wire) {
     d.robot.push_back(meshFromWire(wire.robot._buffer[i], what + " robot part " + std::to_string(i)));
   d.lowerBounds = copied<double>(wire.lower_bounds);
   d.upperBounds = copied<double>(wire.upper_bounds);
-  if (wire.default_start._length > 0 || wire.default_goal._length > 0) {
-    if (wire.default_start._length == 0 || wire.default_goal._length == 0)
+  d.armUrdf = text(wire.arm_urdf);
+  d.toolLink = text(wire.tool_link);
+  const auto goalPose = poseFromWire(wire.default_goal_pose, wire.default_goal_position_tolerance,
+                                     wire.default_goal_angle_tolerance, wire.default_goal_approach_axis,
+                                     what + " default goal pose");
+  const bool hasGoal = wire.default_goal._length > 0 || goalPose;
+  if (wire.default_start._length > 0 || hasGoal) {
+    if (wire.default_start._length == 0 || !hasGoal)
       throw std::invalid_argument(what + ": a default query needs both a start and a goal");
-    d.defaultQuery = Query{copied<double>(wire.default_start), copied<double>(wire.default_goal)};
+    if (wire.default_goal._length > 0 && goalPose)
+      throw std::invalid_argument(what + ": a default query has either a goal state or a goal pose, not both");
+    d.defaultQuery = Query{copied<double>(wire.default_start), copied<double>(wire.default_goal), goalPose};
   }
   return scene;
 }
@@ -187,6 +213,14 @@ Traits<msg::Scene>::OwnedWire::OwnedWire(const msg::Scene& scene) {
   }
   lend(wire_.default_start, start_, "default start");
   lend(wire_.default_goal, goal_, "default goal");
+  wire_.arm_urdf = lend(d.armUrdf);
+  wire_.tool_link = lend(d.toolLink);
+  const auto& goalPose = d.defaultQuery ? d.defaultQuery->goalPose : std::nullopt;
+  poseValues(goalPose, goalPose_, approachAxis_);
+  lend(wire_.default_goal_pose, goalPose_, "default goal pose");
+  lend(wire_.default_goal_approach_axis, approachAxis_, "default goal approach axis");
+  wire_.default_goal_position_tolerance = goalPose ? goalPose->positionTolerance : 0.0;
+  wire_.default_goal_angle_tolerance = goalPose ? goalPose->angleTolerance : 0.0;
 }
 
 // ---- PlanRequest ----
@@ -222,6 +256,8 @@ msg::PlanRequest Traits<msg::PlanRequest>::fromWire(const Wire& wire) {
   request.postProcess = wire.post_process;
   request.clearanceMargin = wire.clearance_margin;
   request.streamFeedback = wire.stream_feedback;
+  request.goalPose = poseFromWire(wire.goal_pose, wire.goal_position_tolerance, wire.goal_angle_tolerance,
+                                  wire.goal_approach_axis, "goal pose");
   return request;
 }
 
@@ -241,6 +277,11 @@ Traits<msg::PlanRequest>::OwnedWire::OwnedWire(const msg::PlanRequest& r) {
   wire_.server = lend(r.server);
   wire_.clearance_margin = r.clearanceMargin;
   wire_.stream_feedback = r.streamFeedback;
+  poseValues(r.goalPose, goalPose_, approachAxis_);
+  lend(wire_.goal_pose, goalPose_, "goal pose");
+  lend(wire_.goal_approach_axis, approachAxis_, "goal approach axis");
+  wire_.goal_position_tolerance = r.goalPose ? r.goalPose->positionTolerance : 0.0;
+  wire_.goal_angle_tolerance = r.goalPose ? r.goalPose->angleTolerance : 0.0;
 }
 
 // ---- PlanResult ----

@@ -48,6 +48,8 @@ struct Traits<msg::Scene> {
     FlatMesh environment_;
     std::vector<FlatMesh> robot_;
     std::vector<rmpd_wire_Mesh> robotWire_;
+    std::vector<double> goalPose_;      // the default query's goal pose, x y z qx qy qz qw
+    std::vector<double> approachAxis_;
     std::vector<double> start_;
     std::vector<double> goal_;
     Wire wire_{};
@@ -68,6 +70,8 @@ struct Traits<msg::PlanRequest> {
     const Wire* get() const { return &wire_; }
 
    private:
+    std::vector<double> goalPose_;  // x y z qx qy qz qw
+    std::vector<double> approachAxis_;
     Wire wire_{};
   };
 };

@@ -58,14 +58,19 @@ Query checkedQuery(const msg::PlanRequest& request, const Problem& problem) {
   Query query = queryOf(request, problem.defaultQuery());
   const std::size_t dimension = problem.stateDimension();
   const std::string space = toString(problem.space());
+  if (query.goalPose && problem.space() != SpaceKind::JOINTS)
+    throw BadRequest("the request gives a goal pose, but scene '" + problem.name() + "' is " + space +
+                     ": only an arm's scene (joints) takes one; give a goal state");
   for (const auto* state : {&query.start, &query.goal}) {
     const char* what = state == &query.start ? "start" : "goal";
+    if (state == &query.goal && query.goalPose) continue;
     if (state->size() != dimension)
       throw BadRequest(std::string(what) + " has " + std::to_string(state->size()) + " values, scene '" + problem.name() +
                        "' is " + space + " and needs " + std::to_string(dimension) +
-                       (problem.space() == SpaceKind::SE3 ? " (x y z qx qy qz qw)"
-                        : problem.space() == SpaceKind::SE2 ? " (x y yaw)"
-                                                            : " (x y)"));
+                       (problem.space() == SpaceKind::SE3    ? " (x y z qx qy qz qw)"
+                        : problem.space() == SpaceKind::SE2  ? " (x y yaw)"
+                        : problem.space() == SpaceKind::JOINTS ? " (one value a joint)"
+                                                             : " (x y)"));
     checkFinite(*state, what);
     if (problem.space() == SpaceKind::SE3) {
       const double norm = std::sqrt((*state)[3] * (*state)[3] + (*state)[4] * (*state)[4] + (*state)[5] * (*state)[5] +

@@ -13,7 +13,7 @@ add_library(rmpd_cli
 )
 add_library(rmpd::cli ALIAS rmpd_cli)
 target_include_directories(rmpd_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rmpd_cli PUBLIC rmpd::client rmpd::idl rmpd::problems PRIVATE rmpd::cmdline nlohmann_json::nlohmann_json rmpd::files rmpd::view rmpd::tools rmpd_warnings)
+target_link_libraries(rmpd_cli PUBLIC rmpd::client rmpd::idl rmpd::problems PRIVATE rmpd::cmdline nlohmann_json::nlohmann_json rmpd::files rmpd::arms rmpd::geometry rmpd::view rmpd::tools rmpd_warnings)
 
 add_executable(rmpd_cli_main main.cpp)
 set_target_properties(rmpd_cli_main PROPERTIES OUTPUT_NAME rmpd)

@@ -1,10 +1,12 @@
 #include "client/cli/CliArguments.h"
 
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <limits>
 #include <memory>
 
 #include "common/cmdline/CommandLine.h"
+#include "common/core/PoseTarget.h"
 #include "common/cmdline/DecimalInteger.h"
 #include "common/cmdline/RealInterval.h"
 
@@ -66,6 +68,8 @@ CLI::Validator nonEmpty(const std::string& what) {
 struct StateTexts {
   std::string start;
   std::string goal;
+  std::string goalPose;
+  std::string approachAxis;
 };
 
 /** Every command as a CLI11 app bound to `out`. Subcommands fall through to the top-level app, so that
@@ -102,8 +106,16 @@ std::unique_ptr<CLI::App> makeApp(CliArguments& out, StateTexts& states) {
   auto* put = scene->add_subcommand("put", "publish a scene and wait until a server reports it ready");
   put->fallthrough();
   put->footer(std::string(kCommonOptionsNote) + "\n" + kExitNote);
-  put->add_option("SCENE", out.sceneSpec, "FILE.cfg (OMPL.app), FILE.pbtxt (a manifest) or builtin:NAME")
+  put->add_option("SCENE", out.sceneSpec,
+                  "FILE.cfg (OMPL.app), FILE.pbtxt (a manifest), FILE.urdf (an arm) or builtin:NAME")
       ->required();
+  put->add_option("--environment", out.environmentFiles,
+                  "FILE.urdf: a mesh of the obstacles, in the arm's root frame (repeatable)")
+      ->type_name("MESH")
+      ->check(nonEmpty("a mesh file"));
+  put->add_option("--tool", out.toolLink, "FILE.urdf: the link goal poses place (its tool)")
+      ->type_name("LINK")
+      ->check(nonEmpty("a link name"));
   put->add_option("--name", out.sceneName,
                   "the scene's name (default: the file's stem or the built-in's name)")
       ->type_name("NAME")
@@ -126,6 +138,14 @@ std::unique_ptr<CLI::App> makeApp(CliArguments& out, StateTexts& states) {
       ->check(stateValues());
   plan->add_option("--goal", states.goal, "the goal state (give both or neither)")
       ->type_name("\"...\"")
+      ->check(stateValues());
+  plan->add_option("--goal-pose", states.goalPose,
+                   "an arm's goal instead: its tool's pose in the arm's frame (with --start)")
+      ->type_name("\"x y z qx qy qz qw\"")
+      ->check(stateValues());
+  plan->add_option("--approach-axis", states.approachAxis,
+                   "with --goal-pose: the tool axis the pose holds, free to roll about it")
+      ->type_name("\"x y z\"")
       ->check(stateValues());
   plan->add_option("--planner", out.planner, "the planner (default: the server's)")->type_name("NAME");
   plan->add_option("--instances", out.instances, "planner instances racing (default: the server's)")
@@ -217,14 +237,32 @@ CliArguments parseCliArguments(const std::vector<std::string>& args) {
   if (scene->parsed()) {
     if (!scene->get_subcommand("put")->parsed()) throw usageError("scene needs a sub-command: scene put ...");
     out.command = CliArguments::Command::SCENE_PUT;
+    const bool urdf = std::filesystem::path(out.sceneSpec).extension() == ".urdf";
+    if (!urdf && (!out.environmentFiles.empty() || !out.toolLink.empty()))
+      throw usageError("scene put: --environment and --tool go with an arm's FILE.urdf");
+    if (urdf && (out.environmentFiles.empty() || out.toolLink.empty()))
+      throw usageError("scene put FILE.urdf: name the obstacles (--environment MESH) and the tool link (--tool LINK)");
   } else if (app->get_subcommand("plan")->parsed()) {
     out.command = CliArguments::Command::PLAN;
-    if (states.start.empty() != states.goal.empty())
+    const bool hasGoal = !states.goal.empty() || !states.goalPose.empty();
+    if (!states.goal.empty() && !states.goalPose.empty()) throw usageError("plan: give --goal or --goal-pose, not both");
+    if (!states.approachAxis.empty() && states.goalPose.empty())
+      throw usageError("plan: --approach-axis goes with --goal-pose");
+    if (states.start.empty() != !hasGoal)
       throw usageError(
-          "plan: give both --start and --goal, or neither (then the scene's default query is used)");
+          "plan: give --start and a goal (--goal or --goal-pose), or neither (then the scene's default query is used)");
     // Checked already (stateValues()): these only convert.
     if (!states.start.empty()) readStateValues(states.start, out.start);
     if (!states.goal.empty()) readStateValues(states.goal, out.goal);
+    if (!states.goalPose.empty()) readStateValues(states.goalPose, out.goalPose);
+    if (!states.approachAxis.empty()) readStateValues(states.approachAxis, out.approachAxis);
+    if (!out.goalPose.empty()) {
+      try {
+        poseTargetFromValues(out.goalPose, out.approachAxis, 0.0, 0.0, "plan: --goal-pose");
+      } catch (const std::invalid_argument& e) {
+        throw usageError(e.what());
+      }
+    }
   } else if (app->get_subcommand("status")->parsed()) {
     out.command = CliArguments::Command::STATUS;
   } else if (app->get_subcommand("view")->parsed()) {

@@ -53,11 +53,15 @@ struct CliArguments {
   std::string sceneSpec;
   std::string sceneName;                      ///< empty = the file's stem or the built-in's name
   std::optional<std::uint64_t> sceneVersion;  ///< put: the version to publish; plan: the version required
+  std::vector<std::string> environmentFiles;  ///< put FILE.urdf: the obstacles' meshes, in the arm's frame
+  std::string toolLink;                       ///< put FILE.urdf: the link goal poses place
 
   // plan
   std::string scene;
   std::vector<double> start;  ///< empty = the scene's default query
   std::vector<double> goal;
+  std::vector<double> goalPose;      ///< --goal-pose: an arm's goal as x y z qx qy qz qw of its tool
+  std::vector<double> approachAxis;  ///< --approach-axis: the tool axis whose roll is free; empty = none
   std::string planner;     ///< empty = the server's default
   unsigned instances = 0;  ///< 0 = the server's default
   double timeBudget = 10.0;

@@ -32,6 +32,9 @@ msg::PlanRequest toRequest(const CliArguments& args) {
   request.planner = args.planner;
   request.start = args.start;
   request.goal = args.goal;
+  // Checked when the arguments were parsed: this only converts.
+  if (!args.goalPose.empty())
+    request.goalPose = poseTargetFromValues(args.goalPose, args.approachAxis, 0.0, 0.0, "--goal-pose");
   request.instances = args.instances;
   request.timeBudget = args.timeBudget;
   request.objective = msg::objectiveFromString(args.objective).value_or(Objective::LENGTH);

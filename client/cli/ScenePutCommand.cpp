@@ -20,7 +20,7 @@ std::size_t triangleCount(const SceneDescription& scene) {
 int runScenePut(const CliArguments& args, std::ostream& out, std::ostream& err) {
   SceneDescription scene;
   try {
-    scene = loadSceneSource(args.sceneSpec, args.sceneName);
+    scene = loadSceneSource(args.sceneSpec, args.sceneName, {args.environmentFiles, args.toolLink});
     scene.validate();
   } catch (const std::exception& e) {
     err << "rmpd: scene '" << args.sceneSpec << "': " << e.what() << '\n';

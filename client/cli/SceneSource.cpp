@@ -1,9 +1,14 @@
 #include "client/cli/SceneSource.h"
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
 
-#include "common/problems/SceneLoader.h"
+#include "common/arms/UrdfLoader.h"
 #include "common/files/SceneManifest.h"
+#include "common/geometry/MeshLoader.h"
+#include "common/problems/SceneLoader.h"
 
 namespace rmpd {
 
@@ -15,6 +20,25 @@ bool isManifest(const std::string& spec) {
   return std::filesystem::path(spec).extension() == ".pbtxt";
 }
 
+bool isUrdf(const std::string& spec) { return std::filesystem::path(spec).extension() == ".urdf"; }
+
+SceneDescription loadArmScene(const std::string& urdfFile, const ArmSceneFiles& files) {
+  std::ifstream in(urdfFile);
+  if (!in) throw std::runtime_error("cannot read the URDF '" + urdfFile + "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  SceneDescription scene;
+  scene.space = SpaceKind::JOINTS;
+  scene.armUrdf = text.str();
+  scene.toolLink = files.toolLink;
+  for (const auto& file : files.environment) scene.environment.append(loadMesh(file));
+  // As a server will build it: from the text alone, reading no file.
+  const ArmModel arm = armFromUrdf(scene.armUrdf, "", "'" + urdfFile + "'");
+  if (arm.linkIndex(files.toolLink) < 0)
+    throw std::invalid_argument("the URDF '" + urdfFile + "' has no link '" + files.toolLink + "' for --tool");
+  return scene;
+}
+
 }  // namespace
 
 std::string defaultSceneName(const std::string& spec) {
@@ -22,12 +46,14 @@ std::string defaultSceneName(const std::string& spec) {
   return std::filesystem::path(spec).stem().string();
 }
 
-SceneDescription loadSceneSource(const std::string& spec, const std::string& name) {
-  SceneDescription scene = isManifest(spec) ? loadSceneManifest(spec) : loadScene(spec);
+SceneDescription loadSceneSource(const std::string& spec, const std::string& name, const ArmSceneFiles& arm) {
+  SceneDescription scene = isUrdf(spec)       ? loadArmScene(spec, arm)
+                           : isManifest(spec) ? loadSceneManifest(spec)
+                                              : loadScene(spec);
   // A manifest names its scene itself (its stem by default); --name overrides every source.
   if (!name.empty()) {
     scene.name = name;
-  } else if (!isManifest(spec)) {
+  } else if (!isManifest(spec)) {  // an arm's too: a URDF's robot name is not the scene's
     scene.name = defaultSceneName(spec);
   }
   return scene;

@@ -127,6 +127,9 @@ class Builder {
   }
 
   std::shared_ptr<const fcl::CollisionGeometryd> meshShape(const urdf::Mesh& mesh, const std::string& linkName) const {
+    if (baseDir_.empty())
+      fail("link '" + linkName + "' names the mesh '" + mesh.filename +
+           "', but no mesh files may be read here, and meshes do not travel with a scene to a server yet: give its links boxes, cylinders or spheres");
     std::string file = mesh.filename;
     if (file.rfind("package://", 0) == 0)
       fail("link '" + linkName + "' names the mesh '" + file +

@@ -9,6 +9,7 @@ add_library(rmpd_core
   MotionKey.cpp
   MotionPiece.cpp
   OccupancyGrid.cpp
+  PoseTarget.cpp
   Problem.cpp
   SceneDescription.cpp
   SeededStateSampler.cpp

@@ -11,6 +11,7 @@ target_link_libraries(rmpd_files_proto PUBLIC protobuf::libprotobuf)
 set_target_properties(rmpd_files_proto PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_library(rmpd_files
+  QueryProto.cpp
   SceneManifest.cpp
   SceneStoreFile.cpp
 )

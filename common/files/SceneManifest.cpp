@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/files/QueryProto.h"
 #include "common/geometry/MeshLoader.h"
 #include "common/problems/SceneLoader.h"
 #include "scene_store.pb.h"
@@ -39,6 +40,14 @@ std::vector<double> values(const google::protobuf::RepeatedField<double>& field)
   return std::vector<double>(field.begin(), field.end());
 }
 
+std::string readTextFile(const std::string& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + what + " '" + path + "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 }  // namespace
 
 SceneDescription sceneFromManifest(const std::string& text, const fs::path& baseDir, const std::string& what,
@@ -56,10 +65,21 @@ SceneDescription sceneFromManifest(const std::string& text, const fs::path& base
 
   const std::string spaceText = manifest.space().empty() ? "SE3" : manifest.space();
   const auto space = spaceKindFromString(spaceText);
-  if (!space) throw fail("unknown space '" + spaceText + "' (expected SE3, SE2 or R2)");
+  if (!space) throw fail("unknown space '" + spaceText + "' (expected SE3, SE2, R2 or joints)");
 
   SceneDescription scene;
-  if (*space == SpaceKind::R2) {
+  if (*space == SpaceKind::JOINTS) {
+    if (manifest.arm_urdf().empty()) throw fail("space joints needs the arm's URDF (arm_urdf)");
+    if (manifest.environment_size() == 0) throw fail("no environment mesh file is named");
+    if (manifest.robot_size() > 0 || !manifest.bitmap().empty())
+      throw fail("space joints is an arm: its links are its URDF's, robot meshes and bitmaps do not apply");
+    scene.space = SpaceKind::JOINTS;
+    for (const auto& file : manifest.environment()) scene.environment.append(loadMesh(resolved(baseDir, file)));
+    const std::string urdf = resolved(baseDir, manifest.arm_urdf());
+    scene.armUrdf = readTextFile(urdf, "scene manifest " + what + " arm_urdf");
+    scene.armDirectory = fs::path(urdf).parent_path().string();
+    scene.toolLink = manifest.tool_link();
+  } else if (*space == SpaceKind::R2) {
     if (manifest.bitmap().empty()) throw fail("space R2 needs a bitmap (a .pgm/.ppm/.pbm image)");
     if (manifest.environment_size() > 0 || manifest.robot_size() > 0)
       throw fail("space R2 is a point robot on a bitmap: environment and robot meshes do not apply");
@@ -88,8 +108,7 @@ SceneDescription sceneFromManifest(const std::string& text, const fs::path& base
     scene.lowerBounds = values(manifest.bounds().lower());
     scene.upperBounds = values(manifest.bounds().upper());
   }
-  if (manifest.has_default_query())
-    scene.defaultQuery = Query{values(manifest.default_query().start()), values(manifest.default_query().goal())};
+  if (manifest.has_default_query()) scene.defaultQuery = queryFromProto(manifest.default_query(), what + " default query");
   try {
     scene.validate();
   } catch (const std::invalid_argument& e) {
@@ -99,12 +118,9 @@ SceneDescription sceneFromManifest(const std::string& text, const fs::path& base
 }
 
 SceneDescription loadSceneManifest(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read scene manifest '" + path + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
+  const std::string text = readTextFile(path, "scene manifest");
   const fs::path file(path);
-  return sceneFromManifest(text.str(), file.parent_path(), "'" + path + "'", file.stem().string());
+  return sceneFromManifest(text, file.parent_path(), "'" + path + "'", file.stem().string());
 }
 
 }  // namespace rmpd

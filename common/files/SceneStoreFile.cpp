@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "common/files/QueryProto.h"
 #include "scene_store.pb.h"
 
 namespace rmpd {
@@ -56,7 +57,7 @@ store::Space toProto(SpaceKind space) {
     case SpaceKind::SE2:
       return store::SPACE_SE2;
     case SpaceKind::JOINTS:
-      throw std::invalid_argument("an arm's scene (joints) cannot be stored yet: the store keeps rigid bodies and bitmaps");
+      return store::SPACE_JOINTS;
     case SpaceKind::SE3:
       break;
   }
@@ -71,6 +72,8 @@ SpaceKind fromProto(store::Space space, const std::string& what) {
       return SpaceKind::SE2;
     case store::SPACE_SE3:
       return SpaceKind::SE3;
+    case store::SPACE_JOINTS:
+      return SpaceKind::JOINTS;
     default:
       break;
   }
@@ -107,10 +110,9 @@ std::string encodeStoredScene(const VersionedScene& scene) {
   for (const auto& part : d.robot) toProto(part, *data.add_robot());
   data.mutable_lower_bounds()->Add(d.lowerBounds.begin(), d.lowerBounds.end());
   data.mutable_upper_bounds()->Add(d.upperBounds.begin(), d.upperBounds.end());
-  if (d.defaultQuery) {
-    data.mutable_default_query()->mutable_start()->Add(d.defaultQuery->start.begin(), d.defaultQuery->start.end());
-    data.mutable_default_query()->mutable_goal()->Add(d.defaultQuery->goal.begin(), d.defaultQuery->goal.end());
-  }
+  if (d.defaultQuery) queryToProto(*d.defaultQuery, *data.mutable_default_query());
+  data.set_arm_urdf(d.armUrdf);
+  data.set_tool_link(d.toolLink);
   std::string bytes;
   if (!stored.SerializeToString(&bytes)) throw std::runtime_error("scene '" + d.name + "' could not be serialised");
   return bytes;
@@ -141,8 +143,9 @@ VersionedScene decodeStoredScene(const std::string& bytes, const std::string& wh
     d.robot.push_back(fromProto(data.robot(i), what + " robot part " + std::to_string(i)));
   d.lowerBounds = copied(data.lower_bounds());
   d.upperBounds = copied(data.upper_bounds());
-  if (data.has_default_query())
-    d.defaultQuery = Query{copied(data.default_query().start()), copied(data.default_query().goal())};
+  if (data.has_default_query()) d.defaultQuery = queryFromProto(data.default_query(), what + " default query");
+  d.armUrdf = data.arm_urdf();
+  d.toolLink = data.tool_link();
   return scene;
 }
 

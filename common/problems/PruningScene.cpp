@@ -37,8 +37,6 @@ PoseTarget cutPose(const Shoot& shoot) {
   target.pose.linear().col(0) = approach;
   target.pose.linear().col(1) = side;
   target.pose.linear().col(2) = approach.cross(side);
-  target.positionTolerance = 1e-3;
-  target.angleTolerance = 1e-2;
   target.approachRollFree = true;
   target.approachAxis = Eigen::Vector3d::UnitX();
   return target;

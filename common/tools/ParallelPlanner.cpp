@@ -1,6 +1,7 @@
 #include "common/tools/ParallelPlanner.h"
 
 #include <ompl/base/goals/GoalState.h>
+#include <ompl/base/goals/GoalStates.h>
 #include <ompl/geometric/PathGeometric.h>
 
 #include <atomic>
@@ -194,17 +195,29 @@ std::vector<Instance> buildInstances(const Problem& problem, const Query& query,
 /** INVALID_START or INVALID_GOAL, saying why, when the query's start or goal is not usable
  * (EndpointValidity); checked once, on the first instance, so that every planner reports them the
  * same way. Nothing when both are usable. */
+/** Why the goal of `pdef` cannot be planned to, empty when it can (or when it is not given by
+ * states, and its planners judge it): a goal state, or every one of several (an arm's pose goal). */
+std::string goalProblem(const ob::SpaceInformation& si, const ob::ProblemDefinition& pdef) {
+  const auto usable = firstUsableGoalState(si, pdef);
+  if (!usable || *usable != nullptr) return {};
+  const ob::Goal* goal = pdef.getGoal().get();
+  if (const auto* single = dynamic_cast<const ob::GoalState*>(goal)) return "goal " + endpointProblem(si, single->getState());
+  const auto& several = *goal->as<ob::GoalStates>();
+  if (several.getStateCount() == 0) return "the goal pose has no valid inverse kinematics solution";
+  return "none of the goal pose's " + std::to_string(several.getStateCount()) +
+         " inverse kinematics solutions is usable: the first " + endpointProblem(si, several.getState(0));
+}
+
 std::optional<PlanOutcome> endpointFailure(const Problem& problem, const Instance& first) {
   const ob::State* start = first.pdef->getStartState(0);
-  const ob::State* goal = first.pdef->getGoal()->as<ob::GoalState>()->getState();
   PlanOutcome outcome;
   std::string problemText = endpointProblem(*first.si, start);
   if (!problemText.empty()) {
     outcome.status = ob::PlannerStatus::INVALID_START;
     outcome.message = "start " + problemText;
-  } else if (!(problemText = endpointProblem(*first.si, goal)).empty()) {
+  } else if (!(problemText = goalProblem(*first.si, *first.pdef)).empty()) {
     outcome.status = ob::PlannerStatus::INVALID_GOAL;
-    outcome.message = "goal " + problemText;
+    outcome.message = problemText;
   } else {
     return std::nullopt;
   }

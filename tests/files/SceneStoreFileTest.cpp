@@ -36,13 +36,23 @@ void expectSameScene(const VersionedScene& a, const VersionedScene& b) {
   if (x.defaultQuery) {
     EXPECT_EQ(x.defaultQuery->start, y.defaultQuery->start);
     EXPECT_EQ(x.defaultQuery->goal, y.defaultQuery->goal);
+    ASSERT_EQ(x.defaultQuery->goalPose.has_value(), y.defaultQuery->goalPose.has_value());
+    if (const auto& pose = x.defaultQuery->goalPose) {
+      // Stored as a quaternion: the rotation comes back to rounding.
+      EXPECT_TRUE(pose->pose.isApprox(y.defaultQuery->goalPose->pose, 1e-12));
+      EXPECT_EQ(pose->positionTolerance, y.defaultQuery->goalPose->positionTolerance);
+      EXPECT_EQ(pose->angleTolerance, y.defaultQuery->goalPose->angleTolerance);
+      EXPECT_EQ(pose->approachRollFree, y.defaultQuery->goalPose->approachRollFree);
+      EXPECT_EQ(pose->approachAxis, y.defaultQuery->goalPose->approachAxis);
+    }
   }
+  EXPECT_EQ(x.armUrdf, y.armUrdf);
+  EXPECT_EQ(x.toolLink, y.toolLink);
 }
 
 TEST(SceneStoreFileTest, EncodesAndDecodesEveryBuiltinSceneExactly) {
   for (const auto& name : builtinSceneNames()) {
     SCOPED_TRACE(name);
-    if (name == "pruning") continue;  // TODO(arms on the wire)
     const VersionedScene scene{builtinScene(name), 42};
     expectSameScene(decodeStoredScene(encodeStoredScene(scene), name), scene);
   }

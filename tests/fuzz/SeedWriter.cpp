@@ -120,7 +120,6 @@ rmpd::msg::Scene seedScene(const std::string& name) {
 
 void writeSceneSeeds(const fs::path& storedDir, const fs::path& wireDir) {
   for (const std::string& name : rmpd::builtinSceneNames()) {
-    if (name == "pruning") continue;  // TODO(arms on the wire)
     const rmpd::msg::Scene scene = seedScene(name);
     writeFile(storedDir / (name + ".scene"), rmpd::encodeStoredScene(scene));
     writeFile(wireDir / (name + ".cdr"), rmpd::fuzz::cdrOf(scene));

@@ -24,7 +24,7 @@ add_executable(test_integration
   ViewerTest.cpp
   WalledOffScene.cpp
 )
-target_link_libraries(test_integration PRIVATE rmpd::client rmpd::cli rmpd::problems rmpd::benchmarks rmpd::tools nlohmann_json::nlohmann_json GTest::gtest_main rmpd_warnings)
+target_link_libraries(test_integration PRIVATE rmpd::client rmpd::cli rmpd::problems rmpd::arms rmpd::benchmarks rmpd::tools nlohmann_json::nlohmann_json GTest::gtest_main rmpd_warnings)
 target_compile_definitions(test_integration PRIVATE
   RMPD_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   RMPD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

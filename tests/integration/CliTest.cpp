@@ -74,6 +74,18 @@ TEST(CliArguments, ParsesEveryPlanOption) {
   EXPECT_EQ(a.outFile, "p.path");
 }
 
+TEST(CliArguments, ParsesAnArmsScenePutAndPoseGoal) {
+  const auto put = parseCliArguments({"scene", "put", "arm.urdf", "--environment", "tree.stl", "--environment",
+                                      "wire.obj", "--tool", "ee_link"});
+  EXPECT_EQ(put.environmentFiles, (std::vector<std::string>{"tree.stl", "wire.obj"}));
+  EXPECT_EQ(put.toolLink, "ee_link");
+  const auto plan = parseCliArguments({"plan", "--scene", "arm", "--start", "0 0 0 0 0 0", "--goal-pose",
+                                       "0.4 0 0.3 0 0 0 1", "--approach-axis", "1 0 0"});
+  EXPECT_EQ(plan.goalPose, (std::vector<double>{0.4, 0, 0.3, 0, 0, 0, 1}));
+  EXPECT_EQ(plan.approachAxis, (std::vector<double>{1, 0, 0}));
+  EXPECT_TRUE(plan.goal.empty());
+}
+
 TEST(CliArguments, ParsesStatus) {
   const auto a = parseCliArguments({"--domain", "9", "status", "--json"});
   EXPECT_EQ(a.command, CliArguments::Command::STATUS);
@@ -111,8 +123,21 @@ TEST(CliArguments, NamesTheProblemInEveryUsageError) {
   EXPECT_NE(usageMessage({"scene"}).find("scene needs a sub-command"), std::string::npos);
   EXPECT_NE(usageMessage({"scene", "get", "x"}).find("unknown scene sub-command"), std::string::npos);
   EXPECT_NE(usageMessage({"plan"}).find("--scene"), std::string::npos);
-  EXPECT_NE(usageMessage({"plan", "--scene", "s", "--start", "1 2"}).find("both --start and --goal"),
+  EXPECT_NE(usageMessage({"plan", "--scene", "s", "--start", "1 2"}).find("give --start and a goal"),
             std::string::npos);
+  EXPECT_NE(usageMessage({"plan", "--scene", "s", "--start", "0 0", "--goal", "1 1", "--goal-pose", "0 0 0 0 0 0 1"})
+                .find("--goal or --goal-pose, not both"),
+            std::string::npos);
+  EXPECT_NE(usageMessage({"plan", "--scene", "s", "--start", "0 0", "--goal-pose", "0 0 0 0 0 0"}).find("a pose needs 7"),
+            std::string::npos);
+  EXPECT_NE(usageMessage({"plan", "--scene", "s", "--start", "0", "--goal-pose", "0 0 0 0 0 0 0"}).find("zero quaternion"),
+            std::string::npos);
+  EXPECT_NE(usageMessage({"plan", "--scene", "s", "--start", "0", "--goal", "1", "--approach-axis", "1 0 0"})
+                .find("--approach-axis goes with --goal-pose"),
+            std::string::npos);
+  EXPECT_NE(usageMessage({"scene", "put", "builtin:wallhole", "--tool", "ee"}).find("go with an arm's FILE.urdf"),
+            std::string::npos);
+  EXPECT_NE(usageMessage({"scene", "put", "arm.urdf", "--tool", "ee"}).find("--environment MESH"), std::string::npos);
   EXPECT_NE(usageMessage({"plan", "--scene", "s", "--start", "1 a", "--goal", "1 2"}).find("'a'"),
             std::string::npos);
   EXPECT_NE(

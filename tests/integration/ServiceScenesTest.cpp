@@ -8,6 +8,8 @@
 
 #include "common/tools/MatrixPathFile.h"
 #include "client/cli/SceneSource.h"
+#include "common/arms/ArmScene.h"
+#include "common/arms/Ur5Arm.h"
 #include "common/problems/ProblemBuilder.h"
 #include "common/problems/SceneLoader.h"
 #include "tests/integration/Json.h"
@@ -86,6 +88,11 @@ void uploadAndPlan(Service& service, const std::string& spec, const std::string&
   EXPECT_EQ(rmpd::test::checkPath(*problem, path, start.empty() ? scene.defaultQuery->start : start,
                                   goal.empty() ? scene.defaultQuery->goal : goal, 4, 1e-4),
             "");
+  // An arm's goal is a pose of its tool: the path ends where the tool meets it.
+  if (const auto& target = scene.defaultQuery->goalPose; target && !path.empty()) {
+    const auto& arm = dynamic_cast<const rmpd::ArmScene&>(*problem->scene());
+    EXPECT_TRUE(arm.ik().error(*target, path.back()).meets(*target)) << "the path's end misses the goal pose";
+  }
 }
 
 TEST(ServiceScenes, UploadAndPlanOnEveryBuiltinScene) {
@@ -93,7 +100,6 @@ TEST(ServiceScenes, UploadAndPlanOnEveryBuiltinScene) {
   service.startServer(2);
   for (const auto& name : rmpd::builtinSceneNames()) {
     SCOPED_TRACE(name);
-    if (name == "pruning") continue;  // TODO(arms on the wire)
     uploadAndPlan(service, "builtin:" + name, name, 20.0);
   }
 }
@@ -129,6 +135,51 @@ TEST(ServiceScenes, UploadAndPlanOnAProtobufTextManifest) {
                 "default_query { start: [2, 2, 5, 0, 0, 0, 1] goal: [8, 2, 5, 0, 0, 0, 1] }\n";
   }
   uploadAndPlan(service, dir + "/room.pbtxt", "room", 20.0);
+}
+
+TEST(ServiceScenes, UploadAndPlanAnArmFromItsUrdfToAPoseGoal) {
+  Service service(197, "arm-urdf");
+  service.startServer(2);
+  // UR5 beside a post; from a folded configuration to the tool pose of one on the post's other side.
+  const std::string dir = service.workDir();
+  {
+    std::ofstream urdf(dir + "/ur5.urdf");
+    urdf << rmpd::ur5Urdf();
+    std::ofstream post(dir + "/post.obj");
+    writeBox(post, 0, 0.35, -0.05, -0.6, 0.45, 0.05, 0.9);
+  }
+  const std::vector<double> start = {0.0, -2.0, 2.2, -1.77, -1.5708, 0.0};
+  const std::vector<double> goalJoints = {2.2, -1.2, 1.5, -1.8, -1.5708, 0.0};
+  rmpd::SceneDescription local = rmpd::loadSceneSource(dir + "/ur5.urdf", "arm", {{dir + "/post.obj"}, "ee_link"});
+  const auto problem = rmpd::buildProblem(local);
+  const auto& arm = dynamic_cast<const rmpd::ArmScene&>(*problem->scene());
+  ASSERT_TRUE(arm.isCollisionFree(start));
+  ASSERT_TRUE(arm.isCollisionFree(goalJoints));
+  rmpd::PoseTarget target;
+  target.pose = arm.arm().linkPoses(goalJoints)[static_cast<std::size_t>(arm.toolLink())];
+  const std::vector<double> pose = rmpd::poseValues(target);
+
+  const auto put = service.cli({"scene", "put", dir + "/ur5.urdf", "--name", "arm", "--environment", dir + "/post.obj",
+                                "--tool", "ee_link", "--wait", "60"},
+                               120.0);
+  ASSERT_EQ(put.exitCode, 0) << put.out << put.err << "\nserver log:\n" << service.serverLog();
+  const auto plan = service.cli({"plan", "--scene", "arm", "--instances", "2", "--time", "20", "--seed", "3", "--json",
+                                 "--start", valuesText(start), "--goal-pose", valuesText(pose)},
+                                80.0);
+  ASSERT_EQ(plan.exitCode, 0) << plan.out << plan.err << "\nserver log:\n" << service.serverLog();
+  const Json json = rmpd::test::parseJson(plan.out);
+  ASSERT_EQ(json.at("status").get<std::string>(), "SOLVED") << json.at("message").get<std::string>();
+  const auto path = pathOf(json);
+  EXPECT_EQ(rmpd::test::checkPath(*problem, path, start, {}, 4, 1e-4), "");
+  ASSERT_FALSE(path.empty());
+  EXPECT_TRUE(arm.ik().error(target, path.back()).meets(target)) << "the path's end misses the goal pose";
+
+  // A goal pose for a rigid body's scene is refused by name.
+  ASSERT_EQ(service.cli({"scene", "put", "builtin:wallhole"}, 120.0).exitCode, 0) << service.serverLog();
+  const auto wrong = service.cli({"plan", "--scene", "wallhole", "--json", "--start", "0 0 0 0 0 0 1", "--goal-pose",
+                                  valuesText(pose)},
+                                 60.0);
+  EXPECT_NE(wrong.out.find("only an arm's scene (joints) takes one"), std::string::npos) << wrong.out << wrong.err;
 }
 
 TEST(ServiceScenes, StatusListsTheServerAndItsScenes) {

@@ -40,7 +40,6 @@ msg::PlanResult solvedResult() {
 TEST(CdrBoundsTest, WhatAWriterSendsPasses) {
   for (const auto& name : builtinSceneNames()) {
     SCOPED_TRACE(name);
-    if (name == "pruning") continue;  // TODO(arms on the wire)
     EXPECT_EQ(violationOf<msg::Scene>(fuzz::cdrOf(msg::Scene{builtinScene(name), 1})), "");
   }
   msg::PlanRequest request;

@@ -2,6 +2,7 @@
 // use), core conversions, and the one failure -> status mapping.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
 
@@ -13,6 +14,17 @@
 namespace rmpd {
 namespace {
 
+/** The message of what `convert` throws (std::invalid_argument), empty when it throws nothing. */
+template <class F>
+std::string thrownMessage(F&& convert) {
+  try {
+    convert();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return {};
+}
+
 template <class M>
 M throughWire(const M& message) {
   const typename wire::Traits<M>::OwnedWire owned(message);
@@ -22,7 +34,6 @@ M throughWire(const M& message) {
 TEST(WireConversionTest, ScenesSurviveTheWire) {
   for (const auto& name : builtinSceneNames()) {
     SCOPED_TRACE(name);
-    if (name == "pruning") continue;  // TODO(arms on the wire)
     const msg::Scene scene{builtinScene(name), 7};
     const msg::Scene back = throughWire(scene);
     EXPECT_EQ(back.version, 7u);
@@ -34,8 +45,50 @@ TEST(WireConversionTest, ScenesSurviveTheWire) {
     EXPECT_EQ(back.description.bitmap.occupied, scene.description.bitmap.occupied);
     EXPECT_EQ(back.description.lowerBounds, scene.description.lowerBounds);
     ASSERT_EQ(back.description.defaultQuery.has_value(), scene.description.defaultQuery.has_value());
+    EXPECT_EQ(back.description.armUrdf, scene.description.armUrdf);
+    EXPECT_EQ(back.description.toolLink, scene.description.toolLink);
+    if (const auto& pose = scene.description.defaultQuery->goalPose) {
+      ASSERT_TRUE(back.description.defaultQuery->goalPose.has_value());
+      EXPECT_TRUE(back.description.defaultQuery->goalPose->pose.isApprox(pose->pose, 1e-12));
+      EXPECT_EQ(back.description.defaultQuery->goalPose->approachRollFree, pose->approachRollFree);
+    }
     EXPECT_NO_THROW(back.description.validate());
   }
+}
+
+TEST(WireConversionTest, AGoalPoseSurvivesTheWireAndAMalformedOneIsRejectedByName) {
+  msg::PlanRequest request;
+  request.clientId = "arm-1";
+  request.scene = "pruning";
+  request.start = std::vector<double>(6, 0.0);
+  PoseTarget target;
+  target.pose.translation() = Eigen::Vector3d(0.4, -0.1, 0.3);
+  target.pose.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  target.positionTolerance = 2e-3;
+  target.angleTolerance = 0.05;
+  target.approachRollFree = true;
+  target.approachAxis = Eigen::Vector3d::UnitX();
+  request.goalPose = target;
+  const msg::PlanRequest back = throughWire(request);
+  ASSERT_TRUE(back.goalPose.has_value());
+  EXPECT_TRUE(back.goalPose->pose.isApprox(target.pose, 1e-12));
+  EXPECT_EQ(back.goalPose->positionTolerance, 2e-3);
+  EXPECT_EQ(back.goalPose->angleTolerance, 0.05);
+  EXPECT_TRUE(back.goalPose->approachRollFree);
+  EXPECT_EQ(back.goalPose->approachAxis, Eigen::Vector3d::UnitX());
+  EXPECT_FALSE(throughWire(msg::PlanRequest{}).goalPose.has_value()) << "no pose: a goal state";
+
+  const wire::Traits<msg::PlanRequest>::OwnedWire owned(request);
+  rmpd_wire_PlanRequest bad = *owned.get();
+  bad.goal_pose._length = 6;
+  EXPECT_NE(thrownMessage([&] { wire::Traits<msg::PlanRequest>::fromWire(bad); }).find("a pose needs 7"), std::string::npos);
+  bad = *owned.get();
+  bad.goal_approach_axis._length = 2;
+  EXPECT_NE(thrownMessage([&] { wire::Traits<msg::PlanRequest>::fromWire(bad); }).find("approach axis has 2 values"), std::string::npos);
+  double zero[7] = {0, 0, 0, 0, 0, 0, 0};
+  bad = *owned.get();
+  bad.goal_pose._buffer = zero;
+  EXPECT_NE(thrownMessage([&] { wire::Traits<msg::PlanRequest>::fromWire(bad); }).find("zero quaternion"), std::string::npos);
 }
 
 TEST(WireConversionTest, MalformedWireScenesAreRejectedWithTheProblem) {
