@@ -34,16 +34,18 @@ ViewerPath viewerPath(const Problem& problem, const std::string& file) {
 int runView(const CliArguments& args, std::ostream& out, std::ostream& err) {
   SceneDescription scene;
   std::vector<ViewerPath> paths;
+  std::string page;
   try {
     scene = loadSceneSource(args.sceneSpec);
     const ProblemPtr problem = buildProblem(scene);
     for (const auto& file : args.pathFiles) paths.push_back(viewerPath(*problem, file));
+    page = viewerHtml(scene, paths);
   } catch (const std::exception& e) {
     err << "rmpd: " << e.what() << '\n';
     return CLI_BAD_INPUT;
   }
   std::ofstream html(args.outFile, std::ios::binary | std::ios::trunc);
-  html << viewerHtml(scene, paths);
+  html << page;
   html.close();
   if (!html) {
     err << "rmpd: cannot write " << args.outFile << '\n';

@@ -5,8 +5,13 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
+
+#include "common/arms/ArmMeshes.h"
+#include "common/arms/UrdfLoader.h"
 
 namespace rmpd {
 
@@ -115,14 +120,50 @@ class Panel {
   double height_ = 0.0;
 };
 
-void drawPath(std::ostringstream& svg, const Panel& panel, SpaceKind space,
+/** What a path draws: the point that traces it (a rigid robot's origin, an arm's tool), and the
+ * robot's triangles in the world at a state. */
+class RobotDrawing {
+ public:
+  explicit RobotDrawing(const SceneDescription& scene) : scene_(scene) {
+    if (scene.space != SpaceKind::JOINTS) return;
+    arm_ = std::make_unique<ArmModel>(armFromUrdf(scene.armUrdf, scene.armDirectory, "scene '" + scene.name + "' arm"));
+    meshes_ = linkMeshes(*arm_);
+    tool_ = arm_->linkIndex(scene.toolLink);
+  }
+
+  std::size_t stateDimension() const { return arm_ ? arm_->dimension() : rmpd::stateDimension(scene_.space); }
+
+  Eigen::Vector3d point(const std::vector<double>& s) const {
+    if (!arm_) return poseOf(scene_.space, s).translation();
+    return arm_->linkPoses(s)[static_cast<std::size_t>(std::max(tool_, 0))].translation();
+  }
+
+  /** The robot's parts at `s` and the pose to draw each at. */
+  std::vector<std::pair<TriangleMesh, Eigen::Isometry3d>> parts(const std::vector<double>& s) const {
+    std::vector<std::pair<TriangleMesh, Eigen::Isometry3d>> out;
+    if (arm_) {
+      out.emplace_back(posedArmMesh(*arm_, meshes_, s), Eigen::Isometry3d::Identity());
+      return out;
+    }
+    for (const auto& part : scene_.robot) out.emplace_back(part, poseOf(scene_.space, s));
+    return out;
+  }
+
+ private:
+  const SceneDescription& scene_;
+  std::unique_ptr<ArmModel> arm_;
+  std::vector<TriangleMesh> meshes_;
+  int tool_ = -1;
+};
+
+void drawPath(std::ostringstream& svg, const Panel& panel, const RobotDrawing& robot,
               const std::vector<std::vector<double>>& path) {
   if (path.empty()) return;
   svg << "<polyline fill=\"none\" stroke=\"#d62728\" stroke-width=\"2\" points=\"";
-  for (const auto& s : path) svg << panel.point(poseOf(space, s).translation()) << ' ';
+  for (const auto& s : path) svg << panel.point(robot.point(s)) << ' ';
   svg << "\"/>\n";
   const auto marker = [&](const std::vector<double>& s, const char* colour) {
-    const Eigen::Vector3d p = poseOf(space, s).translation();
+    const Eigen::Vector3d p = robot.point(s);
     svg << "<circle cx=\"" << num(panel.x(p)) << "\" cy=\"" << num(panel.y(p)) << "\" r=\"5\" fill=\""
         << colour << "\"/>\n";
   };
@@ -130,30 +171,30 @@ void drawPath(std::ostringstream& svg, const Panel& panel, SpaceKind space,
   marker(path.back(), "#1f77b4");
 }
 
-void drawRobot(std::ostringstream& svg, const Panel& panel, const SceneDescription& scene,
+void drawRobot(std::ostringstream& svg, const Panel& panel, const RobotDrawing& robot,
                const std::vector<std::vector<double>>& path) {
-  if (path.empty() || scene.robot.empty()) return;
+  if (path.empty()) return;
   const int poses = std::min<int>(kRobotPoses, static_cast<int>(path.size()));
   for (int k = 0; k < poses; ++k) {
     const std::size_t i = poses == 1 ? 0 : static_cast<std::size_t>(k) * (path.size() - 1) / (poses - 1);
-    const Eigen::Isometry3d pose = poseOf(scene.space, path[i]);
-    for (const auto& part : scene.robot)
+    for (const auto& [part, pose] : robot.parts(path[i]))
       panel.triangles(svg, part, pose,
                       "fill=\"#ff7f0e\" fill-opacity=\"0.25\" stroke=\"#ff7f0e\" stroke-width=\"0.3\"");
   }
 }
 
-void checkPath(const SceneDescription& scene, const std::vector<std::vector<double>>& path) {
+void checkPath(const SceneDescription& scene, const RobotDrawing& robot,
+               const std::vector<std::vector<double>>& path) {
   for (std::size_t i = 0; i < path.size(); ++i)
-    if (path[i].size() != stateDimension(scene.space))
-      throw std::invalid_argument("path state " + std::to_string(i) + " has " +
-                                  std::to_string(path[i].size()) + " values, " + toString(scene.space) +
-                                  " needs " + std::to_string(stateDimension(scene.space)));
+    if (path[i].size() != robot.stateDimension())
+      throw std::invalid_argument("path state " + std::to_string(i) + " has " + std::to_string(path[i].size()) +
+                                  " values, " + toString(scene.space) + " needs " +
+                                  std::to_string(robot.stateDimension()));
 }
 
 /** The extent to draw: the scene's bounds when given, else the obstacles', grown by the path. */
-void extent(const SceneDescription& scene, const std::vector<std::vector<double>>& path, Eigen::Vector3d& lo,
-            Eigen::Vector3d& hi) {
+void extent(const SceneDescription& scene, const RobotDrawing& robot, const std::vector<std::vector<double>>& path,
+            Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
   if (scene.space == SpaceKind::R2) {
     lo = {scene.bitmap.originX, scene.bitmap.originY, 0.0};
     hi = {scene.bitmap.originX + scene.bitmap.width * scene.bitmap.cellSize,
@@ -162,12 +203,18 @@ void extent(const SceneDescription& scene, const std::vector<std::vector<double>
     lo = scene.environment.boundsMin();
     hi = scene.environment.boundsMax();
   }
-  for (std::size_t i = 0; i < scene.lowerBounds.size() && i < 3; ++i) {
+  for (std::size_t i = 0; scene.space != SpaceKind::JOINTS && i < scene.lowerBounds.size() && i < 3; ++i) {
     lo[i] = std::min(lo[i], scene.lowerBounds[i]);
     hi[i] = std::max(hi[i], scene.upperBounds[i]);
   }
   for (const auto& s : path) {
-    const Eigen::Vector3d p = poseOf(scene.space, s).translation();
+    // An arm's whole body, not its tool alone: it reaches out of the obstacles' box.
+    for (const auto& [part, pose] : scene.space == SpaceKind::JOINTS ? robot.parts(s) : decltype(robot.parts(s)){})
+      for (const auto& v : part.vertices) {
+        lo = lo.cwiseMin(pose * v);
+        hi = hi.cwiseMax(pose * v);
+      }
+    const Eigen::Vector3d p = robot.point(s);
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   }
@@ -198,17 +245,19 @@ void drawBitmap(std::ostringstream& svg, const Panel& panel, const OccupancyGrid
 
 std::string renderPathSvg(const SceneDescription& scene, const std::vector<std::vector<double>>& path,
                           const std::string& title) {
-  checkPath(scene, path);
+  const RobotDrawing robot(scene);
+  checkPath(scene, robot, path);
   Eigen::Vector3d lo;
   Eigen::Vector3d hi;
-  extent(scene, path, lo, hi);
+  extent(scene, robot, path, lo, hi);
+  const bool threeD = scene.space == SpaceKind::SE3 || scene.space == SpaceKind::JOINTS;
 
   const double top = kMargin + 30.0;
   std::vector<Panel> panels;
   std::vector<std::string> labels;
   panels.emplace_back(0, 1, lo, hi, kMargin, top);
-  labels.emplace_back(scene.space == SpaceKind::SE3 ? "top view (x right, y up)" : "x right, y up");
-  if (scene.space == SpaceKind::SE3) {
+  labels.emplace_back(threeD ? "top view (x right, y up)" : "x right, y up");
+  if (threeD) {
     panels.emplace_back(0, 2, lo, hi, 2 * kMargin + panels[0].width(), top);
     labels.emplace_back("side view (x right, z up)");
   }
@@ -234,13 +283,14 @@ std::string renderPathSvg(const SceneDescription& scene, const std::vector<std::
     } else {
       panel.triangles(svg, scene.environment, Eigen::Isometry3d::Identity(),
                       "fill=\"#444\" fill-opacity=\"0.12\" stroke=\"none\"");
-      drawRobot(svg, panel, scene, path);
+      drawRobot(svg, panel, robot, path);
     }
-    drawPath(svg, panel, scene.space, path);
+    drawPath(svg, panel, robot, path);
   }
   svg << "<text x=\"" << num(kMargin) << "\" y=\"" << num(height - 12)
       << "\" font-family=\"sans-serif\" font-size=\"12\">"
-      << "green: start, blue: goal, red: path of the robot's origin"
+      << "green: start, blue: goal, red: path of the "
+      << (scene.space == SpaceKind::JOINTS ? "arm's tool" : "robot's origin")
       << (scene.space == SpaceKind::R2 ? "" : ", orange: robot poses") << "</text>\n";
   svg << "</svg>\n";
   return svg.str();

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <cstring>
 #include <sstream>
+#include <stdexcept>
 #include <string_view>
 
 #include <nlohmann/json.hpp>
@@ -121,6 +122,9 @@ std::string viewerNumber(double value) {
 }
 
 std::string viewerHtml(const SceneDescription& scene, const std::vector<ViewerPath>& paths) {
+  if (scene.space == SpaceKind::JOINTS)
+    throw std::invalid_argument("the 3D viewer draws rigid bodies and bitmaps, not arms yet: rmpd-render draws an arm's path (scene '" +
+                                scene.name + "')");
   std::string html(kHead);
   html += scriptSafe(sceneJson(scene, paths));
   html += "</script>\n<script>";

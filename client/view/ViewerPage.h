@@ -20,7 +20,8 @@ struct ViewerPath {
  * viewer/ and inlined: it opens from disk with no network): the environment and robot meshes (packed
  * as base64 float32 / uint32 arrays), each path as a polyline, the robot animated along the chosen
  * path with play/pause, a scrubber and a path picker, orbit/pan/zoom; a bitmap scene is drawn flat
- * with the robot as a dot. `#t=F` in the URL opens it paused at fraction F of the path. */
+ * with the robot as a dot. `#t=F` in the URL opens it paused at fraction F of the path. Throws
+ * std::invalid_argument for an arm's scene (JOINTS), which it does not draw yet (rmpd-render does). */
 std::string viewerHtml(const SceneDescription& scene, const std::vector<ViewerPath>& paths);
 
 /** A number as the viewer shows it beside a path: 6 significant digits. */

@@ -14,10 +14,9 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "common/arms/ArmMeshes.h"
 #include "common/arms/JointSpace.h"
 #include "common/arms/PoseGoal.h"
-#include "common/geometry/BoxMesh.h"
-#include "common/geometry/CylinderMesh.h"
 
 namespace ob = ompl::base;
 
@@ -106,34 +105,6 @@ std::vector<Eigen::Vector3d> surfacePoints(const fcl::CollisionGeometryd& shape,
   return points;
 }
 
-// Sides of the prisms that stand in for cylinders in distance queries.
-constexpr int kHullSides = 24;
-
-/** A mesh that holds `shape` (in the shape's frame): the box itself, a prism circumscribing a
- * cylinder, the cube round a sphere, a mesh's own triangles. Distances to it are never more than to
- * the shape, and FCL's distance between two BVHs (triangle pairs under RSS bounds) costs a fraction
- * of its distance between a primitive and a BVH (GJK per triangle). */
-TriangleMesh enclosingMesh(const fcl::CollisionGeometryd& shape) {
-  if (const auto* box = dynamic_cast<const fcl::Boxd*>(&shape)) return makeBox(-0.5 * box->side, 0.5 * box->side);
-  if (const auto* cylinder = dynamic_cast<const fcl::Cylinderd*>(&shape)) {
-    // A regular prism whose faces touch the cylinder: its corners lie at r / cos(pi / n).
-    const double radius = cylinder->radius / std::cos(M_PI / kHullSides);
-    return makeCylinder({0.0, 0.0, -0.5 * cylinder->lz}, {0.0, 0.0, 0.5 * cylinder->lz}, radius, kHullSides);
-  }
-  if (const auto* sphere = dynamic_cast<const fcl::Sphered*>(&shape))
-    return makeBox(Eigen::Vector3d::Constant(-sphere->radius), Eigen::Vector3d::Constant(sphere->radius));
-  if (const auto* mesh = dynamic_cast<const BvhModel*>(&shape)) {
-    TriangleMesh out;
-    for (int i = 0; i < mesh->num_vertices; ++i) out.vertices.push_back(mesh->vertices[i]);
-    for (int i = 0; i < mesh->num_tris; ++i) {
-      const fcl::Triangle& t = mesh->tri_indices[i];
-      out.triangles.emplace_back(static_cast<int>(t[0]), static_cast<int>(t[1]), static_cast<int>(t[2]));
-    }
-    return out;
-  }
-  throw std::invalid_argument("arm: a link shape of an unsupported kind");
-}
-
 /** FCL's exact distance between two shapes when below `cap`, else `cap`; 0 when they touch. FCL only
  * lowers the result's distance, and its BVH traversal prunes whatever lies beyond it. */
 double distanceBelow(const fcl::CollisionGeometryd& a, const Eigen::Isometry3d& poseA, const fcl::CollisionGeometryd& b,
@@ -176,16 +147,13 @@ ArmScene::ArmScene(std::shared_ptr<const ArmModel> arm, const TriangleMesh& envi
   linkPoints_.resize(links.size());
   linkRadii_.assign(links.size(), 0.0);
   linkHulls_.resize(links.size());
+  const std::vector<TriangleMesh> hulls = linkMeshes(*arm_);
   for (std::size_t l = 0; l < links.size(); ++l) {
-    TriangleMesh hull;
     for (const ArmShape& shape : links[l].shapes) {
       linkRadii_[l] = std::max(linkRadii_[l], shape.origin.translation().norm() + shapeRadius(*shape.geometry));
       for (const Eigen::Vector3d& p : surfacePoints(*shape.geometry, spacing)) linkPoints_[l].push_back(shape.origin * p);
-      TriangleMesh part = enclosingMesh(*shape.geometry);
-      for (Eigen::Vector3d& v : part.vertices) v = shape.origin * v;
-      hull.append(part);
     }
-    if (!hull.empty()) linkHulls_[l] = makeBvhModel(hull);
+    if (!hulls[l].empty()) linkHulls_[l] = makeBvhModel(hulls[l]);
   }
   computeSweepRadii();
 

@@ -41,7 +41,9 @@ struct ArmSceneOptions {
  * smallest of FCL's exact distances between each link and the environment and half of those between
  * the pairs of links that are checked against each other (each link of a pair moves by at most the
  * sweep bound, so their distance shrinks by at most twice it), each link measured as a mesh that
- * encloses its shapes (a cylinder's circumscribed prism), so never farther than the shapes are; sweepBound() is the bound of
+ * encloses its shapes (linkMeshes(): a cylinder's circumscribed prism), so never farther than the
+ * shapes are, and cheaper: FCL's distance between two BVHs prunes by RSS bounds and tests triangle
+ * pairs, its distance between a primitive and a BVH runs GJK per triangle; sweepBound() is the bound of
  * Schwarzer, Saha and Latombe (T-RO 2005) for a serial or tree-shaped arm: along a straight motion in
  * joint space no point moves farther than the sum over the joints of |dq_j| times the farthest any
  * point of the links it moves can be from its axis (for a prismatic joint, |dq_j| itself). That

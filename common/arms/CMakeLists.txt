@@ -3,6 +3,7 @@ find_package(urdfdom REQUIRED)
 add_library(rmpd_arms
   ArmCollisionChecker.cpp
   ArmIk.cpp
+  ArmMeshes.cpp
   ArmModel.cpp
   ArmScene.cpp
   JointSpace.cpp

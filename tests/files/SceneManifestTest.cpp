@@ -70,6 +70,42 @@ TEST_F(SceneManifestTest, LoadsMeshesRelativeToTheManifest) {
   EXPECT_EQ(scene.defaultQuery->goal[0], 12.0);
 }
 
+TEST_F(SceneManifestTest, LoadsAnArmItsEnvironmentAndAGoalPose) {
+  write("two-links.urdf", R"(<robot name="two">
+      <link name="base"/>
+      <link name="tool"><collision><geometry><box size="0.1 0.1 0.4"/></geometry></collision></link>
+      <joint name="turn" type="revolute"><parent link="base"/><child link="tool"/><axis xyz="0 0 1"/>
+        <limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+    </robot>)");
+  const std::string file = write("arm.pbtxt", R"(
+      space: "joints"
+      arm_urdf: "two-links.urdf"
+      tool_link: "tool"
+      environment: "meshes/box.obj"
+      default_query { start: [0.5] goal_pose { pose: [1, 0, 0, 0, 0, 0, 1] approach_axis: [0, 0, 1] } }
+  )");
+  const SceneDescription scene = loadSceneManifest(file);
+  EXPECT_EQ(scene.space, SpaceKind::JOINTS);
+  EXPECT_NE(scene.armUrdf.find("<robot name=\"two\">"), std::string::npos) << "the URDF's text";
+  EXPECT_EQ(scene.armDirectory, dir.string());
+  EXPECT_EQ(scene.toolLink, "tool");
+  ASSERT_TRUE(scene.defaultQuery && scene.defaultQuery->goalPose);
+  EXPECT_TRUE(scene.defaultQuery->goal.empty());
+  EXPECT_EQ(scene.defaultQuery->goalPose->pose.translation().x(), 1.0);
+  EXPECT_TRUE(scene.defaultQuery->goalPose->approachRollFree);
+  EXPECT_EQ(scene.defaultQuery->goalPose->positionTolerance, PoseTarget::kDefaultPositionTolerance);
+
+  expectFailure<std::invalid_argument>("space: \"joints\" environment: \"meshes/box.obj\"", "needs the arm's URDF");
+  expectFailure<std::invalid_argument>(
+      "environment: \"meshes/box.obj\" robot: \"meshes/robot.obj\" "
+      "default_query { start: [0, 0, 0, 0, 0, 0, 1] goal_pose { pose: [1, 0, 0, 0, 0, 0, 1] } }",
+      "only an arm can reach");
+  expectFailure<std::invalid_argument>(
+      "space: \"joints\" arm_urdf: \"two-links.urdf\" tool_link: \"tool\" environment: \"meshes/box.obj\" "
+      "default_query { start: [0] goal_pose { pose: [1, 0, 0] } }",
+      "a pose needs 7");
+}
+
 TEST_F(SceneManifestTest, CentroidOriginAndExplicitNameAndSpace) {
   const std::string file = write("planar.pbtxt", R"(
       name: "flat"
