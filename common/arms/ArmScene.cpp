@@ -26,6 +26,8 @@ namespace {
 
 // The IK restarts of every pose goal start from this seed: one target, one goal set.
 constexpr std::uint64_t kGoalSeed = 1;
+// Pose targets whose goal states are kept (a few hundred bytes each).
+constexpr std::size_t kMaxCachedTargets = 1024;
 
 double shapeArea(const fcl::CollisionGeometryd& shape) {
   if (const auto* box = dynamic_cast<const fcl::Boxd*>(&shape)) {
@@ -270,6 +272,9 @@ std::vector<std::vector<double>> ArmScene::goalConfigurations(const PoseTarget& 
   std::vector<std::vector<double>> configurations;
   for (std::size_t i = 0; i < goal->getStateCount(); ++i)
     configurations.push_back(jointValues(*si->getStateSpace(), goal->getState(i)));
+  // A server keeps a scene for as long as it lives, and every request may name a new pose: the
+  // cache forgets all once it is full rather than grow without end.
+  if (goals_.size() >= kMaxCachedTargets) goals_.clear();
   return goals_.emplace(key, std::move(configurations)).first->second;
 }
 

@@ -51,7 +51,8 @@ struct ArmSceneOptions {
  * chain (a prismatic joint on the way adding its longest travel) plus the link's shapes' radius.
  *
  * Pose goals are IK solutions (ArmIk, makePoseGoal()) found once per target with a fixed seed and
- * kept, so every planner of every request plans to the same goal set, and only the first pays.
+ * kept (the last 1024 targets at most), so every planner of every request plans to the same goal
+ * set, and only the first pays.
  *
  * Thread safe: built in the constructor, read-only afterwards but for the goal cache (a mutex). */
 class ArmScene : public Scene, public ClearanceOracle {
