@@ -237,13 +237,14 @@ TEST(ServiceLimits, AScenePastATriangleByteOrSceneLimitAndRequestsPastTheClientL
   Service service(193, "limits");
   service.startServer(1, {"--max-triangles", "100", "--max-scene-bytes", "4500", "--max-scenes", "2",
                           "--max-client-requests", "2"});
-  // corridor has 132 triangles in 3,980 bytes, wallhole 84 in 2,636, cage 4,984 bytes.
+  // corridor has 132 triangles in 4,020 bytes, wallhole 84 in 2,676, cage 5,024 bytes (each 40 of them
+  // the arm's members, empty here).
   const auto big = service.cli({"scene", "put", "builtin:corridor", "--wait", "20"});
   EXPECT_EQ(big.exitCode, 2) << big.out << big.err;
   EXPECT_NE(big.err.find("over this server's limit of 100 (rmpd-server --max-triangles)"), std::string::npos) << big.err;
   const auto heavy = service.cli({"scene", "put", "builtin:cage", "--wait", "20"});
   EXPECT_EQ(heavy.exitCode, 2) << heavy.out << heavy.err;
-  EXPECT_NE(heavy.err.find("is 4984 bytes on the wire, over this server's limit of 4500 (rmpd-server --max-scene-bytes)"),
+  EXPECT_NE(heavy.err.find("is 5024 bytes on the wire, over this server's limit of 4500 (rmpd-server --max-scene-bytes)"),
             std::string::npos)
       << heavy.err;
   ASSERT_EQ(service.cli({"scene", "put", "builtin:wallhole"}).exitCode, 0) << service.serverLog();

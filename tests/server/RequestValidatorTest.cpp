@@ -104,6 +104,17 @@ TEST_F(QueryValidatorTest, LeavesBoundsToTheParallelRunner) {
   EXPECT_EQ(checkedQuery(r, *plane).start, r.start);
 }
 
+TEST_F(QueryValidatorTest, RefusesAPlannerThatCannotPlanInTheScenesSpaceAndAPoseGoalForARigidBody) {
+  auto r = validRequest();
+  r.planner = "stomp";
+  expectFailure<BadRequest>([&] { checkedQuery(r, *rigid); }, "stomp needs a vector joint space");
+  EXPECT_EQ(checkedQuery(r, *plane).start, plane->defaultQuery()->start) << "STOMP plans in R2";
+  r = validRequest();
+  r.start = rigid->defaultQuery()->start;
+  r.goalPose = PoseTarget{};
+  expectFailure<BadRequest>([&] { checkedQuery(r, *rigid); }, "only an arm's scene (joints) takes one");
+}
+
 TEST_F(QueryValidatorTest, RejectsAZeroQuaternion) {
   auto r = validRequest();
   r.start = rigid->defaultQuery()->start;
