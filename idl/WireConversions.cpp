@@ -71,8 +71,8 @@ std::optional<PoseTarget> poseFromWire(const Seq& pose, double positionTolerance
 }
 
 /** The wire's values of a pose goal (none without one): x y z qx qy qz qw, and the approach axis. */
-void poseValues(const std::optional<PoseTarget>& target, std::vector<double>& pose, std::vector<double>& axis) {
-  pose = target ? rmpd::poseValues(*target) : std::vector<double>{};
+void wirePoseValues(const std::optional<PoseTarget>& target, std::vector<double>& pose, std::vector<double>& axis) {
+  pose = target ? poseValues(*target) : std::vector<double>{};
   axis = target ? approachAxisValues(*target) : std::vector<double>{};
 }
 
@@ -216,7 +216,7 @@ Traits<msg::Scene>::OwnedWire::OwnedWire(const msg::Scene& scene) {
   wire_.arm_urdf = lend(d.armUrdf);
   wire_.tool_link = lend(d.toolLink);
   const auto& goalPose = d.defaultQuery ? d.defaultQuery->goalPose : std::nullopt;
-  poseValues(goalPose, goalPose_, approachAxis_);
+  wirePoseValues(goalPose, goalPose_, approachAxis_);
   lend(wire_.default_goal_pose, goalPose_, "default goal pose");
   lend(wire_.default_goal_approach_axis, approachAxis_, "default goal approach axis");
   wire_.default_goal_position_tolerance = goalPose ? goalPose->positionTolerance : 0.0;
@@ -277,7 +277,7 @@ Traits<msg::PlanRequest>::OwnedWire::OwnedWire(const msg::PlanRequest& r) {
   wire_.server = lend(r.server);
   wire_.clearance_margin = r.clearanceMargin;
   wire_.stream_feedback = r.streamFeedback;
-  poseValues(r.goalPose, goalPose_, approachAxis_);
+  wirePoseValues(r.goalPose, goalPose_, approachAxis_);
   lend(wire_.goal_pose, goalPose_, "goal pose");
   lend(wire_.goal_approach_axis, approachAxis_, "goal approach axis");
   wire_.goal_position_tolerance = r.goalPose ? r.goalPose->positionTolerance : 0.0;

@@ -81,7 +81,7 @@ Query checkedQuery(const msg::PlanRequest& request, const Problem& problem) {
   if (request.clearanceMargin > 0.0 && problem.scene()->clearanceOracle() == nullptr)
     throw BadRequest("scene '" + problem.name() + "' is a bitmap without distance queries, so it cannot keep a clearance margin");
   const std::string planner = request.planner.empty() ? defaultPlannerName() : request.planner;
-  const std::string unsupported = unsupportedSpace(planner, *problem.makeSpaceInformation()->getStateSpace());
+  const std::string unsupported = unsupportedSpace(planner, *problem.makeStateSpace());
   if (!unsupported.empty()) throw BadRequest(unsupported + ": scene '" + problem.name() + "' is " + toString(problem.space()));
   return query;
 }

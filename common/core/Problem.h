@@ -63,9 +63,11 @@ class Problem {
   ompl::base::ProblemDefinitionPtr makeProblemDefinition(const ompl::base::SpaceInformationPtr& si,
                                                          const Query& query) const;
 
- private:
+  /** A new state space of the problem, bounds set, nothing else: cheap, for questions about the space
+   * alone (which planners plan in it) where a SpaceInformation would set up checkers for nothing. */
   ompl::base::StateSpacePtr makeStateSpace() const;
 
+ private:
   std::string name_;
   SpaceKind space_;
   std::vector<double> lower_;

@@ -47,7 +47,7 @@ std::string readFile(const fs::path& file) {
  * crmpd-par. */
 std::string allPlanners(const std::string& problemName) {
   const auto problem = rmpd::buildProblem(rmpd::loadScene(problemName));
-  const auto space = problem->makeSpaceInformation()->getStateSpace();
+  const auto space = problem->makeStateSpace();
   std::string list;
   for (const auto& name : rmpd::plannerNames())
     if (rmpd::unsupportedSpace(name, *space).empty()) list += name + ",";

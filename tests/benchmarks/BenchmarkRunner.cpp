@@ -75,7 +75,7 @@ void BenchmarkRunner::checkPlannerName(const std::string& name) const {
 
 void BenchmarkRunner::checkPlannerParameters(const std::string& name) const {
   checkPlannerName(name);
-  const std::string unsupported = unsupportedSpace(name, *problem_->makeSpaceInformation()->getStateSpace());
+  const std::string unsupported = unsupportedSpace(name, *problem_->makeStateSpace());
   if (!unsupported.empty()) throw std::invalid_argument(unsupported + " (problem '" + problem_->name() + "')");
   if (paramsOf(name).empty()) return;
   if (name == kOmplAppRrtConnectName)
