@@ -72,10 +72,10 @@ class Client::Impl {
         statusTopic_(participant_),
         // Results first: the reader must exist before any request can be answered.
         resultReader_(participant_, resultTopic_,
-                      {.partition = dds::resultPartition(clientId_), .ignoreLocal = false}),
+                      {.partitions = {dds::resultPartition(clientId_)}, .ignoreLocal = false}),
         statusReader_(participant_, statusTopic_),
-        requestWriter_(participant_, requestTopic_, {.partition = "", .autoDispose = false}),
-        cancelWriter_(participant_, cancelTopic_, {.partition = "", .autoDispose = false}),
+        requestWriter_(participant_, requestTopic_, {.partition = dds::requestPartition(clientId_), .autoDispose = false}),
+        cancelWriter_(participant_, cancelTopic_, {.partition = dds::requestPartition(clientId_), .autoDispose = false}),
         waitSet_(participant_),
         wake_(participant_),
         resultsReady_(resultReader_),
@@ -202,8 +202,6 @@ class Client::Impl {
     waitForServers(std::chrono::duration<double>(options_.discoveryTimeout));
     const msg::Cancel message{clientId_, requestId};
     cancelWriter_.write(message);
-    // Reliable delivery of the sample survives the unregister; the instance need not linger.
-    cancelWriter_.unregisterInstance(message);
   }
 
   Statistics statistics() const {
@@ -225,7 +223,7 @@ class Client::Impl {
     if (feedbackOn_.load(std::memory_order_acquire)) return;
     feedbackTopic_ = std::make_unique<dds::Topic<msg::PlanFeedback>>(participant_);
     feedbackReader_ = std::make_unique<dds::Reader<msg::PlanFeedback>>(
-        participant_, *feedbackTopic_, dds::ReaderOptions{.partition = dds::resultPartition(clientId_), .ignoreLocal = false});
+        participant_, *feedbackTopic_, dds::ReaderOptions{.partitions = {dds::resultPartition(clientId_)}, .ignoreLocal = false});
     feedbackReady_ = std::make_unique<dds::ReadCondition>(*feedbackReader_);
     waitSet_.attach(feedbackReady_->handle(), kFeedbackToken);
     feedbackOn_.store(true, std::memory_order_release);
@@ -319,7 +317,6 @@ class Client::Impl {
   }
 
   void takeResults() {
-    std::vector<msg::PlanRequest> answered;
     for (auto samples = resultReader_.take(); !samples.empty(); samples = resultReader_.take()) {
       std::lock_guard lock(mutex_);
       for (auto& sample : samples) {
@@ -330,28 +327,22 @@ class Client::Impl {
           result.status = msg::PlanStatus::SERVER_ERROR;
           result.message = "malformed result from the server: " + sample.error;
         }
-        if (auto key = pending_.answer(std::move(result), nextRequestId_.load())) answered.push_back(std::move(*key));
+        pending_.answer(std::move(result), nextRequestId_.load());
       }
     }
-    // Outside the lock: the writer may block briefly.
-    for (const auto& key : answered) requestWriter_.unregisterInstance(key);
   }
 
   void expire() {
     const auto now = Clock::now();
-    std::vector<msg::PlanRequest> expiredKeys;
-    {
-      std::lock_guard lock(mutex_);
-      servers_.forgetStale(now, kStaleStatus);
-      if (servers_.empty()) {
-        if (!noServerSince_) noServerSince_ = now;
-      } else {
-        noServerSince_.reset();
-      }
-      const bool serversLost = noServerSince_ && now - *noServerSince_ > kServerLossGrace;
-      expiredKeys = pending_.expire(now, serversLost, options_.replyGrace);
+    std::lock_guard lock(mutex_);
+    servers_.forgetStale(now, kStaleStatus);
+    if (servers_.empty()) {
+      if (!noServerSince_) noServerSince_ = now;
+    } else {
+      noServerSince_.reset();
     }
-    for (const auto& key : expiredKeys) requestWriter_.unregisterInstance(key);
+    const bool serversLost = noServerSince_ && now - *noServerSince_ > kServerLossGrace;
+    pending_.expire(now, serversLost, options_.replyGrace);
   }
 
   Options options_;

@@ -32,8 +32,10 @@ class SceneRejected : public std::runtime_error {
 /** A client of rmpd servers on one DDS domain: what robots and the `rmpd` CLI link.
  *
  * - Results: the client subscribes to PlanResult in its own partition "rmpd.client.<clientId>", so it
- *   receives only its own results. Request ids increase monotonically from the construction time in
- *   microseconds: never reused under one client id, even by a client restarted under it.
+ *   receives only its own results, and writes its requests and cancels in "rmpd.request.<clientId>"
+ *   (with DDS Security the only one its permissions grant, so servers know who sent them). Request
+ *   ids increase monotonically from the construction time in microseconds: never reused under one
+ *   client id, even by a client restarted under it.
  * - Discovery: nothing is sent before a server is known (its ServerStatus seen alive and the
  *   request reader matched, and every live server's request reader within 2 s more, so that each
  *   can take the request over); that wait is bounded by Options::discoveryTimeout and ends with

@@ -20,14 +20,12 @@ std::future<msg::PlanResult> PendingRequests::add(const msg::PlanRequest& reques
                                                   FeedbackCallback onFeedback) {
   Pending& pending = pending_[request.requestId];
   pending.deadline = deadline;
-  pending.key.clientId = request.clientId;
-  pending.key.requestId = request.requestId;
   pending.onFeedback = std::move(onFeedback);
   ++counts_.submitted;
   return pending.promise.get_future();
 }
 
-std::optional<msg::PlanRequest> PendingRequests::answer(msg::PlanResult result, std::uint64_t nextRequestId) {
+bool PendingRequests::answer(msg::PlanResult result, std::uint64_t nextRequestId) {
   const auto it = pending_.find(result.requestId);
   if (result.clientId != clientId_ || it == pending_.end()) {
     if (result.clientId == clientId_ && result.requestId >= firstRequestId_ &&
@@ -35,13 +33,12 @@ std::optional<msg::PlanRequest> PendingRequests::answer(msg::PlanResult result, 
       ++(failed_.count(result.requestId) ? counts_.late : counts_.duplicates);
     else
       ++counts_.strays;
-    return std::nullopt;
+    return false;
   }
-  msg::PlanRequest key = std::move(it->second.key);
   it->second.promise.set_value(std::move(result));
   pending_.erase(it);
   ++counts_.answered;
-  return key;
+  return true;
 }
 
 void PendingRequests::fail(std::uint64_t id, const std::string& why) {
@@ -59,14 +56,11 @@ void PendingRequests::fail(std::uint64_t id, const std::string& why) {
   ++counts_.failed;
 }
 
-std::vector<msg::PlanRequest> PendingRequests::expire(Clock::time_point now, bool serversLost,
-                                                      double replyGrace) {
+std::vector<std::uint64_t> PendingRequests::expire(Clock::time_point now, bool serversLost, double replyGrace) {
   std::vector<std::uint64_t> expired;
   for (const auto& [id, pending] : pending_)
     if (serversLost || now >= pending.deadline) expired.push_back(id);
-  std::vector<msg::PlanRequest> keys;
   for (const auto id : expired) {
-    keys.push_back(pending_.at(id).key);
     std::ostringstream why;
     if (serversLost)
       why << "every rmpd server disappeared before request " << id << " was answered";
@@ -74,7 +68,7 @@ std::vector<msg::PlanRequest> PendingRequests::expire(Clock::time_point now, boo
       why << "no result for request " << id << " within its time budget plus " << replyGrace << " s";
     fail(id, why.str());
   }
-  return keys;
+  return expired;
 }
 
 void PendingRequests::abandonAll() {

@@ -5,7 +5,6 @@
 #include <deque>
 #include <functional>
 #include <future>
-#include <optional>
 #include <set>
 #include <string>
 #include <unordered_map>
@@ -31,18 +30,17 @@ class PendingRequests {
   std::future<msg::PlanResult> add(const msg::PlanRequest& request, Clock::time_point deadline,
                                    FeedbackCallback onFeedback);
 
-  /** Completes the request `result` answers and returns its key, to unregister; nothing when no
-   * request awaits it (counted as late, duplicate or stray). `nextRequestId` is the next id the
-   * client would send: ids below it were sent. */
-  std::optional<msg::PlanRequest> answer(msg::PlanResult result, std::uint64_t nextRequestId);
+  /** Completes the request `result` answers; false when no request awaits it (counted as late,
+   * duplicate or stray). `nextRequestId` is the next id the client would send: ids below it were sent. */
+  bool answer(msg::PlanResult result, std::uint64_t nextRequestId);
 
   /** Completes request `id` with ServiceUnavailable(`why`); nothing when it is not pending. */
   void fail(std::uint64_t id, const std::string& why);
 
   /** Fails every request past its deadline at `now` — every request at all when `serversLost` — saying
-   * why; returns their keys, to unregister. `replyGrace` is what the deadlines allowed beyond the
-   * budgets, for the message. */
-  std::vector<msg::PlanRequest> expire(Clock::time_point now, bool serversLost, double replyGrace);
+   * why; returns their ids. `replyGrace` is what the deadlines allowed beyond the budgets, for the
+   * message. */
+  std::vector<std::uint64_t> expire(Clock::time_point now, bool serversLost, double replyGrace);
 
   /** Fails every pending request: the client is shutting down. */
   void abandonAll();
@@ -56,7 +54,6 @@ class PendingRequests {
   struct Pending {
     std::promise<msg::PlanResult> promise;
     Clock::time_point deadline;
-    msg::PlanRequest key;  ///< for unregistering the request's instance once answered
     FeedbackCallback onFeedback;
   };
 

@@ -24,6 +24,7 @@ add_library(rmpd_idl
   DdsWaitSet.cpp
   DdsWriter.cpp
   Messages.cpp
+  PublicationPartitions.cpp
   RequestFailure.cpp
   Topics.cpp
   WireConversions.cpp

@@ -3,6 +3,7 @@
 #include <dds/ddsc/dds_opcodes.h>
 
 #include <limits>
+#include <optional>
 
 namespace rmpd::wire {
 
@@ -25,6 +26,19 @@ class Walker {
   }
 
   const std::string& violation() const { return violation_; }
+
+  /** The 8-byte value after the struct's DHEADER and its leading string; nothing past the end. */
+  std::optional<std::uint64_t> valueAfterLeadingString() {
+    try {
+      u32();  // DHEADER
+      string();
+      const std::uint64_t first = u32();
+      const std::uint64_t second = u32();
+      return bigEndian_ ? first << 32 | second : second << 32 | first;
+    } catch (const Failed&) {
+      return std::nullopt;
+    }
+  }
 
  private:
   struct Failed {};
@@ -208,6 +222,11 @@ std::string cdrBoundsViolation(const unsigned char* body, std::size_t size, bool
   Walker walker(body, size, bigEndian);
   walker.run(ops);
   return walker.violation();
+}
+
+std::optional<std::uint64_t> leadingRequestId(const unsigned char* body, std::size_t size, bool bigEndian) {
+  if (size > std::numeric_limits<std::uint32_t>::max()) return std::nullopt;
+  return Walker(body, size, bigEndian).valueAfterLeadingString();
 }
 
 }  // namespace rmpd::wire

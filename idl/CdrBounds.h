@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace rmpd::wire {
@@ -19,5 +20,11 @@ namespace rmpd::wire {
  * `body` is the data after the 4-byte encapsulation header, `bigEndian` from that header, `ops`
  * the topic descriptor's m_ops. Returns "" when the sample is within bounds, else what is wrong. */
 std::string cdrBoundsViolation(const unsigned char* body, std::size_t size, bool bigEndian, const std::uint32_t* ops);
+
+/** The request_id of a sample of a type that begins `@appendable struct { string client_id; unsigned
+ * long long request_id; ...` (PlanRequest, PlanResult, Cancel), read from its first bytes; nothing
+ * when they are not all there. The key of those samples is the client_id alone, so a sample that is
+ * malformed further on is still answered under its request id by this. */
+std::optional<std::uint64_t> leadingRequestId(const unsigned char* body, std::size_t size, bool bigEndian);
 
 }  // namespace rmpd::wire

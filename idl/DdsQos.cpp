@@ -68,6 +68,13 @@ Qos& Qos::partition(const std::string& name) {
   return *this;
 }
 
+Qos& Qos::partitions(const std::vector<std::string>& names) {
+  std::vector<const char*> pointers;
+  for (const auto& name : names) pointers.push_back(name.c_str());
+  dds_qset_partition(qos_.get(), static_cast<std::uint32_t>(pointers.size()), pointers.data());
+  return *this;
+}
+
 Qos& Qos::ignoreLocalParticipant() {
   dds_qset_ignorelocal(qos_.get(), DDS_IGNORELOCAL_PARTICIPANT);
   return *this;

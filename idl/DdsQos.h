@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace rmpd::dds {
 
@@ -26,6 +27,7 @@ class Qos {
   /** Liveliness asserted by each write (or dds_assert_liveliness); lost after `lease` without. */
   Qos& manualByTopicLiveliness(dds_duration_t lease);
   Qos& partition(const std::string& name);
+  Qos& partitions(const std::vector<std::string>& names);
   /** Readers ignore samples written by their own participant. */
   Qos& ignoreLocalParticipant();
   /** A property (participants: the DDS Security "dds.sec.*" settings, DdsSecurity.h). */

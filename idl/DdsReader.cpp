@@ -32,7 +32,7 @@ InstanceState instanceState(dds_instance_state_t state) {
 template <class M>
 Reader<M>::Reader(const Participant& participant, const Topic<M>& topic, const ReaderOptions& options) {
   Qos subscriberQos;
-  if (!options.partition.empty()) subscriberQos.partition(options.partition);
+  if (!options.partitions.empty()) subscriberQos.partitions(options.partitions);
   subscriber_ = DdsEntity(dds_create_subscriber(participant.handle(), subscriberQos.get(), nullptr), "dds_create_subscriber");
   Qos readerQos = topicQos<M>();
   if (options.ignoreLocal) readerQos.ignoreLocalParticipant();
@@ -48,12 +48,14 @@ std::vector<unsigned char> serialisedForm(const ddsi_serdata* data) {
   return bytes;
 }
 
+/** The encapsulation identifier's second byte: its low bit is set for little endian (DDSI-RTPS 10.2,
+ * XTypes 7.6.3.1.2). `bytes` holds at least the 4-byte header. */
+bool isBigEndian(const std::vector<unsigned char>& bytes) { return (bytes[1] & 1u) == 0; }
+
 /** "" when the body is within its bytes (CdrBounds.h: why Cyclone 0.10.2 is not trusted with it). */
 std::string boundsViolation(const std::vector<unsigned char>& bytes, const std::uint32_t* ops) {
   if (bytes.size() < 4) return "a sample without its encapsulation header";
-  // The identifier's second byte: its low bit is set for little endian (DDSI-RTPS 10.2, XTypes 7.6.3.1.2).
-  const bool bigEndian = (bytes[1] & 1u) == 0;
-  return wire::cdrBoundsViolation(bytes.data() + 4, bytes.size() - 4, bigEndian, ops);
+  return wire::cdrBoundsViolation(bytes.data() + 4, bytes.size() - 4, isBigEndian(bytes), ops);
 }
 
 /** A C sample of the topic's type, freed with everything it holds. */
@@ -101,6 +103,7 @@ std::vector<Sample<M>> Reader<M>::take(std::size_t maxSamples) {
     sample.validData = info.valid_data;
     sample.instanceState = instanceState(info.instance_state);
     sample.sourceTimestamp = info.source_timestamp;
+    sample.publication = info.publication_handle;
     const OwnedSample wireSample(Traits::descriptor());
     const auto& wire = *static_cast<const typename Traits::Wire*>(wireSample.get());
     const std::vector<unsigned char> bytes = info.valid_data ? serialisedForm(data) : std::vector<unsigned char>();
@@ -125,9 +128,15 @@ std::vector<Sample<M>> Reader<M>::take(std::size_t maxSamples) {
       if (key != nullptr) ddsi_serdata_unref(key);
       if (!decoded) (void)dds_instance_get_key(reader_.handle(), info.instance_handle, wireSample.get());
       sample.message = Traits::keyOf(wire);
-      if (info.valid_data)
+      if (info.valid_data) {
         sample.error = "malformed sample" + (violation.empty() ? std::string(": Cyclone could not decode it")
                                                                 : ": " + violation);
+        // The key names the client only; its request is named by the value that follows it.
+        if constexpr (requires { sample.message.requestId; })
+          if (bytes.size() >= 4)
+            sample.message.requestId =
+                wire::leadingRequestId(bytes.data() + 4, bytes.size() - 4, isBigEndian(bytes)).value_or(0);
+      }
     }
     samples.push_back(std::move(sample));
   }

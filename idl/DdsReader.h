@@ -24,11 +24,12 @@ struct Sample {
   std::string error;  ///< why a valid wire sample could not be converted (it is malformed)
   std::size_t wireBytes = 0;  ///< the valid sample's serialised size, encapsulation header included
   dds_time_t sourceTimestamp = 0;
+  dds_instance_handle_t publication = 0;  ///< the writer (PublicationPartitions::of)
 };
 
 struct ReaderOptions {
-  std::string partition;      ///< empty = the default partition
-  bool ignoreLocal = false;   ///< ignore samples written by this participant
+  std::vector<std::string> partitions;  ///< empty = the default partition
+  bool ignoreLocal = false;             ///< ignore samples written by this participant
 };
 
 /** A data reader of topic M, with its own subscriber (so that it can join a partition). QoS: the

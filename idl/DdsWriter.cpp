@@ -31,12 +31,6 @@ void Writer<M>::dispose(const M& message) {
 }
 
 template <class M>
-void Writer<M>::unregisterInstance(const M& message) {
-  const typename wire::Traits<M>::OwnedWire wire(message);
-  check(dds_unregister_instance(writer_.handle(), wire.get()), "dds_unregister_instance");
-}
-
-template <class M>
 void Writer<M>::assertLiveliness() {
   check(dds_assert_liveliness(writer_.handle()), "dds_assert_liveliness");
 }

@@ -26,8 +26,6 @@ class Writer {
   void write(const M& message);
   /** Disposes the instance of `message`'s key: readers see it NOT_ALIVE_DISPOSED. */
   void dispose(const M& message);
-  /** Stops writing the instance of `message`'s key (frees its history in this writer). */
-  void unregisterInstance(const M& message);
   /** Asserts liveliness without writing (MANUAL_BY_TOPIC topics). */
   void assertLiveliness();
 

@@ -42,7 +42,7 @@ std::optional<Objective> objectiveFromString(std::string_view text);
  * the topic carries, with no conversion between them. */
 using Scene = VersionedScene;
 
-/** Topic "rmpd_PlanRequest", key: (clientId, requestId). */
+/** Topic "rmpd_PlanRequest", key: clientId (a request is a sample of its client's instance). */
 struct PlanRequest {
   std::string clientId;
   std::uint64_t requestId = 0;
@@ -67,7 +67,7 @@ struct PlanRequest {
   std::optional<PoseTarget> goalPose;
 };
 
-/** Topic "rmpd_PlanResult", key: (clientId, requestId), partition resultPartition(clientId). */
+/** Topic "rmpd_PlanResult", key: clientId, partition resultPartition(clientId); requestId names the request. */
 struct PlanResult {
   std::string clientId;
   std::uint64_t requestId = 0;
@@ -88,7 +88,7 @@ struct PlanResult {
   std::uint64_t postProcessingChecks = 0;  ///< the part of collisionChecks spent post-processing
 };
 
-/** Topic "rmpd_PlanFeedback", key: (clientId, requestId), partition resultPartition(clientId): one
+/** Topic "rmpd_PlanFeedback", key: clientId, partition resultPartition(clientId): one
  * event of one planner instance while the request is planned (rmpd.idl). */
 struct PlanFeedback {
   enum class Event { FIRST_SOLUTION, STAGE_DONE, INSTANCE_FINISHED, INSTANCE_FAILED };
@@ -112,13 +112,13 @@ struct PlanFeedback {
 /** "first solution", "stage done", "instance finished", "instance failed". */
 std::string toString(PlanFeedback::Event event);
 
-/** Topic "rmpd_Cancel", key: (clientId, requestId) of the request to stop. */
+/** Topic "rmpd_Cancel", key: clientId; (clientId, requestId) names the request to stop. */
 struct Cancel {
   std::string clientId;
   std::uint64_t requestId = 0;
 };
 
-/** Topic "rmpd_Claim", key: (clientId, requestId) of the request; server to server. */
+/** Topic "rmpd_Claim", key: serverId; (clientId, requestId) names the request; server to server. */
 struct Claim {
   enum class State { PLANNING, ANSWERED };
   std::string clientId;

@@ -6,10 +6,22 @@
 
 namespace rmpd::dds {
 
-std::string resultPartition(const std::string& clientId) {
-  std::string partition = "rmpd.client." + clientId;
+namespace {
+
+std::string literalPartition(const std::string& prefix, const std::string& clientId) {
+  std::string partition = prefix + clientId;
   std::replace_if(partition.begin(), partition.end(), [](char c) { return c == '*' || c == '?' || c == '['; }, '_');
   return partition;
+}
+
+}  // namespace
+
+std::string resultPartition(const std::string& clientId) { return literalPartition("rmpd.client.", clientId); }
+
+std::string requestPartition(const std::string& clientId) { return literalPartition("rmpd.request.", clientId); }
+
+bool mayActFor(const std::vector<std::string>& partitions, const std::string& clientId) {
+  return partitions.size() == 1 && (partitions.front().empty() || partitions.front() == requestPartition(clientId));
 }
 
 bool hasPartitionWildcard(const std::string& clientId) {
@@ -61,7 +73,7 @@ Qos topicQos<msg::PlanResult>() {
 // The latest events of a request: a slow reader loses old progress, never the writer's time.
 template <>
 Qos topicQos<msg::PlanFeedback>() {
-  return std::move(Qos().xcdr2().reliable(DDS_SECS(1)).volatileDurability().keepLast(16));
+  return std::move(Qos().xcdr2().reliable(DDS_SECS(1)).volatileDurability().keepLast(64));
 }
 template <>
 Qos topicQos<msg::Cancel>() {

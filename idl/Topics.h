@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <string>
+#include <vector>
 
 #include "idl/DdsEntity.h"
 #include "idl/DdsParticipant.h"
@@ -20,7 +21,7 @@
  *
  *   rmpd::dds::Topic<rmpd::msg::PlanResult> results(participant);
  *   rmpd::dds::ReaderOptions mine;
- *   mine.partition = rmpd::dds::resultPartition(clientId);
+ *   mine.partitions = {rmpd::dds::resultPartition(clientId)};
  *   rmpd::dds::Reader<rmpd::msg::PlanResult> reader(participant, results, mine);
  *   rmpd::dds::WaitSet waitSet(participant);
  *   rmpd::dds::ReadCondition ready(reader);                         // triggers while samples wait
@@ -37,14 +38,16 @@
  *   rmpd_Scene         RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 per scene name. Late-joining servers
  *                      get every scene already published by a live writer (a client's, or another
  *                      server's: servers re-publish the scenes they hold).
- *   rmpd_PlanRequest   RELIABLE, VOLATILE, KEEP_ALL. A client must create its result reader first and
+ *   rmpd_PlanRequest   RELIABLE, VOLATILE, KEEP_ALL, in requestPartition(clientId) (servers read
+ *                      every one, kEveryRequestPartition). A client must create its result reader first and
  *                      wait until its request writer matched every live server's reader before
  *                      its first write. Exactly one server plans each request (rmpd.idl, "Fleet").
  *   rmpd_PlanResult    RELIABLE, VOLATILE, KEEP_ALL, in partition resultPartition(clientId) only:
  *                      a client's subscriber joins its own partition and so never receives others'.
- *   rmpd_PlanFeedback  RELIABLE, VOLATILE, KEEP_LAST 16, in the same partition as the results: the
- *                      events of a request planned with stream_feedback.
- *   rmpd_Cancel        RELIABLE, VOLATILE, KEEP_ALL.
+ *   rmpd_PlanFeedback  RELIABLE, VOLATILE, KEEP_LAST 64 per client, in the same partition as the
+ *                      results: the events of a request planned with stream_feedback.
+ *   rmpd_Cancel        RELIABLE, VOLATILE, KEEP_ALL, in requestPartition(clientId), as requests.
+ *   Every key names a client, a server or a scene, never a request (rmpd.idl, "Instances").
  *   rmpd_Claim         RELIABLE, VOLATILE, KEEP_ALL: which server plans a request (server to server).
  *   rmpd_ServerStatus  RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1, liveliness MANUAL_BY_TOPIC with a
  *                      lease of kStatusLease (the server writes every kStatusPeriod). A server that
@@ -61,6 +64,17 @@ inline constexpr std::chrono::milliseconds kStatusLease{3000};
  * partition with each wildcard replaced by '_', never to a wildcard partition. */
 std::string resultPartition(const std::string& clientId);
 bool hasPartitionWildcard(const std::string& clientId);
+
+/** "rmpd.request.<clientId>" (wildcards replaced as above): the partition a client writes its
+ * requests and cancels in. With DDS Security a client's permissions grant it its own only, so a
+ * server knows who wrote a request or cancel from its writer's partitions (mayActFor). */
+std::string requestPartition(const std::string& clientId);
+/** What a server's request and cancel readers subscribe to: every client's request partition. */
+inline constexpr const char* kEveryRequestPartition = "rmpd.request.*";
+/** Whether a writer in `partitions` may send requests and cancels for `clientId`: when they are
+ * requestPartition(clientId) alone, or the default partition alone (a client built before request
+ * partitions, without DDS Security — whose permissions let no client write there). */
+bool mayActFor(const std::vector<std::string>& partitions, const std::string& clientId);
 
 template <class M>
 const char* topicName();

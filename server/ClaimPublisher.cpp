@@ -23,7 +23,6 @@ void ClaimPublisher::write(const RequestKey& key, msg::Claim::State state) {
   const msg::Claim claim{key.clientId, key.requestId, serverId_, state};
   try {
     writer_.write(claim);
-    if (state == msg::Claim::State::ANSWERED) writer_.unregisterInstance(claim);
   } catch (const std::exception& e) {
     spdlog::warn("claim of request {} could not be published: {}", key.str(), e.what());
   }

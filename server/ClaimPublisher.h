@@ -9,8 +9,8 @@
 namespace rmpd {
 
 /** Tells the other servers which requests this server plans (CLAIM_PLANNING, when it takes one) and
- * which it has answered (CLAIM_ANSWERED, right after the PlanResult; the instance is then
- * unregistered, so that no server keeps it). As a ResultSink it publishes each result through
+ * which it has answered (CLAIM_ANSWERED, right after the PlanResult), all as samples of this
+ * server's one Claim instance (keyed by server id). As a ResultSink it publishes each result through
  * `results` and then announces it: every answer this server gives is announced. Thread safe; a
  * failure to write is logged, not thrown (the result itself went out). */
 class ClaimPublisher : public ResultSink {

@@ -27,15 +27,4 @@ void FeedbackPublisher::publish(msg::PlanFeedback feedback) {
   }
 }
 
-void FeedbackPublisher::end(const std::string& clientId, std::uint64_t requestId) {
-  try {
-    msg::PlanFeedback key;
-    key.clientId = clientId;
-    key.requestId = requestId;
-    writers_.writerFor(clientId)->unregisterInstance(key);
-  } catch (const std::exception& e) {
-    spdlog::warn("feedback {}#{} could not be ended: {}", clientId, requestId, e.what());
-  }
-}
-
 }  // namespace rmpd

@@ -20,9 +20,6 @@ class FeedbackPublisher : public FeedbackSink {
   void prepare(const std::string& clientId);
 
   void publish(msg::PlanFeedback feedback) override;
-  /** Unregisters the request's instance: neither this writer nor the client's reader keeps one per
-   * request ever streamed. */
-  void end(const std::string& clientId, std::uint64_t requestId) override;
 
  private:
   ClientWriters<msg::PlanFeedback> writers_;

@@ -77,7 +77,6 @@ msg::PlanResult PlanService::plan(PendingRequest& pending, std::uint64_t& sceneV
   // Read from every planner thread: RequestControl's flags are atomics.
   const ompl::base::PlannerTerminationCondition stop([&control] { return control.stopRequested(); });
   const PlanOutcome outcome = planParallel(*snapshot.problem, query, options, stop);
-  if (sequence > 0) feedback_->end(request.clientId, request.requestId);
   msg::PlanResult result = resultOf(request, outcome);
   if (grant.cores() < instances)
     result.message += "; " + std::to_string(instances) + " instances asked, " + std::to_string(grant.cores()) +

@@ -22,10 +22,6 @@ void ResultPublisher::publish(const msg::PlanResult& result) {
       spdlog::warn("result {}#{}: no reader in partition '{}' (is the client still there?); publishing anyway",
                    result.clientId, result.requestId, dds::resultPartition(result.clientId));
     writer->write(result);
-    // Every result is an instance of its own (keyed by client id and request id): unregistered once
-    // written (reliable delivery goes on), so that neither this writer nor the client's reader keeps
-    // one per request ever answered.
-    writer->unregisterInstance(result);
   } catch (const std::exception& e) {
     spdlog::error("result {}#{} could not be published: {}", result.clientId, result.requestId, e.what());
   }

@@ -35,6 +35,21 @@ dds::ReaderOptions ignoringLocal() {
   return options;
 }
 
+/** Every client's request partition; and, without DDS Security, the default partition of clients
+ * built before request partitions (a secured server's permissions grant it no reader there). */
+dds::ReaderOptions everyClientsRequests(bool secured) {
+  dds::ReaderOptions options;
+  options.partitions = {dds::kEveryRequestPartition};
+  if (!secured) options.partitions.emplace_back("");
+  return options;
+}
+
+std::string listed(const std::vector<std::string>& partitions) {
+  std::string out;
+  for (const auto& partition : partitions) out += (out.empty() ? "'" : ", '") + partition + "'";
+  return out;
+}
+
 constexpr dds::WaitToken kScenes = 1;
 constexpr dds::WaitToken kRequests = 2;
 constexpr dds::WaitToken kCancels = 3;
@@ -86,9 +101,10 @@ Server::Server(const ServerOptions& options)
       claimTopic_(participant_),
       statusTopic_(participant_),
       // A server's own re-published scenes must not come back to it as new offers.
+      requestWriters_(participant_, {requestTopic_.name(), cancelTopic_.name()}),
       sceneReader_(participant_, sceneTopic_, ignoringLocal()),
-      requestReader_(participant_, requestTopic_),
-      cancelReader_(participant_, cancelTopic_),
+      requestReader_(participant_, requestTopic_, everyClientsRequests(!options.securityDir.empty())),
+      cancelReader_(participant_, cancelTopic_, everyClientsRequests(!options.securityDir.empty())),
       claimReader_(participant_, claimTopic_, ignoringLocal()),
       statusReader_(participant_, statusTopic_, ignoringLocal()),
       sceneWriter_(options.republishScenes ? std::make_unique<dds::Writer<msg::Scene>>(participant_, sceneTopic_)
@@ -230,9 +246,28 @@ std::string Server::plannerOf(const msg::PlanRequest& request, FleetView::Clock:
   return rendezvousOwner({request.clientId, request.requestId}, fleet_.candidates(request.scene, now));
 }
 
+bool Server::writtenByItsClient(dds_instance_handle_t publication, const std::string& clientId,
+                                const std::string& what) {
+  const std::vector<std::string>* partitions = requestWriters_.of(publication);
+  if (partitions == nullptr) {  // discovered after the last refresh (always before its samples arrive)
+    requestWriters_.refresh();
+    partitions = requestWriters_.of(publication);
+  }
+  if (partitions != nullptr && dds::mayActFor(*partitions, clientId)) return true;
+  spdlog::warn("{} for client '{}' ignored: {}", what, clientId,
+               partitions == nullptr ? std::string("its writer was never discovered")
+                                     : "it was written in partition " + listed(*partitions) + ", not in '" +
+                                           dds::requestPartition(clientId) + "'");
+  return false;
+}
+
 void Server::takeRequests() {
+  requestWriters_.refresh();
   for (auto& sample : requestReader_.take(64)) {
     if (!sample.validData) continue;  // instance-state changes carry no request
+    if (!writtenByItsClient(sample.publication, sample.message.clientId,
+                            "request " + std::to_string(sample.message.requestId)))
+      continue;
     const auto received = PendingRequest::Clock::now();
     // Another server plans it: watched, so that it is planned again if that server is lost. A
     // malformed request is answered BAD_REQUEST at once by its planner; there is nothing to re-plan.
@@ -316,8 +351,12 @@ void Server::takeOverLostRequests() {
 }
 
 void Server::takeCancels() {
+  requestWriters_.refresh();
   for (const auto& sample : cancelReader_.take(64)) {
     if (!sample.validData || !sample.error.empty()) continue;
+    if (!writtenByItsClient(sample.publication, sample.message.clientId,
+                            "cancel of request " + std::to_string(sample.message.requestId)))
+      continue;
     const RequestKey key{sample.message.clientId, sample.message.requestId};
     const bool inFlight = tracker_.cancel(key);
     // A queued request is answered at once; a running one stops through its termination condition.

@@ -9,6 +9,7 @@
 #include "idl/DdsReader.h"
 #include "idl/DdsWaitSet.h"
 #include "idl/DdsWriter.h"
+#include "idl/PublicationPartitions.h"
 #include "server/ClaimBook.h"
 #include "server/ClaimPublisher.h"
 #include "server/FeedbackPublisher.h"
@@ -60,6 +61,9 @@ class Server {
   /** Checks, queues or answers an admitted request (the receive path and the take-over path). */
   void enqueue(PendingRequest pending);
   void republish(const msg::Scene& scene);
+  /** Whether the writer of a request or cancel naming `clientId` may act for it (dds::mayActFor);
+   * logs the refusal when it may not. */
+  bool writtenByItsClient(dds_instance_handle_t publication, const std::string& clientId, const std::string& what);
   msg::ServerStatus status() const;
   void shutdown();
 
@@ -72,6 +76,7 @@ class Server {
   dds::Topic<msg::Cancel> cancelTopic_;
   dds::Topic<msg::Claim> claimTopic_;
   dds::Topic<msg::ServerStatus> statusTopic_;
+  dds::PublicationPartitions requestWriters_;  // of requests and cancels: whom each may act for
   dds::Reader<msg::Scene> sceneReader_;
   dds::Reader<msg::PlanRequest> requestReader_;
   dds::Reader<msg::Cancel> cancelReader_;

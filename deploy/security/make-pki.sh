@@ -10,7 +10,8 @@
 #                               permissions_ca.pem, governance.p7s, permissions.p7s
 # Roles: server-K reads requests, cancels, scenes, claims and statuses and writes results (in any
 # client's partition), statuses, claims and scenes (it re-publishes what it holds); client-K writes
-# its requests and cancels and reads statuses and only the results in its own partition
+# its requests and cancels in its own partition only (rmpd.request.client-K: servers ignore a request
+# or cancel for another client) and reads statuses and only the results in its own partition
 # (rmpd.client.client-K: no robot reads another's paths); operator is a client that may also
 # publish Scenes. A client's id on the wire is its identity's name (rmpd --security DIR/client-1).
 #
@@ -68,10 +69,12 @@ GRANT
     server-*)
       rule publish "" rmpd_ServerStatus rmpd_Claim rmpd_Scene
       rule publish "rmpd.client.*" rmpd_PlanResult rmpd_PlanFeedback
-      rule subscribe "" rmpd_PlanRequest rmpd_Cancel rmpd_Scene rmpd_Claim rmpd_ServerStatus ;;
+      rule subscribe "" rmpd_Scene rmpd_Claim rmpd_ServerStatus
+      rule subscribe "rmpd.request.*" rmpd_PlanRequest rmpd_Cancel ;;
     *)
-      if [ "$name" = operator ]; then rule publish "" rmpd_PlanRequest rmpd_Cancel rmpd_Scene
-      else rule publish "" rmpd_PlanRequest rmpd_Cancel; fi
+      # Its requests and cancels only in its own partition: servers take that as who sent them.
+      rule publish "rmpd.request.$name" rmpd_PlanRequest rmpd_Cancel
+      if [ "$name" = operator ]; then rule publish "" rmpd_Scene; fi
       rule subscribe "" rmpd_ServerStatus
       rule subscribe "rmpd.client.$name" rmpd_PlanResult rmpd_PlanFeedback ;;
   esac

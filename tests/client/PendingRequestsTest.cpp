@@ -26,9 +26,7 @@ msg::PlanResult result(const std::string& client, std::uint64_t id) {
 TEST(PendingRequests, AnAnswerCompletesItsFutureOnceAndLaterCopiesAreCounted) {
   PendingRequests pending("robot", 100);
   auto future = pending.add(request(100), Clock::now() + std::chrono::hours(1), {});
-  const auto key = pending.answer(result("robot", 100), 101);
-  ASSERT_TRUE(key);
-  EXPECT_EQ(key->requestId, 100u);
+  EXPECT_TRUE(pending.answer(result("robot", 100), 101));
   EXPECT_EQ(future.get().status, msg::PlanStatus::SOLVED);
   EXPECT_FALSE(pending.answer(result("robot", 100), 101));  // a duplicate
   EXPECT_FALSE(pending.answer(result("robot", 555), 101));  // never sent
@@ -47,7 +45,7 @@ TEST(PendingRequests, ExpiresOnlyWhatIsPastItsDeadlineUnlessEveryServerIsLost) {
   auto later = pending.add(request(2), now + std::chrono::hours(1), {});
   const auto expired = pending.expire(now + std::chrono::seconds(2), false, 10.0);
   ASSERT_EQ(expired.size(), 1u);
-  EXPECT_EQ(expired[0].requestId, 1u);
+  EXPECT_EQ(expired[0], 1u);
   try {
     soon.get();
     ADD_FAILURE() << "expected ServiceUnavailable";

@@ -34,7 +34,10 @@ idlc_generate(TARGET rmpd_old_idl_types FILES compat/rmpd_before_feedback.idl BA
 add_executable(rmpd-test-old-client OldClient.cpp)
 target_include_directories(rmpd-test-old-client SYSTEM PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(rmpd-test-old-client PRIVATE rmpd_old_idl_types CycloneDDS::ddsc)
+# A secured participant that tries to request and cancel for another client (ServiceSecurity).
+add_executable(rmpd-test-impostor Impostor.cpp)
+target_link_libraries(rmpd-test-impostor PRIVATE rmpd::idl rmpd_warnings)
 # The tests run the binaries: build them with the test.
-add_dependencies(test_integration rmpd_cli_main rmpd-server rmpd-test-old-client)
+add_dependencies(test_integration rmpd_cli_main rmpd-server rmpd-test-old-client rmpd-test-impostor)
 # Each test starts its own server; TIMEOUT bounds a hung one. Twistycooler plans for up to 60 s.
 gtest_discover_tests(test_integration DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 240)

@@ -1,7 +1,7 @@
 // DDS Security with real processes: deploy/security/make-pki.sh's identities, a secured server, a
 // secured client that plans, a participant without an identity that sees nothing, a client that may
-// neither read another's results nor publish a scene, and a server that refuses a tampered or
-// incomplete identity at start. Skipped where openssl is not installed.
+// neither read another's results, nor publish a scene, nor request or cancel for another, and a
+// server that refuses a tampered or incomplete identity at start. Skipped where openssl is not installed.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -104,13 +104,37 @@ TEST(ServiceSecurity, OnlyAuthenticatedParticipantsReachTheServerAndEachOnlyWhat
   spy.clientId = "client-2";
   EXPECT_THROW(rmpd::Client{spy}, std::exception);
 
-  // The server planned client-1's request and nothing else; it never saw the cage.
+  // client-1 may not act for client-2: no writer of its own in client-2's request partition, and
+  // what it writes in its own under client-2's id — a request, a cancel of client-2's request — the
+  // server ignores. RRT* plans for its whole budget, so a cancel that were obeyed would show.
+  rmpd::Client::Options robot;
+  robot.domain = secure.service().domain();
+  robot.securityDir = secure.pki() + "/client-2";
+  rmpd::Client client2(robot);
+  rmpd::msg::PlanRequest longRequest;
+  longRequest.scene = "wallhole";
+  longRequest.planner = "rrtstar";
+  longRequest.timeBudget = 4.0;
+  auto planned = client2.submit(longRequest);
+  const CommandResult impostor = runCommand(
+      {Service::binary("rmpd-test-impostor"), std::to_string(secure.service().domain()), secure.pki() + "/client-1",
+       "client-1", "client-2", std::to_string(planned.requestId)},
+      secure.service().env(), 30.0);
+  EXPECT_EQ(impostor.exitCode, 0) << impostor.out << impostor.err;
+  EXPECT_NE(impostor.out.find("writer in the victim's partition: refused"), std::string::npos) << impostor.out;
+  EXPECT_EQ(planned.result.get().status, rmpd::msg::PlanStatus::SOLVED) << log();
+  const std::string ignored = "for client 'client-2' ignored: it was written in partition 'rmpd.request.client-1'";
+  EXPECT_NE(log().find("cancel of request " + std::to_string(planned.requestId) + " " + ignored), std::string::npos)
+      << log();
+  EXPECT_NE(log().find("request 999 " + ignored), std::string::npos) << log();
+
+  // The server planned client-1's and client-2's own requests and nothing else; it never saw the cage.
   std::this_thread::sleep_for(1500ms);
   const CommandResult status = secure.cli("operator", {"status", "--json"});
   ASSERT_EQ(status.exitCode, 0) << status.err;
   const auto servers = rmpd::test::parseJson(status.out).at("servers");
   ASSERT_TRUE(servers.is_array() && servers.size() == 1u) << status.out;
-  EXPECT_EQ(servers.front().at("requests_served").get<double>(), 1.0) << status.out;
+  EXPECT_EQ(servers.front().at("requests_served").get<double>(), 2.0) << status.out;
   EXPECT_EQ(log().find("'cage'"), std::string::npos) << log();
 }
 

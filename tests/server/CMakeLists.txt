@@ -3,6 +3,7 @@
 add_executable(test_server
   CdrBoundsTest.cpp
   ConversionsTest.cpp
+  PartitionsTest.cpp
   CoreBudgetTest.cpp
   FleetAssignmentTest.cpp
   ServerIdentityTest.cpp

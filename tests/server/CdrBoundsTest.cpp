@@ -64,6 +64,19 @@ TEST(CdrBoundsTest, EveryTruncationOfASampleIsRefused) {
   }
 }
 
+TEST(CdrBoundsTest, AMalformedSamplesRequestIdIsReadFromItsFirstBytes) {
+  // The key of a result is its client id only; the request id follows it on the wire.
+  const std::string body = fuzz::cdrOf(solvedResult());
+  const auto idOf = [&](std::size_t size) {
+    return wire::leadingRequestId(reinterpret_cast<const unsigned char*>(body.data()), size, false);
+  };
+  const std::size_t prefix = 4 /* DHEADER */ + 4 + 8 /* "robot-1" with its NUL, no padding */ + 8;
+  EXPECT_EQ(idOf(body.size()), 3u);
+  EXPECT_EQ(idOf(prefix), 3u);
+  EXPECT_FALSE(idOf(prefix - 1));
+  EXPECT_FALSE(idOf(0));
+}
+
 TEST(CdrBoundsTest, ASequenceOfDoublesLongerThanTheSampleIsRefused) {
   // Cyclone 0.10.2 checks such a sequence for 4 bytes an element and reads 8: the fuzzers' inputs.
   for (const char* target : {"wire_scene", "plan_request"}) {

@@ -44,7 +44,7 @@ class TestClient {
 
   static dds::ReaderOptions partitionOf(const std::string& clientId) {
     dds::ReaderOptions options;
-    options.partition = dds::resultPartition(clientId);
+    options.partitions = {dds::resultPartition(clientId)};
     return options;
   }
 
