@@ -24,4 +24,4 @@ add_library(rmpd_view
 )
 add_library(rmpd::view ALIAS rmpd_view)
 target_include_directories(rmpd_view PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rmpd_view PUBLIC rmpd::core PRIVATE nlohmann_json::nlohmann_json rmpd_warnings)
+target_link_libraries(rmpd_view PUBLIC rmpd::core PRIVATE rmpd::arms nlohmann_json::nlohmann_json rmpd_warnings)

@@ -1,13 +1,18 @@
 #include "client/view/ViewerPage.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
 
 #include <nlohmann/json.hpp>
 
+#include "common/arms/ArmMeshes.h"
+#include "common/arms/UrdfLoader.h"
 #include "common/core/SpaceKind.h"
 
 namespace rmpd {
@@ -39,6 +44,11 @@ std::string base64(const void* data, std::size_t size) {
 // Little-endian, as typed arrays read them on every platform the viewer runs on.
 static_assert(sizeof(float) == 4);
 
+template <class T>
+std::string packed(const std::vector<T>& values) {
+  return base64(values.data(), values.size() * sizeof(T));
+}
+
 Json meshJson(const TriangleMesh& mesh) {
   std::vector<float> vertices;
   vertices.reserve(mesh.vertices.size() * 3);
@@ -48,15 +58,71 @@ Json meshJson(const TriangleMesh& mesh) {
   indices.reserve(mesh.triangles.size() * 3);
   for (const auto& t : mesh.triangles)
     for (int a = 0; a < 3; ++a) indices.push_back(static_cast<std::uint32_t>(t[a]));
-  return Json{{"vertices", base64(vertices.data(), vertices.size() * sizeof(float))},
-              {"indices", base64(indices.data(), indices.size() * sizeof(std::uint32_t))}};
+  return Json{{"vertices", packed(vertices)}, {"indices", packed(indices)}};
+}
+
+// Between two states the viewer draws, no joint moves more than this (radians, or metres for a
+// prismatic one): it interpolates link poses, and over such steps they stay close to the arm's.
+constexpr double kArmDrawStep = 0.02;
+
+/** An arm's path as the viewer draws it: its states densified in joint space (continuous joints the
+ * short way round), at each every link's pose (x y z qx qy qz qw, float32) and the joint-space
+ * distance travelled so far, which paces the animation. */
+Json armPathJson(const ArmModel& arm, const ViewerPath& path) {
+  std::vector<float> poses;
+  std::vector<float> progress;
+  double travelled = 0.0;
+  const auto draw = [&](const std::vector<double>& q) {
+    for (const Eigen::Isometry3d& pose : arm.linkPoses(q)) {
+      const Eigen::Quaterniond rotation(pose.rotation());
+      for (const double v : {pose.translation().x(), pose.translation().y(), pose.translation().z(), rotation.x(),
+                             rotation.y(), rotation.z(), rotation.w()})
+        poses.push_back(static_cast<float>(v));
+    }
+    progress.push_back(static_cast<float>(travelled));
+  };
+  for (std::size_t i = 0; i < path.states.size(); ++i) {
+    if (path.states[i].size() != arm.dimension())
+      throw std::invalid_argument("path '" + path.name + "': state " + std::to_string(i + 1) + " has " +
+                                  std::to_string(path.states[i].size()) + " values for an arm of " +
+                                  std::to_string(arm.dimension()) + " joints");
+    if (i == 0) {
+      draw(path.states[0]);
+      continue;
+    }
+    const std::vector<double>& from = path.states[i - 1];
+    std::vector<double> delta(from.size());
+    double largest = 0.0;
+    for (std::size_t j = 0; j < from.size(); ++j) {
+      delta[j] = path.states[i][j] - from[j];
+      if (arm.joints()[j].type == ArmJointType::CONTINUOUS) delta[j] = std::remainder(delta[j], 2.0 * M_PI);
+      largest = std::max(largest, std::abs(delta[j]));
+    }
+    const int steps = std::max(1, static_cast<int>(std::ceil(largest / kArmDrawStep)));
+    const double norm = Eigen::Map<const Eigen::VectorXd>(delta.data(), static_cast<Eigen::Index>(delta.size())).norm();
+    std::vector<double> q(from.size());
+    for (int k = 1; k <= steps; ++k) {
+      for (std::size_t j = 0; j < q.size(); ++j) q[j] = from[j] + delta[j] * k / steps;
+      travelled += norm / steps;
+      draw(q);
+    }
+  }
+  return Json{{"linkPoses", packed(poses)}, {"progress", packed(progress)}};
 }
 
 std::string sceneJson(const SceneDescription& scene, const std::vector<ViewerPath>& paths) {
   Json json;
   json["name"] = scene.name;
   json["space"] = toString(scene.space);
-  if (scene.space == SpaceKind::R2) {
+  std::optional<ArmModel> arm;
+  if (scene.space == SpaceKind::JOINTS) {
+    arm.emplace(armFromUrdf(scene.armUrdf, scene.armDirectory, "scene '" + scene.name + "' arm"));
+    json["environment"] = meshJson(scene.environment);
+    json["robot"] = Json::array();
+    for (const auto& link : linkMeshes(*arm)) json["robot"].push_back(meshJson(link));
+    const int tool = scene.toolLink.empty() ? -1 : arm->linkIndex(scene.toolLink);
+    json["toolLink"] = tool >= 0 ? tool : static_cast<int>(arm->links().size()) - 1;
+  } else if (scene.space == SpaceKind::R2) {
     const OccupancyGrid& b = scene.bitmap;
     json["bitmap"] = Json{{"width", b.width},     {"height", b.height},   {"cellSize", b.cellSize},
                           {"originX", b.originX}, {"originY", b.originY}, {"occupied", base64(b.occupied.data(), b.occupied.size())}};
@@ -69,9 +135,11 @@ std::string sceneJson(const SceneDescription& scene, const std::vector<ViewerPat
   for (const auto& path : paths) {
     Json numbers = Json::object();
     for (const auto& [key, value] : path.numbers) numbers[key] = value;
-    json["paths"].push_back(Json{{"name", path.name},
-                                 {"states", path.states.empty() ? Json::array() : Json(path.states)},
-                                 {"numbers", std::move(numbers)}});
+    Json entry{{"name", path.name},
+               {"states", path.states.empty() ? Json::array() : Json(path.states)},
+               {"numbers", std::move(numbers)}};
+    if (arm) entry["arm"] = armPathJson(*arm, path);
+    json["paths"].push_back(std::move(entry));
   }
   return json.dump();
 }
@@ -122,9 +190,6 @@ std::string viewerNumber(double value) {
 }
 
 std::string viewerHtml(const SceneDescription& scene, const std::vector<ViewerPath>& paths) {
-  if (scene.space == SpaceKind::JOINTS)
-    throw std::invalid_argument("the 3D viewer draws rigid bodies and bitmaps, not arms yet: rmpd-render draws an arm's path (scene '" +
-                                scene.name + "')");
   std::string html(kHead);
   html += scriptSafe(sceneJson(scene, paths));
   html += "</script>\n<script>";

@@ -53,8 +53,8 @@ std::string renderHtmlPlot(const PlotInput& input, const SceneDescription& scene
           "border: 1px solid #ccc; }</style></head>\n<body>\n<h2>"
        << input.title << "</h2>\n"
        << renderSvgPlot(input) << '\n';
-  // The viewer draws rigid bodies; not bitmaps (the SVG has them) nor arms yet (rmpd-render does).
-  if (scene.space == SpaceKind::SE2 || scene.space == SpaceKind::SE3) {
+  // The viewer draws rigid bodies and arms; bitmaps are in the SVG already.
+  if (scene.space != SpaceKind::R2) {
     const std::vector<ViewerPath> paths = bestPaths(input.planners);
     if (!paths.empty())
       html << "<h3>The shortest path of each planner (pick one in the viewer)</h3>\n<iframe srcdoc=\""

@@ -1,5 +1,5 @@
 // `rmpd view` in a real browser: headless Chromium (software WebGL) opens the page the CLI wrote for
-// wallhole and Apartment, and the page's own probe says what it drew: pixels that are not background,
+// wallhole, narrow2d, the pruning arm and Apartment, and the page's own probe says what it drew: pixels that are not background,
 // pixels that changed between two scrubber positions (the robot moved), the console's errors, the
 // time a frame takes (real time: the probe runs while the page loads, with no virtual clock). A
 // screenshot of each is left in the test's work directory.
@@ -44,11 +44,23 @@ std::string plannedPath(const rmpd::SceneDescription& scene, const std::string& 
   return file;
 }
 
+/** An arm's path without planning it: from the default start, two joints turned. What is drawn is
+ * tested here, not whether it collides. */
+std::string armSweepPath(const rmpd::SceneDescription& scene, const std::string& file) {
+  std::vector<double> turned = scene.defaultQuery.value().start;
+  turned.at(0) += 0.9;
+  turned.at(1) += 0.4;
+  rmpd::writeMatrixPath(file, {scene.defaultQuery->start, turned});
+  return file;
+}
+
 void viewInBrowser(const std::string& spec, const std::string& name) {
   ASSERT_TRUE(fs::exists(kChromium)) << kChromium << " is missing: deploy/install-deps.sh installs it";
   const std::string work = (fs::temp_directory_path() / ("rmpd-viewer-" + name + "-" + std::to_string(getpid()))).string();
   fs::create_directories(work);
-  const std::string path = plannedPath(rmpd::loadScene(spec), work + "/" + name + ".path");
+  const rmpd::SceneDescription scene = rmpd::loadScene(spec);
+  const std::string file = work + "/" + name + ".path";
+  const std::string path = scene.space == rmpd::SpaceKind::JOINTS ? armSweepPath(scene, file) : plannedPath(scene, file);
   const std::string html = work + "/" + name + ".html";
   const auto view = rmpd::test::runCommand({Service::binary("rmpd"), "view", spec, path, "--out", html}, {}, 60.0);
   ASSERT_EQ(view.exitCode, 0) << view.err;
@@ -81,6 +93,8 @@ void viewInBrowser(const std::string& spec, const std::string& name) {
 TEST(Viewer, WallholeInHeadlessChromium) { viewInBrowser("builtin:wallhole", "wallhole"); }
 
 TEST(Viewer, Narrow2dBitmapDrawnFlatInHeadlessChromium) { viewInBrowser("builtin:narrow2d", "narrow2d"); }
+
+TEST(Viewer, PruningArmPosedAlongItsPathInHeadlessChromium) { viewInBrowser("builtin:pruning", "pruning"); }
 
 TEST(Viewer, ApartmentInHeadlessChromium) {
   const std::string cfg = Service::sharedDir() + "/omplapp/3D/Apartment.cfg";

@@ -1,5 +1,7 @@
 // The rmpd viewer: one scene, its paths, the robot animated along the chosen one. Its data is the
 // JSON in <script id="rmpd-data"> (written by `rmpd view`): meshes as base64 little-endian arrays.
+// An arm (space JOINTS) comes as one mesh per link and, per path, every link's pose at states
+// densified in joint space (client/view/ViewerPage.cpp): the page interpolates between those.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 
@@ -31,6 +33,21 @@ function pose(space, v) {
   if (space === 'SE3') rotation.set(v[3], v[4], v[5], v[6]).normalize();
   else if (space === 'SE2') rotation.setFromAxisAngle(new THREE.Vector3(0, 0, 1), v[2]);
   return { position, rotation };
+}
+
+// An arm path's link poses: per drawn state, per link, x y z qx qy qz qw.
+function armPoses(packed, links) {
+  const values = decode(packed, Float32Array);
+  const states = [];
+  for (let k = 0; k + 7 * links <= values.length; k += 7 * links) {
+    const state = [];
+    for (let l = 0; l < links; ++l) {
+      const v = values.subarray(k + 7 * l, k + 7 * l + 7);
+      state.push({ position: new THREE.Vector3(v[0], v[1], v[2]), rotation: new THREE.Quaternion(v[3], v[4], v[5], v[6]) });
+    }
+    states.push(state);
+  }
+  return states;
 }
 
 // Cumulative lengths of the path's translation, so that the scrubber moves at a constant speed.
@@ -71,6 +88,8 @@ function main() {
   sun.position.set(1, 2, 3);
   scene.add(sun);
 
+  const arm = data.space === 'JOINTS';
+  const threeD = arm || data.space === 'SE3';
   const box = new THREE.Box3();
   if (data.space === 'R2') {
     const plane = bitmapPlane(data.bitmap);
@@ -80,36 +99,41 @@ function main() {
     const environment = new THREE.Mesh(meshGeometry(data.environment),
       new THREE.MeshLambertMaterial({ color: 0xb8bcc4, side: THREE.DoubleSide }));
     scene.add(environment);
-    box.expandByObject(environment);
+    // An arm's cell can be far larger than its reach (a ground plane, a whole orchard row): the
+    // view is framed on the arm along its paths instead.
+    if (!arm) box.expandByObject(environment);
   }
   const robot = new THREE.Group();
   if (data.space === 'R2') {
     const size = Math.max(box.max.x - box.min.x, box.max.y - box.min.y) / 80;
     robot.add(new THREE.Mesh(new THREE.CircleGeometry(size, 24), new THREE.MeshBasicMaterial({ color: 0xff6600 })));
   } else {
+    // A rigid robot's parts move together; an arm's links each by its own pose.
     for (const part of data.robot)
       robot.add(new THREE.Mesh(meshGeometry(part), new THREE.MeshLambertMaterial({ color: 0xff6600 })));
   }
   scene.add(robot);
 
   const paths = data.paths.map((path, i) => {
-    const poses = path.states.map((s) => pose(data.space, s));
-    const points = poses.map((p) => p.position);
+    const poses = arm ? armPoses(path.arm.linkPoses, data.robot.length) : path.states.map((s) => pose(data.space, s));
+    const points = arm ? poses.map((p) => p[data.toolLink].position) : poses.map((p) => p.position);
     const line = new THREE.Line(new THREE.BufferGeometry().setFromPoints(points),
       new THREE.LineBasicMaterial({ color: COLORS[i % COLORS.length] }));
     scene.add(line);
     for (const p of points) box.expandByPoint(p);
-    return { ...path, poses, lengths: arcLengths(points) };
+    if (arm) for (const state of poses) for (const link of state) box.expandByPoint(link.position);
+    return { ...path, poses, lengths: arm ? Array.from(decode(path.arm.progress, Float32Array)) : arcLengths(points) };
   });
 
   const camera = new THREE.PerspectiveCamera(45, 1, 0.01, 1e6);
+  if (box.isEmpty()) box.expandByObject(scene);  // an arm without a path: the whole cell
   const center = box.getCenter(new THREE.Vector3());
   const radius = Math.max(box.getSize(new THREE.Vector3()).length() / 2, 1e-3);
   camera.near = radius / 1000;
   camera.far = radius * 100;
-  if (data.space === 'SE3') camera.position.copy(center).add(new THREE.Vector3(0.9, -1.6, 1.3).multiplyScalar(radius));
+  if (threeD) camera.position.copy(center).add(new THREE.Vector3(0.9, -1.6, 1.3).multiplyScalar(radius));
   else camera.position.copy(center).add(new THREE.Vector3(0, 0, 2.6 * radius));
-  camera.up.set(0, data.space === 'SE3' ? 0 : 1, data.space === 'SE3' ? 1 : 0);
+  camera.up.set(0, threeD ? 0 : 1, threeD ? 1 : 0);
   camera.lookAt(center);
   const controls = new OrbitControls(camera, canvas);
   controls.target.copy(center);
@@ -138,9 +162,13 @@ function main() {
     const t = path.poses.length < 2 || span <= 0 ? 0 : Math.min(1, Math.max(0, (target - path.lengths[i]) / span));
     const a = path.poses[i];
     const b = path.poses[Math.min(i + 1, path.poses.length - 1)];
-    robot.position.lerpVectors(a.position, b.position, t);
-    q.copy(a.rotation).slerp(b.rotation, t);
-    robot.quaternion.copy(q);
+    const place = (object, from, to) => {
+      object.position.lerpVectors(from.position, to.position, t);
+      q.copy(from.rotation).slerp(to.rotation, t);
+      object.quaternion.copy(q);
+    };
+    if (arm) robot.children.forEach((link, l) => place(link, a[l], b[l]));
+    else place(robot, a, b);
   }
 
   function showInfo() {
