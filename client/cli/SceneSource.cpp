@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "common/arms/UrdfLoader.h"
+#include "common/arms/SceneArm.h"
 #include "common/files/SceneManifest.h"
 #include "common/geometry/MeshLoader.h"
 #include "common/problems/SceneLoader.h"
@@ -32,8 +32,9 @@ SceneDescription loadArmScene(const std::string& urdfFile, const ArmSceneFiles& 
   scene.armUrdf = text.str();
   scene.toolLink = files.toolLink;
   for (const auto& file : files.environment) scene.environment.append(loadMesh(file));
-  // As a server will build it: from the text alone, reading no file.
-  const ArmModel arm = armFromUrdf(scene.armUrdf, "", "'" + urdfFile + "'");
+  attachArmMeshes(scene, std::filesystem::path(urdfFile).parent_path(), "'" + urdfFile + "'");
+  // As a server will build it: from the text and the meshes it carries, reading no file.
+  const ArmModel arm = sceneArm(scene, "'" + urdfFile + "'");
   if (arm.linkIndex(files.toolLink) < 0)
     throw std::invalid_argument("the URDF '" + urdfFile + "' has no link '" + files.toolLink + "' for --tool");
   return scene;

@@ -11,7 +11,7 @@
 #include <utility>
 
 #include "common/arms/ArmMeshes.h"
-#include "common/arms/UrdfLoader.h"
+#include "common/arms/SceneArm.h"
 
 namespace rmpd {
 
@@ -126,7 +126,7 @@ class RobotDrawing {
  public:
   explicit RobotDrawing(const SceneDescription& scene) : scene_(scene) {
     if (scene.space != SpaceKind::JOINTS) return;
-    arm_ = std::make_unique<ArmModel>(armFromUrdf(scene.armUrdf, scene.armDirectory, "scene '" + scene.name + "' arm"));
+    arm_ = std::make_unique<ArmModel>(sceneArm(scene, "scene '" + scene.name + "' arm"));
     meshes_ = linkMeshes(*arm_);
     tool_ = arm_->linkIndex(scene.toolLink);
   }

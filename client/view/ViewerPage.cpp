@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/arms/ArmMeshes.h"
-#include "common/arms/UrdfLoader.h"
+#include "common/arms/SceneArm.h"
 #include "common/core/SpaceKind.h"
 
 namespace rmpd {
@@ -116,7 +116,7 @@ std::string sceneJson(const SceneDescription& scene, const std::vector<ViewerPat
   json["space"] = toString(scene.space);
   std::optional<ArmModel> arm;
   if (scene.space == SpaceKind::JOINTS) {
-    arm.emplace(armFromUrdf(scene.armUrdf, scene.armDirectory, "scene '" + scene.name + "' arm"));
+    arm.emplace(sceneArm(scene, "scene '" + scene.name + "' arm"));
     json["environment"] = meshJson(scene.environment);
     json["robot"] = Json::array();
     for (const auto& link : linkMeshes(*arm)) json["robot"].push_back(meshJson(link));

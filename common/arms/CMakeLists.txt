@@ -8,6 +8,7 @@ add_library(rmpd_arms
   ArmScene.cpp
   JointSpace.cpp
   PoseGoal.cpp
+  SceneArm.cpp
   Ur5Arm.cpp
   UrdfLoader.cpp
 )

@@ -25,9 +25,32 @@ Eigen::Isometry3d isometryOf(const urdf::Pose& pose) {
   return out;
 }
 
+/** A mesh file name as a path to read: package:// refused (no ROS package path here), file:// stripped. */
+std::filesystem::path meshPath(const std::string& filename, const std::filesystem::path& baseDir, const std::string& where) {
+  if (filename.rfind("package://", 0) == 0)
+    throw std::invalid_argument(where + " names the mesh '" + filename +
+                                "': package:// needs a ROS package path; give the file relative to the URDF instead");
+  const std::filesystem::path path(filename.rfind("file://", 0) == 0 ? filename.substr(7) : filename);
+  return path.is_absolute() ? path : baseDir / path;
+}
+
+urdf::ModelInterfaceSharedPtr parsed(const std::string& xml, const std::string& what) {
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
+  if (!model || !model->getRoot())
+    throw std::invalid_argument("URDF " + what + " could not be parsed (urdfdom's message is above)");
+  return model;
+}
+
+std::vector<urdf::CollisionSharedPtr> collisionsOf(const urdf::Link& link) {
+  std::vector<urdf::CollisionSharedPtr> collisions = link.collision_array;
+  if (collisions.empty() && link.collision) collisions.push_back(link.collision);
+  return collisions;
+}
+
 class Builder {
  public:
-  Builder(const std::filesystem::path& baseDir, std::string what) : baseDir_(baseDir), what_(std::move(what)) {}
+  Builder(const std::filesystem::path& baseDir, std::string what, const UrdfMeshes& carried)
+      : baseDir_(baseDir), what_(std::move(what)), carried_(carried) {}
 
   [[noreturn]] void fail(const std::string& problem) const {
     throw std::invalid_argument("URDF " + what_ + ": " + problem);
@@ -56,9 +79,7 @@ class Builder {
                "prismatic or fixed");
       }
     }
-    std::vector<urdf::CollisionSharedPtr> collisions = link.collision_array;
-    if (collisions.empty() && link.collision) collisions.push_back(link.collision);
-    for (const auto& collision : collisions)
+    for (const auto& collision : collisionsOf(link))
       if (collision && collision->geometry) out.shapes.push_back({shapeOf(*collision->geometry, link.name), isometryOf(collision->origin)});
     links_.push_back(std::move(out));
     for (const auto& child : link.child_joints) {
@@ -127,21 +148,20 @@ class Builder {
   }
 
   std::shared_ptr<const fcl::CollisionGeometryd> meshShape(const urdf::Mesh& mesh, const std::string& linkName) const {
-    if (baseDir_.empty())
-      fail("link '" + linkName + "' names the mesh '" + mesh.filename +
-           "', but no mesh files may be read here, and meshes do not travel with a scene to a server yet: give its links boxes, cylinders or spheres");
-    std::string file = mesh.filename;
-    if (file.rfind("package://", 0) == 0)
-      fail("link '" + linkName + "' names the mesh '" + file +
-           "': package:// needs a ROS package path; give the file relative to the URDF instead");
-    if (file.rfind("file://", 0) == 0) file = file.substr(7);
-    const std::filesystem::path path(file);
     TriangleMesh triangles;
-    try {
-      triangles = loadMesh((path.is_absolute() ? path : baseDir_ / path).string());
-    } catch (const std::exception& e) {
-      fail("link '" + linkName + "': " + e.what());
+    if (const auto it = carried_.find(mesh.filename); it != carried_.end()) {
+      triangles = it->second;
+    } else if (baseDir_.empty()) {
+      fail("link '" + linkName + "' names the mesh '" + mesh.filename +
+           "', which did not come with the scene, and no mesh file may be read here");
+    } else {
+      try {
+        triangles = loadMesh(meshPath(mesh.filename, baseDir_, "link '" + linkName + "'").string());
+      } catch (const std::exception& e) {
+        fail("link '" + linkName + "': " + e.what());
+      }
     }
+    if (triangles.triangles.empty()) fail("link '" + linkName + "': the mesh '" + mesh.filename + "' has no triangles");
     const Eigen::Vector3d scale(mesh.scale.x, mesh.scale.y, mesh.scale.z);
     for (auto& v : triangles.vertices) v = v.cwiseProduct(scale);
     return makeBvhModel(triangles);
@@ -149,19 +169,45 @@ class Builder {
 
   const std::filesystem::path baseDir_;
   const std::string what_;
+  const UrdfMeshes& carried_;
   std::vector<ArmLink> links_;
   std::vector<ArmJoint> joints_;
 };
 
 }  // namespace
 
-ArmModel armFromUrdf(const std::string& xml, const std::filesystem::path& baseDir, const std::string& what) {
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
-  if (!model || !model->getRoot())
-    throw std::invalid_argument("URDF " + what + " could not be parsed (urdfdom's message is above)");
-  Builder builder(baseDir, what);
+ArmModel armFromUrdf(const std::string& xml, const std::filesystem::path& baseDir, const std::string& what,
+                     const UrdfMeshes& carried) {
+  const urdf::ModelInterfaceSharedPtr model = parsed(xml, what);
+  Builder builder(baseDir, what, carried);
   builder.add(*model->getRoot(), nullptr, -1);
   return ArmModel(model->getName(), builder.links(), builder.joints());
+}
+
+std::vector<std::string> urdfMeshFiles(const std::string& xml, const std::string& what) {
+  const urdf::ModelInterfaceSharedPtr model = parsed(xml, what);
+  std::vector<std::string> files;
+  for (const auto& [name, link] : model->links_)  // a std::map: the links in the byte order of their names
+    for (const auto& collision : collisionsOf(*link))
+      if (collision && collision->geometry && collision->geometry->type == urdf::Geometry::MESH) {
+        const std::string& file = static_cast<const urdf::Mesh&>(*collision->geometry).filename;
+        if (std::find(files.begin(), files.end(), file) == files.end()) files.push_back(file);
+      }
+  return files;
+}
+
+std::vector<TriangleMesh> readUrdfMeshes(const std::string& xml, const std::filesystem::path& baseDir,
+                                         const std::string& what) {
+  std::vector<TriangleMesh> meshes;
+  for (const auto& file : urdfMeshFiles(xml, what)) {
+    const std::filesystem::path path = meshPath(file, baseDir, "URDF " + what);
+    try {
+      meshes.push_back(loadMesh(path.string()));
+    } catch (const std::exception& e) {
+      throw std::invalid_argument("URDF " + what + ": mesh '" + file + "': " + e.what());
+    }
+  }
+  return meshes;
 }
 
 }  // namespace rmpd

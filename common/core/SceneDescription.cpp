@@ -46,6 +46,7 @@ void SceneDescription::validate() const {
     environment.validate(scene + " environment");
     if (armUrdf.empty()) throw std::invalid_argument(scene + ": the arm has no URDF");
     if (toolLink.empty()) throw std::invalid_argument(scene + ": the arm's tool link is not named");
+    for (std::size_t i = 0; i < robot.size(); ++i) robot[i].validate(scene + " arm mesh " + std::to_string(i));
     if (!lowerBounds.empty())
       throw std::invalid_argument(scene + ": an arm's bounds are its joints' limits, from its URDF: give none");
   } else {

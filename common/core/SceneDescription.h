@@ -19,11 +19,12 @@ struct SceneDescription {
   SpaceKind space = SpaceKind::SE3;
   OccupancyGrid bitmap;             ///< the obstacles when space == R2 (a point robot)
   TriangleMesh environment;         ///< the obstacles when space is SE2 or SE3, world frame
-  std::vector<TriangleMesh> robot;  ///< rigid parts moving together, robot frame (SE2/SE3)
-  /// JOINTS: the arm as URDF text (the environment is then in its root link's frame), the directory
-  /// its mesh file names are relative to, and the link that goal poses place (its tool).
+  /// SE2/SE3: rigid parts moving together, robot frame. JOINTS: the meshes the arm's URDF names, in
+  /// urdfMeshFiles() order (common/arms/UrdfLoader.h), so that the arm is built without reading a file.
+  std::vector<TriangleMesh> robot;
+  /// JOINTS: the arm as URDF text (the environment is then in its root link's frame) and the link
+  /// that goal poses place (its tool).
   std::string armUrdf;
-  std::string armDirectory;
   std::string toolLink;
   /// Translation bounds, translationDimension(space) values each. Empty means "infer": the bitmap's
   /// extent for R2, the environment's bounding box for meshes.

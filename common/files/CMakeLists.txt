@@ -19,4 +19,4 @@ add_library(rmpd::files ALIAS rmpd_files)
 target_include_directories(rmpd_files PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rmpd_files
   PUBLIC rmpd::core
-  PRIVATE rmpd_files_proto rmpd::geometry rmpd::problems rmpd_warnings)
+  PRIVATE rmpd_files_proto rmpd::arms rmpd::geometry rmpd::problems rmpd_warnings)

@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "common/arms/ArmScene.h"
-#include "common/arms/UrdfLoader.h"
+#include "common/arms/SceneArm.h"
 #include "common/bitmap/BitmapScene.h"
 #include "common/geometry/MeshScene.h"
 
@@ -63,7 +63,7 @@ void checkArmQuery(const Query& query, std::size_t joints, const std::string& wh
 
 ProblemPtr buildArmProblem(const SceneDescription& scene) {
   const std::string what = "scene '" + scene.name + "'";
-  auto arm = std::make_shared<const ArmModel>(armFromUrdf(scene.armUrdf, scene.armDirectory, what + " arm"));
+  auto arm = std::make_shared<const ArmModel>(sceneArm(scene, what + " arm"));
   auto built = std::make_shared<const ArmScene>(arm, scene.environment, scene.toolLink);
   std::vector<double> lower, upper;
   for (const ArmJoint& joint : arm->joints()) {

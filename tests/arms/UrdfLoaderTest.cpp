@@ -1,8 +1,10 @@
-// What armFromUrdf() reads, and what it refuses by name.
+// What armFromUrdf() reads, what it refuses by name, and how an arm's meshes travel with its scene.
 #include <gtest/gtest.h>
 
-#include "common/arms/UrdfLoader.h"
+#include "common/arms/SceneArm.h"
 #include "common/arms/Ur5Arm.h"
+#include "common/arms/UrdfLoader.h"
+#include "common/geometry/BoxMesh.h"
 
 namespace rmpd {
 namespace {
@@ -49,6 +51,49 @@ TEST(UrdfLoaderTest, RefusesWhatItCannotPlanForByName) {
             std::string::npos);
   EXPECT_NE(refusal(twoLinks("continuous", "", "<mesh filename=\"missing.stl\"/>")).find("link 'b'"), std::string::npos);
   EXPECT_NE(refusal(twoLinks("continuous", "", "<sphere radius=\"0\"/>")).find("radius <= 0"), std::string::npos);
+}
+
+TEST(UrdfLoaderTest, MeshesTravelWithTheSceneInUrdfMeshFilesOrder) {
+  const std::string xml = R"(<robot name="m">
+      <link name="base"/>
+      <link name="wrist"><collision><geometry><mesh filename="meshes/w.obj" scale="2 2 2"/></geometry></collision></link>
+      <link name="elbow">
+        <collision><geometry><mesh filename="meshes/e.obj"/></geometry></collision>
+        <collision><geometry><mesh filename="meshes/w.obj"/></geometry></collision>
+      </link>
+      <joint name="j1" type="revolute"><parent link="base"/><child link="elbow"/><axis xyz="0 0 1"/>
+        <limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+      <joint name="j2" type="fixed"><parent link="elbow"/><child link="wrist"/></joint>
+    </robot>)";
+  // Links by name (elbow before wrist), each file once.
+  EXPECT_EQ(urdfMeshFiles(xml, "m"), (std::vector<std::string>{"meshes/e.obj", "meshes/w.obj"}));
+
+  SceneDescription scene;
+  scene.name = "m";
+  scene.space = SpaceKind::JOINTS;
+  scene.armUrdf = xml;
+  scene.robot = {makeBox({0, 0, 0}, {1, 1, 1}), makeBox({0, 0, 0}, {0.1, 0.1, 0.1})};
+  const ArmModel arm = sceneArm(scene, "m");  // reads no file: there is none
+  ASSERT_EQ(arm.links().size(), 3u);
+  const int wrist = arm.linkIndex("wrist");
+  ASSERT_GE(wrist, 0);
+  ASSERT_EQ(arm.links()[static_cast<std::size_t>(wrist)].shapes.size(), 1u);
+  const auto& shape = *arm.links()[static_cast<std::size_t>(wrist)].shapes[0].geometry;
+  EXPECT_NEAR(shape.aabb_local.max_.x(), 0.2, 1e-9) << "the carried 0.1 m box at the URDF's scale 2";
+
+  scene.robot.pop_back();
+  try {
+    sceneArm(scene, "m");
+    ADD_FAILURE() << "a scene carrying one mesh of two was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("names 2 mesh file(s), and the scene carries 1"), std::string::npos) << e.what();
+  }
+  try {
+    armFromUrdf(xml, "", "m", {{"meshes/e.obj", makeBox({0, 0, 0}, {1, 1, 1})}});
+    ADD_FAILURE() << "a mesh that did not come was read from somewhere";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'meshes/w.obj', which did not come with the scene"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

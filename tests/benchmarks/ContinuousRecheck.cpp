@@ -12,7 +12,7 @@
 
 #include "common/arms/ArmScene.h"
 #include "common/arms/JointSpace.h"
-#include "common/arms/UrdfLoader.h"
+#include "common/arms/SceneArm.h"
 #include "common/geometry/RigidPose.h"
 
 namespace ob = ompl::base;
@@ -97,7 +97,7 @@ ContinuousRecheck::ContinuousRecheck(const SceneDescription& scene, ProblemPtr p
   models_->space = scene.space;
   if (scene.space == SpaceKind::R2) return;
   if (scene.space == SpaceKind::JOINTS) {
-    models_->arm = std::make_shared<const ArmModel>(armFromUrdf(scene.armUrdf, scene.armDirectory, "re-check arm"));
+    models_->arm = std::make_shared<const ArmModel>(sceneArm(scene, "re-check arm"));
     models_->environment = buildModel({scene.environment});
     models_->jointReach = jointReach(*models_->arm);
     if (const auto* arm = dynamic_cast<const ArmScene*>(problem_->scene().get()))

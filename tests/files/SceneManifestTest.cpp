@@ -73,7 +73,7 @@ TEST_F(SceneManifestTest, LoadsMeshesRelativeToTheManifest) {
 TEST_F(SceneManifestTest, LoadsAnArmItsEnvironmentAndAGoalPose) {
   write("two-links.urdf", R"(<robot name="two">
       <link name="base"/>
-      <link name="tool"><collision><geometry><box size="0.1 0.1 0.4"/></geometry></collision></link>
+      <link name="tool"><collision><geometry><mesh filename="meshes/box.obj" scale="0.1 0.1 0.4"/></geometry></collision></link>
       <joint name="turn" type="revolute"><parent link="base"/><child link="tool"/><axis xyz="0 0 1"/>
         <limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
     </robot>)");
@@ -87,7 +87,8 @@ TEST_F(SceneManifestTest, LoadsAnArmItsEnvironmentAndAGoalPose) {
   const SceneDescription scene = loadSceneManifest(file);
   EXPECT_EQ(scene.space, SpaceKind::JOINTS);
   EXPECT_NE(scene.armUrdf.find("<robot name=\"two\">"), std::string::npos) << "the URDF's text";
-  EXPECT_EQ(scene.armDirectory, dir.string());
+  ASSERT_EQ(scene.robot.size(), 1u) << "the mesh the URDF names, read to travel with the scene";
+  EXPECT_EQ(scene.robot[0].triangles.size(), 12u);
   EXPECT_EQ(scene.toolLink, "tool");
   ASSERT_TRUE(scene.defaultQuery && scene.defaultQuery->goalPose);
   EXPECT_TRUE(scene.defaultQuery->goal.empty());

@@ -187,8 +187,9 @@ TEST(ServiceNetns, ServersAndAClientInTwoNamespacesPlanAndFailOverAcrossTheVethP
   }
   ASSERT_FALSE(resultLine.empty()) << text.str() << logs();
   const auto json = rmpd::test::parseJson(resultLine);
-  EXPECT_EQ(json.at("server").get<std::string>(), "net-b") << text.str();
-  EXPECT_NE(json.at("message").get<std::string>().find("server net-a was lost before answering"), std::string::npos) << text.str();
+  EXPECT_EQ(json.at("server").get<std::string>(), "net-b") << text.str() << logs();
+  EXPECT_NE(json.at("message").get<std::string>().find("server net-a was lost before answering"), std::string::npos)
+      << text.str();
 }
 
 }  // namespace

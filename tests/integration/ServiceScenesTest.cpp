@@ -141,10 +141,17 @@ TEST(ServiceScenes, UploadAndPlanAnArmFromItsUrdfToAPoseGoal) {
   Service service(197, "arm-urdf");
   service.startServer(2);
   // UR5 beside a post; from a folded configuration to the tool pose of one on the post's other side.
+  // Its tool is a mesh file: it travels with the scene, and the server reads no file.
   const std::string dir = service.workDir();
   {
-    std::ofstream urdf(dir + "/ur5.urdf");
-    urdf << rmpd::ur5Urdf();
+    std::string xml = rmpd::ur5Urdf();
+    const std::string toolBox = "<box size=\"0.12 0.02 0.03\"/>";
+    ASSERT_NE(xml.find(toolBox), std::string::npos);
+    xml.replace(xml.find(toolBox), toolBox.size(), "<mesh filename=\"meshes/tool.obj\"/>");
+    std::ofstream(dir + "/ur5.urdf") << xml;
+    std::filesystem::create_directories(dir + "/meshes");
+    std::ofstream tool(dir + "/meshes/tool.obj");
+    writeBox(tool, 0, -0.06, -0.01, -0.015, 0.06, 0.01, 0.015);
     std::ofstream post(dir + "/post.obj");
     writeBox(post, 0, 0.35, -0.05, -0.6, 0.45, 0.05, 0.9);
   }
