@@ -54,7 +54,8 @@ std::string armSweepPath(const rmpd::SceneDescription& scene, const std::string&
   return file;
 }
 
-void viewInBrowser(const std::string& spec, const std::string& name) {
+/** `mode` is how the page says it drew the robot: "rigid", "bitmap" or "arm". */
+void viewInBrowser(const std::string& spec, const std::string& name, const std::string& mode) {
   ASSERT_TRUE(fs::exists(kChromium)) << kChromium << " is missing: deploy/install-deps.sh installs it";
   const std::string work = (fs::temp_directory_path() / ("rmpd-viewer-" + name + "-" + std::to_string(getpid()))).string();
   fs::create_directories(work);
@@ -74,6 +75,7 @@ void viewInBrowser(const std::string& spec, const std::string& name) {
   const double pixels = probe.at("width").get<double>() * probe.at("height").get<double>();
   EXPECT_GT(probe.at("drawn").get<double>(), 0.02 * pixels) << "the canvas is (nearly) blank";
   EXPECT_GT(probe.at("changed").get<double>(), 50.0) << "the robot did not move between two scrubber positions";
+  EXPECT_EQ(probe.at("mode").get<std::string>(), mode);
   EXPECT_TRUE(probe.at("errors").empty()) << "the page logged an error: " << probe.at("errors").front().get<std::string>();
   EXPECT_EQ(dom.err.find("Uncaught"), std::string::npos) << dom.err;
   std::printf("[viewer] %s: %.0f x %.0f, %.0f pixels drawn, %.0f changed between t = 0.1 and 0.9, frame %.2f ms\n",
@@ -90,16 +92,16 @@ void viewInBrowser(const std::string& spec, const std::string& name) {
   std::printf("[viewer] screenshot %s\n", png.c_str());
 }
 
-TEST(Viewer, WallholeInHeadlessChromium) { viewInBrowser("builtin:wallhole", "wallhole"); }
+TEST(Viewer, WallholeInHeadlessChromium) { viewInBrowser("builtin:wallhole", "wallhole", "rigid"); }
 
-TEST(Viewer, Narrow2dBitmapDrawnFlatInHeadlessChromium) { viewInBrowser("builtin:narrow2d", "narrow2d"); }
+TEST(Viewer, Narrow2dBitmapDrawnFlatInHeadlessChromium) { viewInBrowser("builtin:narrow2d", "narrow2d", "bitmap"); }
 
-TEST(Viewer, PruningArmPosedAlongItsPathInHeadlessChromium) { viewInBrowser("builtin:pruning", "pruning"); }
+TEST(Viewer, PruningArmPosedAlongItsPathInHeadlessChromium) { viewInBrowser("builtin:pruning", "pruning", "arm"); }
 
 TEST(Viewer, ApartmentInHeadlessChromium) {
   const std::string cfg = Service::sharedDir() + "/omplapp/3D/Apartment.cfg";
   if (!fs::exists(cfg)) GTEST_SKIP() << "shared OMPL.app problems not found at " << cfg << " (set RMPD_SHARED_DIR)";
-  viewInBrowser(cfg, "apartment");
+  viewInBrowser(cfg, "apartment", "rigid");
 }
 
 }  // namespace

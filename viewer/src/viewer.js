@@ -1,6 +1,6 @@
 // The rmpd viewer: one scene, its paths, the robot animated along the chosen one. Its data is the
 // JSON in <script id="rmpd-data"> (written by `rmpd view`): meshes as base64 little-endian arrays.
-// An arm (space JOINTS) comes as one mesh per link and, per path, every link's pose at states
+// An arm (space "joints") comes as one mesh per link and, per path, every link's pose at states
 // densified in joint space (client/view/ViewerPage.cpp): the page interpolates between those.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
@@ -88,7 +88,7 @@ function main() {
   sun.position.set(1, 2, 3);
   scene.add(sun);
 
-  const arm = data.space === 'JOINTS';
+  const arm = data.space === 'joints';
   const threeD = arm || data.space === 'SE3';
   const box = new THREE.Box3();
   if (data.space === 'R2') {
@@ -254,7 +254,8 @@ function main() {
         times.push(performance.now() - begin);
       }
       times.sort((x, y) => x - y);
-      return { width: w, height: h, drawn, changed, frameMs: times[10] };
+      const mode = arm ? 'arm' : data.space === 'R2' ? 'bitmap' : 'rigid';
+      return { width: w, height: h, drawn, changed, frameMs: times[10], mode };
     },
   };
 
