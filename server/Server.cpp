@@ -100,8 +100,8 @@ Server::Server(const ServerOptions& options)
       cancelTopic_(participant_),
       claimTopic_(participant_),
       statusTopic_(participant_),
-      // A server's own re-published scenes must not come back to it as new offers.
       requestWriters_(participant_, {requestTopic_.name(), cancelTopic_.name()}),
+      // A server's own re-published scenes must not come back to it as new offers.
       sceneReader_(participant_, sceneTopic_, ignoringLocal()),
       requestReader_(participant_, requestTopic_, everyClientsRequests(!options.securityDir.empty())),
       cancelReader_(participant_, cancelTopic_, everyClientsRequests(!options.securityDir.empty())),
@@ -246,15 +246,15 @@ std::string Server::plannerOf(const msg::PlanRequest& request, FleetView::Clock:
   return rendezvousOwner({request.clientId, request.requestId}, fleet_.candidates(request.scene, now));
 }
 
-bool Server::writtenByItsClient(dds_instance_handle_t publication, const std::string& clientId,
-                                const std::string& what) {
+bool Server::writtenByItsClient(dds_instance_handle_t publication, const std::string& clientId, const char* what,
+                                std::uint64_t requestId) {
   const std::vector<std::string>* partitions = requestWriters_.of(publication);
   if (partitions == nullptr) {  // discovered after the last refresh (always before its samples arrive)
     requestWriters_.refresh();
     partitions = requestWriters_.of(publication);
   }
   if (partitions != nullptr && dds::mayActFor(*partitions, clientId)) return true;
-  spdlog::warn("{} for client '{}' ignored: {}", what, clientId,
+  spdlog::warn("{} {} for client '{}' ignored: {}", what, requestId, clientId,
                partitions == nullptr ? std::string("its writer was never discovered")
                                      : "it was written in partition " + listed(*partitions) + ", not in '" +
                                            dds::requestPartition(clientId) + "'");
@@ -265,9 +265,7 @@ void Server::takeRequests() {
   requestWriters_.refresh();
   for (auto& sample : requestReader_.take(64)) {
     if (!sample.validData) continue;  // instance-state changes carry no request
-    if (!writtenByItsClient(sample.publication, sample.message.clientId,
-                            "request " + std::to_string(sample.message.requestId)))
-      continue;
+    if (!writtenByItsClient(sample.publication, sample.message.clientId, "request", sample.message.requestId)) continue;
     const auto received = PendingRequest::Clock::now();
     // Another server plans it: watched, so that it is planned again if that server is lost. A
     // malformed request is answered BAD_REQUEST at once by its planner; there is nothing to re-plan.
@@ -354,8 +352,8 @@ void Server::takeCancels() {
   requestWriters_.refresh();
   for (const auto& sample : cancelReader_.take(64)) {
     if (!sample.validData || !sample.error.empty()) continue;
-    if (!writtenByItsClient(sample.publication, sample.message.clientId,
-                            "cancel of request " + std::to_string(sample.message.requestId)))
+    if (!writtenByItsClient(sample.publication, sample.message.clientId, "cancel of request",
+                            sample.message.requestId))
       continue;
     const RequestKey key{sample.message.clientId, sample.message.requestId};
     const bool inFlight = tracker_.cancel(key);

@@ -62,8 +62,9 @@ class Server {
   void enqueue(PendingRequest pending);
   void republish(const msg::Scene& scene);
   /** Whether the writer of a request or cancel naming `clientId` may act for it (dds::mayActFor);
-   * logs the refusal when it may not. */
-  bool writtenByItsClient(dds_instance_handle_t publication, const std::string& clientId, const std::string& what);
+   * logs the refusal (`what` and `requestId` name the sample) when it may not. */
+  bool writtenByItsClient(dds_instance_handle_t publication, const std::string& clientId, const char* what,
+                          std::uint64_t requestId);
   msg::ServerStatus status() const;
   void shutdown();
 
