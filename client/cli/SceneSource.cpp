@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "common/arms/SceneArm.h"
+#include "common/arms/UrdfLoader.h"
 #include "common/files/SceneManifest.h"
 #include "common/geometry/MeshLoader.h"
 #include "common/problems/SceneLoader.h"
@@ -32,7 +33,7 @@ SceneDescription loadArmScene(const std::string& urdfFile, const ArmSceneFiles& 
   scene.armUrdf = text.str();
   scene.toolLink = files.toolLink;
   for (const auto& file : files.environment) scene.environment.append(loadMesh(file));
-  attachArmMeshes(scene, std::filesystem::path(urdfFile).parent_path(), "'" + urdfFile + "'");
+  scene.robot = readUrdfMeshes(scene.armUrdf, std::filesystem::path(urdfFile).parent_path(), "'" + urdfFile + "'");
   // As a server will build it: from the text and the meshes it carries, reading no file.
   const ArmModel arm = sceneArm(scene, "'" + urdfFile + "'");
   if (arm.linkIndex(files.toolLink) < 0)

@@ -16,8 +16,4 @@ ArmModel sceneArm(const SceneDescription& scene, const std::string& what) {
   return armFromUrdf(scene.armUrdf, "", what, carried);
 }
 
-void attachArmMeshes(SceneDescription& scene, const std::filesystem::path& urdfDirectory, const std::string& what) {
-  scene.robot = readUrdfMeshes(scene.armUrdf, urdfDirectory, what);
-}
-
 }  // namespace rmpd

@@ -1,6 +1,5 @@
 #pragma once
 
-#include <filesystem>
 #include <string>
 
 #include "common/arms/ArmModel.h"
@@ -13,9 +12,5 @@ namespace rmpd {
  * std::invalid_argument naming `what` when the URDF cannot be read or the meshes carried do not
  * match the ones it names. */
 ArmModel sceneArm(const SceneDescription& scene, const std::string& what);
-
-/** Reads the meshes the scene's URDF names (against `urdfDirectory`) into scene.robot, so that they
- * travel with it. */
-void attachArmMeshes(SceneDescription& scene, const std::filesystem::path& urdfDirectory, const std::string& what);
 
 }  // namespace rmpd

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "common/arms/SceneArm.h"
+#include "common/arms/UrdfLoader.h"
 #include "common/files/QueryProto.h"
 #include "common/geometry/MeshLoader.h"
 #include "common/problems/SceneLoader.h"
@@ -78,7 +78,7 @@ SceneDescription sceneFromManifest(const std::string& text, const fs::path& base
     for (const auto& file : manifest.environment()) scene.environment.append(loadMesh(resolved(baseDir, file)));
     const std::string urdf = resolved(baseDir, manifest.arm_urdf());
     scene.armUrdf = readTextFile(urdf, "scene manifest " + what + " arm_urdf");
-    attachArmMeshes(scene, fs::path(urdf).parent_path(), "'" + urdf + "'");
+    scene.robot = readUrdfMeshes(scene.armUrdf, fs::path(urdf).parent_path(), "'" + urdf + "'");  // they travel with it
     scene.toolLink = manifest.tool_link();
   } else if (*space == SpaceKind::R2) {
     if (manifest.bitmap().empty()) throw fail("space R2 needs a bitmap (a .pgm/.ppm/.pbm image)");
