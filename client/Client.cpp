@@ -120,10 +120,12 @@ class Client::Impl {
     while (true) {
       // A server seen alive whose readers are not yet matched would make the first write vanish
       // (VOLATILE). Every live server must read the request, not only the one that plans it: the
-      // others plan it again if that one dies. A server whose reader stays unmatched (another
-      // configuration) is not waited for beyond kAllServersMatchWait.
+      // others plan it again if that one dies. So the client also waits for the peers the servers
+      // it found list (discovery finds servers one at a time). A server whose reader stays
+      // unmatched (another configuration) is not waited for beyond kAllServersMatchWait.
       const auto now = Clock::now();
-      const bool allMatched = requestMatches_ >= servers_.size() || now >= allMatchedBy;
+      const bool allMatched =
+          (requestMatches_ >= servers_.size() && !servers_.hasUndiscoveredPeers()) || now >= allMatchedBy;
       if (!servers_.empty() && requestMatches_ > 0 && allMatched && cancelMatches_ > 0) return servers_.statuses();
       if (now >= deadline) {
         std::ostringstream text;

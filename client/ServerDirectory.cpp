@@ -17,15 +17,31 @@ bool listsReady(const msg::ServerStatus& status, const std::string& scene, std::
 
 void ServerDirectory::seen(msg::ServerStatus status, Clock::time_point now) {
   const std::string id = status.serverId;
+  lost_.erase(id);
   servers_[id] = Entry{std::move(status), now};
 }
 
 void ServerDirectory::lost(const std::string& serverId) {
   servers_.erase(serverId);
+  lost_.insert(serverId);
 }
 
 void ServerDirectory::forgetStale(Clock::time_point now, Clock::duration staleAfter) {
-  std::erase_if(servers_, [&](const auto& server) { return now - server.second.lastSeen > staleAfter; });
+  for (auto it = servers_.begin(); it != servers_.end();) {
+    if (now - it->second.lastSeen <= staleAfter) {
+      ++it;
+      continue;
+    }
+    lost_.insert(it->first);
+    it = servers_.erase(it);
+  }
+}
+
+bool ServerDirectory::hasUndiscoveredPeers() const {
+  for (const auto& [id, entry] : servers_)
+    for (const std::string& peer : entry.status.peers)
+      if (servers_.count(peer) == 0 && lost_.count(peer) == 0) return true;
+  return false;
 }
 
 std::vector<msg::ServerStatus> ServerDirectory::statuses() const {

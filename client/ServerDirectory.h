@@ -5,6 +5,7 @@
 #include <map>
 #include <optional>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,9 @@ class ServerDirectory {
 
   bool empty() const { return servers_.empty(); }
   std::size_t size() const { return servers_.size(); }
+  /** Whether a known server lists a peer whose status this client has not seen (nor seen lost):
+   * a server it has not discovered yet, which would miss a request written now. */
+  bool hasUndiscoveredPeers() const;
   /** Every known server's last status, ordered by server id. */
   std::vector<msg::ServerStatus> statuses() const;
 
@@ -53,6 +57,7 @@ class ServerDirectory {
     unsigned sentSinceStatus = 0;  ///< requests this client sent the server since `status`
   };
   std::map<std::string, Entry> servers_;
+  std::set<std::string> lost_;  ///< servers seen leaving and not back since
 };
 
 }  // namespace rmpd

@@ -186,6 +186,17 @@ class Walker {
         const std::uint32_t jump = DDS_OP_ADR_JMP(ops[3]);
         return ops + (jump != 0 ? jump : 4);
       }
+      case DDS_OP_VAL_STR: {
+        const std::uint32_t length = u32();  // the sequence's DHEADER (strings are not primitive)
+        const std::size_t start = off_;
+        if (length > size_ - start) fail("a sequence's DHEADER runs past the end of the sample");
+        const std::uint32_t count = u32();
+        // Every string takes at least its length and its NUL: a count beyond that is refused first.
+        if (count > (size_ - off_) / 5) fail(std::to_string(count) + " strings cannot fit in the sample");
+        for (std::uint32_t i = 0; i < count; ++i) string();
+        if (off_ - start > length) fail("a sequence's strings run past its DHEADER");
+        return ops + 2;
+      }
       default:
         fail("a sequence element type this check does not know (" + std::to_string(subtype) + ")");
     }

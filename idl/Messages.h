@@ -152,6 +152,7 @@ struct ServerStatus {
   std::vector<SceneInfo> scenes;
   std::vector<SceneRejection> rejectedScenes;  ///< latest per scene name, newest first
   std::uint64_t incarnation = 0;  ///< random, new at every start of the server
+  std::vector<std::string> peers;  ///< the other servers this one sees live, by serverId
 };
 
 }  // namespace rmpd::msg

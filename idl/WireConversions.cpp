@@ -460,6 +460,10 @@ msg::ServerStatus Traits<msg::ServerStatus>::fromWire(const Wire& wire) {
     const auto& rejection = wire.rejected_scenes._buffer[i];
     s.rejectedScenes.push_back(msg::SceneRejection{text(rejection.name), rejection.version, text(rejection.reason)});
   }
+  if (wire.peers._length > kMaxFleetPeers)
+    throw std::invalid_argument("server " + s.serverId + " lists " + std::to_string(wire.peers._length) +
+                                " peers, over the limit of " + std::to_string(kMaxFleetPeers));
+  for (std::uint32_t i = 0; i < wire.peers._length; ++i) s.peers.push_back(text(wire.peers._buffer[i]));
   return s;
 }
 
@@ -486,6 +490,9 @@ Traits<msg::ServerStatus>::OwnedWire::OwnedWire(const msg::ServerStatus& s) {
     rejections_[i].reason = lend(s.rejectedScenes[i].reason);
   }
   lend(wire_.rejected_scenes, rejections_, "rejected scenes");
+  peers_.clear();
+  for (const std::string& peer : s.peers) peers_.push_back(lend(peer));
+  lend(wire_.peers, peers_, "peers");
 }
 
 }  // namespace rmpd::wire

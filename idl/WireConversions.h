@@ -19,6 +19,7 @@ inline constexpr std::size_t kMaxMeshVertices = 6'000'000;
 inline constexpr std::size_t kMaxRobotParts = 64;
 inline constexpr std::size_t kMaxBitmapSide = 8192;
 inline constexpr std::size_t kMaxPathStates = 1'000'000;
+inline constexpr std::size_t kMaxFleetPeers = 4096;
 
 /** Per message type M: the C type, its descriptor, fromWire (throws std::invalid_argument naming the
  * problem when the sample is structurally malformed), keyOf (never throws: only the key fields, so
@@ -166,6 +167,7 @@ struct Traits<msg::ServerStatus> {
    private:
     std::vector<rmpd_wire_SceneInfo> scenes_;
     std::vector<rmpd_wire_SceneRejection> rejections_;
+    std::vector<char*> peers_;
     Wire wire_{};
   };
 };

@@ -214,6 +214,15 @@ void Server::takeStatuses() {
     lastSelfStatus_ = now;
     fleet_.seen(status(), now);
   }
+  std::vector<std::string> peers;
+  for (const msg::ServerStatus& member : fleet_.live(now))
+    if (member.serverId != serverId_) peers.push_back(member.serverId);
+  {
+    const std::lock_guard lock(peersMutex_);
+    if (peers == peers_) return;
+    peers_ = std::move(peers);
+  }
+  status_.poke();
 }
 
 void Server::takeClaims() {
@@ -384,6 +393,8 @@ msg::ServerStatus Server::status() const {
   s.requestsServed = context_.served.load();
   s.scenes = store_.infos();
   s.rejectedScenes = store_.rejections();
+  const std::lock_guard lock(peersMutex_);
+  s.peers = peers_;
   return s;
 }
 

@@ -5,6 +5,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "idl/DdsReader.h"
 #include "idl/DdsWaitSet.h"
@@ -29,7 +30,8 @@ namespace rmpd {
  * the RequestQueue, or answered at once when malformed or over capacity) and cancels (to the
  * RequestTracker and the queue); the WorkerPool plans; ResultPublisher and StatusPublisher write.
  *
- * In a fleet (several servers on the domain) every server reads every request and exactly one plans
+ * In a fleet (several servers on the domain) every server reads every request (each lists the others
+ * it sees in its status, and a client waits until it has matched them all) and exactly one plans
  * it: the one named in `server`, else the rendezvous-hash owner among the live servers holding the
  * scene ready (FleetView). The others keep it in their ClaimBook until its planner announces the
  * answer, and the successor plans it again when the planner dies or never claims it.
@@ -104,6 +106,10 @@ class Server {
   dds::ReadCondition claimsReady_;
   dds::ReadCondition statusesReady_;
   std::atomic<bool> selfChanged_{true};  // the store's scene list changed (builder thread)
+  // The other live servers as the receive thread last saw them; the status thread lists them in
+  // this server's status, so that a client that found this server first waits for them too.
+  mutable std::mutex peersMutex_;
+  std::vector<std::string> peers_;
   FleetView::Clock::time_point lastSelfStatus_{};
   FleetView::Clock::time_point lastTakeOverSweep_{};
   bool shutDown_ = false;

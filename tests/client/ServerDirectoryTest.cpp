@@ -35,6 +35,25 @@ TEST(ServerDirectory, KeepsTheLastStatusOfEachLiveServer) {
   EXPECT_TRUE(servers.empty());
 }
 
+// Discovery finds the servers one at a time: a request written when only the first is known would
+// reach no other, and none could plan it again if that one died.
+TEST(ServerDirectory, AServerListingAPeerNotYetSeenMeansDiscoveryIsNotDone) {
+  ServerDirectory servers;
+  const auto now = Clock::now();
+  auto a = server("a", 0, 1);
+  a.peers = {"b", "c"};
+  servers.seen(a, now);
+  EXPECT_TRUE(servers.hasUndiscoveredPeers());
+  servers.seen(server("b", 0, 1), now);
+  EXPECT_TRUE(servers.hasUndiscoveredPeers());
+  servers.lost("c");  // seen leaving: not waited for, though a's status still lists it
+  EXPECT_FALSE(servers.hasUndiscoveredPeers());
+  servers.seen(server("c", 0, 1), now);
+  servers.forgetStale(now + std::chrono::seconds(10), std::chrono::seconds(5));
+  servers.seen(a, now + std::chrono::seconds(10));  // b and c went quiet: gone, not undiscovered
+  EXPECT_FALSE(servers.hasUndiscoveredPeers());
+}
+
 TEST(ServerDirectory, FindsTheServerHoldingAReadySceneAndTheOneThatRefusedIt) {
   ServerDirectory servers;
   const auto now = Clock::now();

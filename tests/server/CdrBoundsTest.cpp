@@ -53,7 +53,38 @@ TEST(CdrBoundsTest, WhatAWriterSendsPasses) {
   status.serverId = "server-1";
   status.scenes = {msg::SceneInfo{"wallhole", 2, true}};
   status.rejectedScenes = {msg::SceneRejection{"big", 1, "too many triangles"}};
+  status.peers = {"server-2", "server-3"};
   EXPECT_EQ(violationOf<msg::ServerStatus>(fuzz::cdrOf(status)), "");
+}
+
+TEST(CdrBoundsTest, ASequenceOfStringsThatOverrunsTheSampleIsRefused) {
+  msg::ServerStatus status;
+  status.serverId = "server-1";
+  status.peers = {"server-2"};
+  std::string body = fuzz::cdrOf(status);
+  const std::size_t count = body.rfind("server-2") - 8;  // the count, after the sequence's DHEADER
+  setU32(body, count, 1'000'000);
+  EXPECT_NE(violationOf<msg::ServerStatus>(body).find("1000000 strings cannot fit"), std::string::npos);
+  setU32(body, count, 1);
+  setU32(body, count + 4, 200);  // the string's length
+  EXPECT_NE(violationOf<msg::ServerStatus>(body).find("a string runs past the end"), std::string::npos);
+}
+
+// A server built before `peers` sends its status without it: decoded, with no peers.
+TEST(CdrBoundsTest, AStatusWithoutPeersFromAnOlderServerIsDecodedWithNone) {
+  msg::ServerStatus status;
+  status.serverId = "server-1";
+  status.incarnation = 7;
+  std::string body = fuzz::cdrOf(status);
+  body.resize(body.size() - 8);  // the empty sequence: its DHEADER and its count
+  setU32(body, 0, static_cast<std::uint32_t>(body.size() - 4));
+  EXPECT_EQ(violationOf<msg::ServerStatus>(body), "");
+  const auto sample = fuzz::wireSampleFromCdr<msg::ServerStatus>(reinterpret_cast<const std::uint8_t*>(body.data()),
+                                                                 body.size());
+  ASSERT_NE(sample, nullptr);
+  const msg::ServerStatus decoded = wire::Traits<msg::ServerStatus>::fromWire(*sample);
+  EXPECT_EQ(decoded.incarnation, 7u);
+  EXPECT_TRUE(decoded.peers.empty());
 }
 
 TEST(CdrBoundsTest, EveryTruncationOfASampleIsRefused) {

@@ -202,6 +202,7 @@ TEST(WireConversionTest, RequestsResultsCancelsAndStatusSurviveTheWire) {
   status.requestsServed = 10;
   status.scenes = {{"a", 1, true}, {"a", 2, false}};
   status.rejectedScenes = {{"b", 5, "empty mesh"}};
+  status.peers = {"srv-2", "srv-3"};
   const msg::ServerStatus s = throughWire(status);
   EXPECT_EQ(s.serverId, "srv");
   EXPECT_EQ(s.queueCapacity, 64u);
@@ -211,6 +212,7 @@ TEST(WireConversionTest, RequestsResultsCancelsAndStatusSurviveTheWire) {
   EXPECT_FALSE(s.scenes[1].ready);
   ASSERT_EQ(s.rejectedScenes.size(), 1u);
   EXPECT_EQ(s.rejectedScenes[0].reason, "empty mesh");
+  EXPECT_EQ(s.peers, (std::vector<std::string>{"srv-2", "srv-3"}));
 }
 
 TEST(StatusMappingTest, PlannerVerdictsMapToWireStatuses) {
