@@ -195,7 +195,9 @@ void Server::takeScenes() {
 
 void Server::takeStatuses() {
   const auto now = FleetView::Clock::now();
+  bool fleetChanged = false;
   for (const auto& sample : statusReader_.take(64)) {
+    fleetChanged = true;
     // Its own status comes from status() below; another process under the same id (a configuration
     // error) cannot be told apart on the wire.
     if (sample.message.serverId == serverId_) continue;
@@ -213,7 +215,12 @@ void Server::takeStatuses() {
   if (selfChanged_.exchange(false) || now - lastSelfStatus_ >= dds::kStatusPeriod) {
     lastSelfStatus_ = now;
     fleet_.seen(status(), now);
+    fleetChanged = true;  // also: a server gone quiet is no longer live, with no sample to say so
   }
+  if (fleetChanged) listPeers(now);
+}
+
+void Server::listPeers(FleetView::Clock::time_point now) {
   std::vector<std::string> peers;
   for (const msg::ServerStatus& member : fleet_.live(now))
     if (member.serverId != serverId_) peers.push_back(member.serverId);

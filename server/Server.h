@@ -54,6 +54,9 @@ class Server {
  private:
   void takeScenes();
   void takeStatuses();
+  /** Updates the peers this server's status lists (the other live servers) and publishes the
+   * status at once when they changed. */
+  void listPeers(FleetView::Clock::time_point now);
   void takeClaims();
   void takeRequests();
   void takeCancels();

@@ -1,6 +1,8 @@
 # Loopback integration tests: the real rmpd-server and `rmpd` binaries as separate processes, each
-# test on a DDS domain id of its own (171..) and, through a Cyclone discovery tag, invisible to any
-# other test run on the machine. Plus the CLI's and rmpd-loadgen's parsing and the CLI's output (no DDS, fast).
+# test on a DDS domain id of its own (41..67) and, through a Cyclone discovery tag, invisible to any
+# other test run on the machine. Domain ids stay below 102: Cyclone binds fixed ports 7400 + 250 id
+# + 0..11, and above that they fall in Linux's ephemeral range (32768..), where another socket can
+# already hold one ("failed to bind to ANY:54401: address in use" failed the netns test at id 188). Plus the CLI's and rmpd-loadgen's parsing and the CLI's output (no DDS, fast).
 add_executable(test_cli
   CliTest.cpp
   LoadCommandLineTest.cpp

@@ -28,7 +28,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 class ServiceBadInput : public ::testing::Test {
  protected:
   void SetUp() override {
-    service_ = std::make_unique<Service>(177, "badinput");
+    service_ = std::make_unique<Service>(47, "badinput");
     service_->startServer(2);
     ASSERT_EQ(service_->cli({"scene", "put", "builtin:wallhole"}).exitCode, 0) << service_->serverLog();
     ASSERT_EQ(service_->cli({"scene", "put", "builtin:narrow2d"}).exitCode, 0) << service_->serverLog();
@@ -234,7 +234,7 @@ TEST_F(ServiceBadInput, TheCliShowsTheServersVerdict) {
 namespace {
 
 TEST(ServiceLimits, AScenePastATriangleByteOrSceneLimitAndRequestsPastTheClientLimitAreRefusedByName) {
-  Service service(193, "limits");
+  Service service(63, "limits");
   service.startServer(1, {"--max-triangles", "100", "--max-scene-bytes", "4500", "--max-scenes", "2",
                           "--max-client-requests", "2"});
   // corridor has 132 triangles in 4,020 bytes, wallhole 84 in 2,676, cage 5,024 bytes (each 40 of them

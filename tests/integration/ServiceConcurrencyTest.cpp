@@ -22,7 +22,7 @@ constexpr int kClients = 4;
 constexpr int kRequestsPerClient = 25;
 
 TEST(ServiceConcurrency, FourClientsTimesTwentyFiveRequestsAllAnsweredOnceAndCollisionFree) {
-  Service service(176, "concurrency");
+  Service service(46, "concurrency");
   service.startServer(2, {"--queue-capacity", "128"});  // all 100 fit: each must be SOLVED
   // narrow2d: solved in milliseconds, so the test is about the service, not the planner's luck.
   ASSERT_EQ(service.cli({"scene", "put", "builtin:narrow2d"}).exitCode, 0) << service.serverLog();
@@ -101,7 +101,7 @@ TEST(ServiceConcurrency, FourClientsTimesTwentyFiveRequestsAllAnsweredOnceAndCol
 }
 
 TEST(ServiceConcurrency, BeyondTheQueueRequestsAreAnsweredOverloadedNeverDropped) {
-  Service service(181, "overload");
+  Service service(51, "overload");
   service.startServer(1, {"--queue-capacity", "2"});
   rmpd::Client::Options options;
   options.domain = service.domain();

@@ -57,7 +57,7 @@ void waitForFleet(const rmpd::Client& client, std::size_t count) {
 }
 
 TEST(ServiceFleet, ThreeServersPlanEveryRequestExactlyOnce) {
-  Service service(184, "fleet-once");
+  Service service(54, "fleet-once");
   for (const auto& id : {"fleet-a", "fleet-b", "fleet-c"}) service.startFleetServer(id, 1);
   ASSERT_EQ(service.cli({"scene", "put", "builtin:narrow2d"}).exitCode, 0) << service.fleetLogs();
   // Both ways of sending: the servers assign (no `server`), and the client picks by load.
@@ -91,7 +91,7 @@ TEST(ServiceFleet, ThreeServersPlanEveryRequestExactlyOnce) {
 }
 
 TEST(ServiceFleet, ARequestPinnedToAServerGoesOnlyThereAndOneNamingNoServerIsPlannedElsewhere) {
-  Service service(185, "fleet-pinned");
+  Service service(55, "fleet-pinned");
   for (const auto& id : {"pin-a", "pin-b"}) service.startFleetServer(id, 1);
   ASSERT_EQ(service.cli({"scene", "put", "builtin:narrow2d"}).exitCode, 0) << service.fleetLogs();
   auto client = clientOf(service);
@@ -119,7 +119,7 @@ TEST(ServiceFleet, ARequestPinnedToAServerGoesOnlyThereAndOneNamingNoServerIsPla
 }
 
 TEST(ServiceFleet, TheRequestsOfAServerKilledWhilePlanningArePlannedByASurvivor) {
-  Service service(186, "fleet-failover");
+  Service service(56, "fleet-failover");
   service.startFleetServer("fail-a", 1);
   service.startFleetServer("fail-b", 2);  // takes both over at once
   auto client = clientOf(service);
@@ -163,7 +163,7 @@ TEST(ServiceFleet, TheRequestsOfAServerKilledWhilePlanningArePlannedByASurvivor)
 }
 
 TEST(ServiceFleet, AServerStoppedCleanlyHandsItsRequestsToTheOthers) {
-  Service service(189, "fleet-handover");
+  Service service(59, "fleet-handover");
   service.startFleetServer("stop-a", 1);
   service.startFleetServer("stop-b", 2);
   ASSERT_EQ(service.cli({"scene", "put", "builtin:narrow2d"}).exitCode, 0) << service.fleetLogs();
@@ -194,7 +194,7 @@ TEST(ServiceFleet, AServerStoppedCleanlyHandsItsRequestsToTheOthers) {
 }
 
 TEST(ServiceFleet, AServerThatJoinsUnderLoadTakesWork) {
-  Service service(187, "fleet-join");
+  Service service(57, "fleet-join");
   service.startFleetServer("join-a", 1);
   ASSERT_EQ(service.cli({"scene", "put", "builtin:narrow2d"}).exitCode, 0) << service.fleetLogs();
   auto client = clientOf(service);

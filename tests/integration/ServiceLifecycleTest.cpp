@@ -29,7 +29,7 @@ rmpd::Client::Options clientOptions(const Service& service) {
 }
 
 TEST(ServiceLifecycle, ACancelStopsARunningRequestPromptly) {
-  Service service(178, "cancel");
+  Service service(48, "cancel");
   service.startServer(2);
   rmpd::Client client(clientOptions(service));
   client.waitForServers(std::chrono::seconds(20));
@@ -75,7 +75,7 @@ TEST(ServiceLifecycle, ACancelStopsARunningRequestPromptly) {
 }
 
 TEST(ServiceLifecycle, AServerStartedAfterASceneWasPublishedStillReceivesIt) {
-  Service service(179, "late");
+  Service service(49, "late");
   rmpd::Client client(clientOptions(service));
   const auto scene = walledOffScene();
   client.putScene(scene, 5);  // no server yet
@@ -94,7 +94,7 @@ TEST(ServiceLifecycle, AServerStartedAfterASceneWasPublishedStillReceivesIt) {
 }
 
 TEST(ServiceLifecycle, AServerKilledWithSigkillServesItsScenesAgainAfterARestart) {
-  Service service(180, "restart");
+  Service service(50, "restart");
   service.startServer(2);
   ASSERT_EQ(service.cli({"scene", "put", "builtin:corridor"}).exitCode, 0) << service.serverLog();
   const auto before = rmpd::test::parseJson(service.cli({"plan", "--scene", "corridor", "--json"}).out);
@@ -112,7 +112,7 @@ TEST(ServiceLifecycle, AServerKilledWithSigkillServesItsScenesAgainAfterARestart
 }
 
 TEST(ServiceLifecycle, TheSceneStoreKeepsAWholeVersionThroughKillsDuringUploads) {
-  Service service(192, "store-kills");
+  Service service(62, "store-kills");
   // Each round uploads a new version of "churn" (wallhole and corridor in turn, so that versions
   // differ in size and content) from a CLI that dies with the server: only the state dir remains.
   for (int round = 0; round < 6; ++round) {
@@ -147,7 +147,7 @@ TEST(ServiceLifecycle, TheSceneStoreKeepsAWholeVersionThroughKillsDuringUploads)
 }
 
 TEST(ServiceLifecycle, ARequestPendingOnAServerThatDiesFailsClearlyInsteadOfHanging) {
-  Service service(183, "death");
+  Service service(53, "death");
   service.startServer(2);
   rmpd::Client client(clientOptions(service));
   client.waitForServers(std::chrono::seconds(20));

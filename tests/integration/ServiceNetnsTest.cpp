@@ -27,7 +27,7 @@ using rmpd::test::runCommand;
 using rmpd::test::Service;
 using namespace std::chrono_literals;
 
-constexpr int kDomain = 188;
+constexpr int kDomain = 58;
 
 std::string ipTool() {
   for (const char* path : {"/usr/sbin/ip", "/sbin/ip", "/usr/bin/ip", "/bin/ip"})

@@ -96,7 +96,7 @@ void uploadAndPlan(Service& service, const std::string& spec, const std::string&
 }
 
 TEST(ServiceScenes, UploadAndPlanOnEveryBuiltinScene) {
-  Service service(171, "builtin");
+  Service service(41, "builtin");
   service.startServer(2);
   for (const auto& name : rmpd::builtinSceneNames()) {
     SCOPED_TRACE(name);
@@ -114,13 +114,13 @@ TEST(ServiceScenes, UploadAndPlanOnTheSharedTwistycooler) {
   // first bends: the real meshes, uploaded and planned through, in seconds.
   const auto solution = rmpd::readMatrixPath(reference);
   ASSERT_GT(solution.size(), 21u) << reference;
-  Service service(172, "twisty");
+  Service service(42, "twisty");
   service.startServer(2);
   uploadAndPlan(service, cfg, "Twistycooler", 30.0, solution.front(), solution[21]);
 }
 
 TEST(ServiceScenes, UploadAndPlanOnAProtobufTextManifest) {
-  Service service(182, "manifest");
+  Service service(52, "manifest");
   service.startServer(2);
   // A 10 m room split by a wall with a gap above y = 4, and a 1 m cube for a robot.
   const std::string dir = service.workDir();
@@ -138,7 +138,7 @@ TEST(ServiceScenes, UploadAndPlanOnAProtobufTextManifest) {
 }
 
 TEST(ServiceScenes, UploadAndPlanAnArmFromItsUrdfToAPoseGoal) {
-  Service service(197, "arm-urdf");
+  Service service(67, "arm-urdf");
   service.startServer(2);
   // UR5 beside a post; from a folded configuration to the tool pose of one on the post's other side.
   // Its tool is a mesh file: it travels with the scene, and the server reads no file.
@@ -190,7 +190,7 @@ TEST(ServiceScenes, UploadAndPlanAnArmFromItsUrdfToAPoseGoal) {
 }
 
 TEST(ServiceScenes, StatusListsTheServerAndItsScenes) {
-  Service service(173, "status");
+  Service service(43, "status");
   service.startServer(2);
   ASSERT_EQ(service.cli({"scene", "put", "builtin:narrow2d", "--name", "n2"}).exitCode, 0);
   const auto status = service.cli({"status", "--json"});
@@ -209,7 +209,7 @@ TEST(ServiceScenes, StatusListsTheServerAndItsScenes) {
 }
 
 TEST(ServiceScenes, ARePutGetsAHigherVersionAndIsUsed) {
-  Service service(174, "reput");
+  Service service(44, "reput");
   service.startServer(2);
   ASSERT_EQ(service.cli({"scene", "put", "builtin:wallhole"}).exitCode, 0);
   const auto first = rmpd::test::parseJson(service.cli({"plan", "--scene", "wallhole", "--json"}).out);
@@ -226,10 +226,10 @@ TEST(ServiceScenes, ARePutGetsAHigherVersionAndIsUsed) {
 }
 
 TEST(ServiceScenes, TheCliFailsClearlyWithoutAServer) {
-  Service service(175, "noserver");
+  Service service(45, "noserver");
   const auto plan = service.cli({"plan", "--scene", "wallhole", "--json", "--wait", "1"}, 20.0);
   EXPECT_EQ(plan.exitCode, 3);
-  EXPECT_NE(plan.err.find("no rmpd server found on DDS domain 175"), std::string::npos) << plan.err;
+  EXPECT_NE(plan.err.find("no rmpd server found on DDS domain 45"), std::string::npos) << plan.err;
   const Json json = rmpd::test::parseJson(plan.out);
   EXPECT_EQ(rmpd::test::keysOf(json), kPlanKeys);
   EXPECT_EQ(json.at("status").get<std::string>(), "UNAVAILABLE");

@@ -75,7 +75,7 @@ class SecureService {
 };
 
 TEST(ServiceSecurity, OnlyAuthenticatedParticipantsReachTheServerAndEachOnlyWhatItsRoleAllows) {
-  SecureService secure(190, "security");
+  SecureService secure(60, "security");
   if (!secure.makePki()) GTEST_SKIP() << "no PKI here: " << secure.why();
   const auto server = secure.startServer(secure.pki() + "/server-1", "server.log");
   const auto log = [&] { return readText(secure.service().workDir() + "/server.log"); };
@@ -139,7 +139,7 @@ TEST(ServiceSecurity, OnlyAuthenticatedParticipantsReachTheServerAndEachOnlyWhat
 }
 
 TEST(ServiceSecurity, AServerRefusesATamperedOrIncompleteIdentityAtStart) {
-  SecureService secure(191, "security-refuse");
+  SecureService secure(61, "security-refuse");
   if (!secure.makePki()) GTEST_SKIP() << "no PKI here: " << secure.why();
 
   // Permissions edited after signing: client-1's grant widened to every result partition.

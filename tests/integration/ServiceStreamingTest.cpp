@@ -58,7 +58,7 @@ rmpd::msg::PlanRequest request(const std::string& scene, unsigned instances, std
 }
 
 TEST(ServiceStreaming, StreamsProvedPathsThatOnlyImproveAndTheResultStaysTheAnswer) {
-  Service service(194, "streaming");
+  Service service(64, "streaming");
   service.startServer(2);
   ASSERT_EQ(service.cli({"scene", "put", "builtin:wallhole"}).exitCode, 0) << service.serverLog();
   const rmpd::SceneDescription scene = rmpd::builtinScene("wallhole");
@@ -114,7 +114,7 @@ TEST(ServiceStreaming, StreamsProvedPathsThatOnlyImproveAndTheResultStaysTheAnsw
 // A client built from the IDL before PlanFeedback (its PlanRequest has no stream_feedback): the
 // types are @appendable, so today's server reads its request and answers it, and streams nothing.
 TEST(ServiceStreaming, AClientBuiltBeforeFeedbackIsStillAnswered) {
-  Service service(196, "streaming-old-client");
+  Service service(66, "streaming-old-client");
   service.startServer(2);
   ASSERT_EQ(service.cli({"scene", "put", "builtin:wallhole"}).exitCode, 0) << service.serverLog();
   const auto old = rmpd::test::runCommand(
@@ -130,7 +130,7 @@ TEST(ServiceStreaming, ACancelMidStreamEndsTheStreamWithCancelled) {
     GTEST_SKIP() << "shared OMPL.app problems not found at " << cfg << " (set RMPD_SHARED_DIR)";
   // Apartment: post-processing takes a good part of a second, so a cancel sent on the first
   // event arrives while the instances are still at work.
-  Service service(195, "streaming-cancel");
+  Service service(65, "streaming-cancel");
   service.startServer(2);
   ASSERT_EQ(service.cli({"scene", "put", cfg}, 120.0).exitCode, 0) << service.serverLog();
   rmpd::Client client(clientOptions(service));

@@ -27,6 +27,7 @@ target_compile_definitions(test_server_process PRIVATE
   RMPD_SERVER_BINARY="$<TARGET_FILE:rmpd-server>"
   RMPD_LOOPBACK_CONFIG="${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml")
 add_dependencies(test_server_process rmpd-server)
-# Each test runs its own server process on its own domain (200..215); RUN_SERIAL keeps the 2-core
+# Each test runs its own server process on its own domain (20..35, below Linux's ephemeral ports: see
+# tests/integration/CMakeLists.txt); RUN_SERIAL keeps the 2-core
 # machine from running them beside the heavy planning tests.
 gtest_discover_tests(test_server_process DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)

@@ -1,6 +1,6 @@
 // The real rmpd-server as a separate process on a loopback domain of each test's own, driven by a
 // tiny client written directly on rmpd::idl (the product client, rmpd::Client, is tested by the
-// integration tests). Domains 200..215 belong to these tests.
+// integration tests). Domains 20..35 belong to these tests.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -182,9 +182,9 @@ class ServerProcessTest : public ::testing::Test {
 };
 
 TEST_F(ServerProcessTest, UploadsAndPlansOnABuiltinSceneAndKeepsResultsPrivate) {
-  startServer(200);
-  TestClient client(200, "alice");
-  TestClient other(200, "bob");
+  startServer(20);
+  TestClient client(20, "alice");
+  TestClient other(20, "bob");
   const auto writer = publishScene(client, msg::Scene{builtinScene("narrow2d"), 1});
   ASSERT_TRUE(client.waitSceneReady("narrow2d", 1, 60s));
   const msg::PlanResult result = client.plan(request(1, "narrow2d"));
@@ -197,7 +197,7 @@ TEST_F(ServerProcessTest, UploadsAndPlansOnABuiltinSceneAndKeepsResultsPrivate) 
   EXPECT_GT(result.collisionChecks, 0u);
   EXPECT_EQ(result.instancesRun, 2u);
   EXPECT_EQ(result.sceneVersion, 1u);
-  EXPECT_EQ(result.serverId, "test-server-200");
+  EXPECT_EQ(result.serverId, "test-server-20");
   EXPECT_GE(result.serverTime, result.planningTime);
   EXPECT_TRUE(other.receive(1, 300ms).empty()) << "bob received alice's result";
 
@@ -207,13 +207,13 @@ TEST_F(ServerProcessTest, UploadsAndPlansOnABuiltinSceneAndKeepsResultsPrivate) 
   client.send(elsewhere);
   EXPECT_TRUE(client.receive(1, 500ms).empty()) << "answered a request addressed to another server";
   msg::PlanRequest here = request(3, "narrow2d");
-  here.server = "test-server-200";
+  here.server = "test-server-20";
   EXPECT_EQ(client.plan(here).status, msg::PlanStatus::SOLVED);
 }
 
 TEST_F(ServerProcessTest, AnswersEveryBadInputWithItsStatusAndKeepsServing) {
-  startServer(201);
-  TestClient client(201, "fuzzer");
+  startServer(21);
+  TestClient client(21, "fuzzer");
   const auto writer = publishScene(client, msg::Scene{builtinScene("narrow2d"), 2});
   ASSERT_TRUE(client.waitSceneReady("narrow2d", 2, 60s));
   const auto nan = std::numeric_limits<double>::quiet_NaN();
@@ -268,8 +268,8 @@ TEST_F(ServerProcessTest, AnswersEveryBadInputWithItsStatusAndKeepsServing) {
 }
 
 TEST_F(ServerProcessTest, KeepsTheRequestedMarginAndReportsThePathsClearance) {
-  startServer(207);
-  TestClient client(207, "careful");
+  startServer(27);
+  TestClient client(27, "careful");
   const auto writer = publishScene(client, msg::Scene{builtinScene("wallhole"), 1});
   ASSERT_TRUE(client.waitSceneReady("wallhole", 1, 60s));
   const msg::PlanResult plain = client.plan(request(1, "wallhole", 20.0));
@@ -286,8 +286,8 @@ TEST_F(ServerProcessTest, KeepsTheRequestedMarginAndReportsThePathsClearance) {
 }
 
 TEST_F(ServerProcessTest, RunsNoMoreInstancesThanItHasCoresAndSaysSo) {
-  startServer(208, {"--cores", "1"});
-  TestClient client(208, "greedy");
+  startServer(28, {"--cores", "1"});
+  TestClient client(28, "greedy");
   const auto status = client.waitStatus([](const msg::ServerStatus& s) { return s.cores > 0; }, 10s);
   ASSERT_TRUE(status);
   EXPECT_EQ(status->cores, 1u) << "rmpd status shows the cores the server plans with";
@@ -303,8 +303,8 @@ TEST_F(ServerProcessTest, RunsNoMoreInstancesThanItHasCoresAndSaysSo) {
 }
 
 TEST_F(ServerProcessTest, CancelStopsARunningRequestPromptly) {
-  startServer(202);
-  TestClient client(202, "impatient");
+  startServer(22);
+  TestClient client(22, "impatient");
   const auto writer = publishScene(client, msg::Scene{builtinScene("narrow2d"), 1});
   ASSERT_TRUE(client.waitSceneReady("narrow2d", 1, 60s));
   // RRT* keeps improving its path until the budget ends: a request that runs for 30 s unless stopped.
@@ -322,13 +322,13 @@ TEST_F(ServerProcessTest, CancelStopsARunningRequestPromptly) {
 }
 
 TEST_F(ServerProcessTest, ServesStoredScenesAfterAKillAndRestart) {
-  startServer(203);
+  startServer(23);
   {
-    TestClient uploader(203, "uploader");
+    TestClient uploader(23, "uploader");
     const auto writer = publishScene(uploader, msg::Scene{builtinScene("narrow2d"), 4});
     ASSERT_TRUE(uploader.waitSceneReady("narrow2d", 4, 60s));
   }  // the uploader and its durable scene sample are gone
-  TestClient watcher(203, "watcher");
+  TestClient watcher(23, "watcher");
   ASSERT_TRUE(watcher.waitSceneReady("narrow2d", 4, 10s));
   EXPECT_EQ(server->stop(SIGKILL), 128 + SIGKILL);
   // A dead server loses its status liveliness within the lease: clients see it go.
@@ -337,8 +337,8 @@ TEST_F(ServerProcessTest, ServesStoredScenesAfterAKillAndRestart) {
     watcher.waitStatus([](const msg::ServerStatus&) { return false; }, 100ms);
   EXPECT_EQ(watcher.lastInstanceState_, dds::InstanceState::NO_WRITERS);
   EXPECT_LT(Clock::now() - killed, dds::kStatusLease + 2s);
-  startServer(203);
-  TestClient client(203, "after-restart");
+  startServer(23);
+  TestClient client(23, "after-restart");
   ASSERT_TRUE(client.waitSceneReady("narrow2d", 4, 60s));
   const msg::PlanResult result = client.plan(request(1, "narrow2d"));
   EXPECT_EQ(result.status, msg::PlanStatus::SOLVED) << result.message;
@@ -346,17 +346,17 @@ TEST_F(ServerProcessTest, ServesStoredScenesAfterAKillAndRestart) {
 }
 
 TEST_F(ServerProcessTest, AServerStartedLaterReceivesScenesAlreadyPublished) {
-  TestClient client(204, "early-bird");
+  TestClient client(24, "early-bird");
   const auto writer = publishScene(client, msg::Scene{builtinScene("narrow2d"), 1});
   std::this_thread::sleep_for(300ms);
-  startServer(204);
+  startServer(24);
   ASSERT_TRUE(client.waitSceneReady("narrow2d", 1, 60s));
   EXPECT_EQ(client.plan(request(1, "narrow2d")).status, msg::PlanStatus::SOLVED);
 }
 
 TEST_F(ServerProcessTest, AnswersOverloadedBeyondCapacityAndEveryRequestOnce) {
-  startServer(205, {"--queue-capacity", "1", "--threads", "1"});
-  TestClient client(205, "flood");
+  startServer(25, {"--queue-capacity", "1", "--threads", "1"});
+  TestClient client(25, "flood");
   const auto writer = publishScene(client, msg::Scene{builtinScene("narrow2d"), 1});
   ASSERT_TRUE(client.waitSceneReady("narrow2d", 1, 60s));
   constexpr std::uint64_t kRequests = 6;
@@ -381,9 +381,9 @@ TEST_F(ServerProcessTest, AnswersOverloadedBeyondCapacityAndEveryRequestOnce) {
 }
 
 TEST_F(ServerProcessTest, StopsCleanlyOnSigtermAndSaysGoodbye) {
-  startServer(206);
-  TestClient client(206, "watcher");
-  ASSERT_TRUE(client.waitStatus([](const msg::ServerStatus& s) { return s.serverId == "test-server-206"; }, 10s));
+  startServer(26);
+  TestClient client(26, "watcher");
+  ASSERT_TRUE(client.waitStatus([](const msg::ServerStatus& s) { return s.serverId == "test-server-26"; }, 10s));
   EXPECT_EQ(server->stop(SIGTERM), 0);
   client.waitStatus([](const msg::ServerStatus&) { return false; }, 1s);
   ASSERT_TRUE(client.lastInstanceState_);
