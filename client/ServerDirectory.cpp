@@ -19,6 +19,13 @@ void ServerDirectory::seen(msg::ServerStatus status, Clock::time_point now) {
   const std::string id = status.serverId;
   lost_.erase(id);
   servers_[id] = Entry{std::move(status), now};
+  // A server gone is remembered only while some status still lists it (ids may be new at every start).
+  std::erase_if(lost_, [&](const std::string& gone) {
+    return std::none_of(servers_.begin(), servers_.end(), [&](const auto& server) {
+      const auto& peers = server.second.status.peers;
+      return std::find(peers.begin(), peers.end(), gone) != peers.end();
+    });
+  });
 }
 
 void ServerDirectory::lost(const std::string& serverId) {

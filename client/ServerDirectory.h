@@ -57,7 +57,7 @@ class ServerDirectory {
     unsigned sentSinceStatus = 0;  ///< requests this client sent the server since `status`
   };
   std::map<std::string, Entry> servers_;
-  std::set<std::string> lost_;  ///< servers seen leaving and not back since
+  std::set<std::string> lost_;  ///< servers seen leaving, not back since and still listed as a peer
 };
 
 }  // namespace rmpd

@@ -48,6 +48,12 @@ TEST(ServerDirectory, AServerListingAPeerNotYetSeenMeansDiscoveryIsNotDone) {
   EXPECT_TRUE(servers.hasUndiscoveredPeers());
   servers.lost("c");  // seen leaving: not waited for, though a's status still lists it
   EXPECT_FALSE(servers.hasUndiscoveredPeers());
+  a.peers = {"b"};
+  servers.seen(a, now);  // a no longer lists c: forgotten, so a status listing it again is waited for
+  auto stale = server("b", 0, 1);
+  stale.peers = {"c"};
+  servers.seen(stale, now);
+  EXPECT_TRUE(servers.hasUndiscoveredPeers());
   servers.seen(server("c", 0, 1), now);
   servers.forgetStale(now + std::chrono::seconds(10), std::chrono::seconds(5));
   servers.seen(a, now + std::chrono::seconds(10));  // b and c went quiet: gone, not undiscovered
