@@ -12,11 +12,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 
 #include "common/arms/ArmMeshes.h"
 #include "common/arms/JointSpace.h"
 #include "common/arms/PoseGoal.h"
+#include "common/geometry/FarthestPointOrder.h"
 
 namespace ob = ompl::base;
 
@@ -155,6 +157,7 @@ ArmScene::ArmScene(std::shared_ptr<const ArmModel> arm, const TriangleMesh& envi
       linkRadii_[l] = std::max(linkRadii_[l], shape.origin.translation().norm() + shapeRadius(*shape.geometry));
       for (const Eigen::Vector3d& p : surfacePoints(*shape.geometry, spacing)) linkPoints_[l].push_back(shape.origin * p);
     }
+    orderFarthestFirst(linkPoints_[l]);
     if (!hulls[l].empty()) linkHulls_[l] = makeBvhModel(hulls[l]);
   }
   computeSweepRadii();
@@ -201,13 +204,26 @@ std::vector<double> ArmScene::jointValuesOf(const ob::State* state) const { retu
 
 bool ArmScene::isCollisionFree(const ob::State* state) const { return checker_->isValid(jointValuesOf(state)); }
 
-double ArmScene::signedClearance(const ob::State* state) const { return signedClearance(jointValuesOf(state)); }
+double ArmScene::signedClearance(const ob::State* state) const {
+  return signedClearance(jointValuesOf(state));
+}
+
+double ArmScene::signedClearanceUpTo(const ob::State* state, double ceiling) const {
+  return signedClearanceUpTo(jointValuesOf(state), ceiling);
+}
 
 double ArmScene::signedClearance(const std::vector<double>& q) const {
+  return signedClearanceUpTo(q, std::numeric_limits<double>::infinity());
+}
+
+double ArmScene::signedClearanceUpTo(const std::vector<double>& q, double ceiling) const {
   const std::vector<Eigen::Isometry3d> poses = arm_->linkPoses(q);
   double worst = -std::numeric_limits<double>::infinity();
-  for (std::size_t l = 0; l < poses.size(); ++l)
-    if (!linkPoints_[l].empty()) worst = std::max(worst, field_->largestPenetration(poses[l], linkPoints_[l]));
+  for (std::size_t l = 0; l < poses.size() && !(worst > ceiling); ++l) {
+    if (linkPoints_[l].empty()) continue;
+    std::size_t first = 0;
+    worst = std::max(worst, field_->largestPenetration(poses[l], linkPoints_[l], ceiling, first));
+  }
   return worst;
 }
 

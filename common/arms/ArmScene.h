@@ -65,6 +65,8 @@ class ArmScene : public Scene, public ClearanceOracle {
 
   bool isCollisionFree(const ompl::base::State* state) const override;
   double signedClearance(const ompl::base::State* state) const override;
+  /** Stops at the first link, and within it at the first point, found deeper than `ceiling`. */
+  double signedClearanceUpTo(const ompl::base::State* state, double ceiling) const override;
   const ClearanceOracle* clearanceOracle() const override { return this; }
   ompl::base::StateSpacePtr makeStateSpace() const override;
   ompl::base::GoalPtr makePoseGoal(const ompl::base::SpaceInformationPtr& si, const PoseTarget& target) const override;
@@ -77,6 +79,7 @@ class ArmScene : public Scene, public ClearanceOracle {
   /** The same queries for joint values. */
   bool isCollisionFree(const std::vector<double>& q) const { return checker_->isValid(q); }
   double signedClearance(const std::vector<double>& q) const;
+  double signedClearanceUpTo(const std::vector<double>& q, double ceiling) const;
   double distanceUpTo(const std::vector<double>& q, double cap) const;
   /** The bound on how far any point of the arm travels when joint j moves by |delta| (radians or
    * metres): the sweep bound is the sum over the joints of this times their move. */
@@ -90,7 +93,8 @@ class ArmScene : public Scene, public ClearanceOracle {
   const ArmIk& ik() const { return *ik_; }
   int toolLink() const { return tool_; }
   const SignedDistanceField& field() const { return *field_; }
-  /// The points in each link's frame at which the field is read (empty for a link without shapes).
+  /// The points in each link's frame at which the field is read (empty for a link without shapes),
+  /// coarse to fine (see orderFarthestFirst).
   const std::vector<std::vector<Eigen::Vector3d>>& linkPoints() const { return linkPoints_; }
 
  private:

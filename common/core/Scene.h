@@ -27,6 +27,13 @@ class Scene {
    * time per state: cRMPD evaluates it K times per mid-point iteration. */
   virtual double signedClearance(const ompl::base::State* state) const = 0;
 
+  /** signedClearance() where it is at most `ceiling`; where it is above, the scene may stop early and
+   * return any value above `ceiling` that is no larger than it. cRMPD asks this of candidates that
+   * can only matter if they are cheaper than the best one so far. The default reads it whole. */
+  virtual double signedClearanceUpTo(const ompl::base::State* state, double /*ceiling*/) const {
+    return signedClearance(state);
+  }
+
   /** A motion validator that is exact for this scene (e.g. a cell traversal on a bitmap), or nullptr
    * for the default: the middle-out discrete check at the problem's resolution. It must check
    * states through si->isValid() so that they are counted. */

@@ -2,6 +2,7 @@
 add_library(rmpd_geometry
   BoxMesh.cpp
   CylinderMesh.cpp
+  FarthestPointOrder.cpp
   FclModel.cpp
   MeshLoader.cpp
   MeshScene.cpp

@@ -8,6 +8,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "common/geometry/FarthestPointOrder.h"
 #include "common/geometry/RigidPose.h"
 #include "common/geometry/SurfaceSampler.h"
 
@@ -86,6 +87,7 @@ MeshScene::MeshScene(SpaceKind space, const TriangleMesh& environment, const std
   }
   SurfaceSamples samples = sampleSurface(body, options.robotPoints);
   points_ = std::move(samples.points);
+  orderFarthestFirst(points_);
   // A sheet's skin in proportion to the points' spacing: a robot surface that crosses a sheet has
   // points on both sides, the nearest of them within about a spacing of the sheet.
   field_ = std::make_unique<const SignedDistanceField>(environment, lo, hi, options.fieldNodes,
@@ -98,6 +100,10 @@ bool MeshScene::isCollisionFree(const ompl::base::State* state) const {
 
 double MeshScene::signedClearance(const ompl::base::State* state) const {
   return signedClearance(poseFromState(space_, state));
+}
+
+double MeshScene::signedClearanceUpTo(const ompl::base::State* state, double ceiling) const {
+  return signedClearanceUpTo(poseFromState(space_, state), ceiling);
 }
 
 bool MeshScene::isCollisionFree(const Eigen::Isometry3d& pose) const {
@@ -164,6 +170,19 @@ double MeshScene::triangleDistance(const Eigen::Isometry3d& pose, std::size_t ro
 double MeshScene::signedClearance(const Eigen::Isometry3d& pose) const {
   if (!pose.matrix().allFinite()) return std::numeric_limits<double>::infinity();
   return field_->largestPenetration(pose, points_);
+}
+
+double MeshScene::signedClearanceUpTo(const Eigen::Isometry3d& pose, double ceiling) const {
+  if (!pose.matrix().allFinite()) return std::numeric_limits<double>::infinity();
+  // Keyed by the scene's address, as distanceUpTo()'s pair: a later scene at the same address only
+  // starts at another point.
+  struct DeepestPoint {
+    const MeshScene* scene = nullptr;
+    std::size_t index = 0;
+  };
+  thread_local DeepestPoint last;
+  if (last.scene != this) last = {this, 0};
+  return field_->largestPenetration(pose, points_, ceiling, last.index);
 }
 
 }  // namespace rmpd

@@ -54,6 +54,9 @@ class MeshScene : public Scene, public ClearanceOracle {
 
   bool isCollisionFree(const ompl::base::State* state) const override;
   double signedClearance(const ompl::base::State* state) const override;
+  /** Reads the points in their coarse-to-fine order (see orderFarthestFirst), starting with the one
+   * that was deepest at the calling thread's last query of this scene. */
+  double signedClearanceUpTo(const ompl::base::State* state, double ceiling) const override;
   const ClearanceOracle* clearanceOracle() const override { return this; }
 
   double distanceUpTo(const ompl::base::State* state, double cap) const override;
@@ -65,6 +68,7 @@ class MeshScene : public Scene, public ClearanceOracle {
    * is in collision, with an infinite signed clearance. */
   bool isCollisionFree(const Eigen::Isometry3d& pose) const;
   double signedClearance(const Eigen::Isometry3d& pose) const;
+  double signedClearanceUpTo(const Eigen::Isometry3d& pose, double ceiling) const;
   /** The exact distance between the robot's and the environment's triangles when below `cap`, else
    * `cap`; 0 when they touch or cross, and for a pose that is not finite. FCL's BVH distance
    * traversal skips every pair of bounding volumes farther apart than the smallest distance found so
@@ -77,7 +81,7 @@ class MeshScene : public Scene, public ClearanceOracle {
 
   SpaceKind space() const { return space_; }
   const SignedDistanceField& field() const { return *field_; }
-  /// The robot-frame points signedClearance() reads the field at.
+  /// The robot-frame points signedClearance() reads the field at, coarse to fine.
   const std::vector<Eigen::Vector3d>& robotPoints() const { return points_; }
   /// The largest distance of a robot vertex from the robot frame's origin.
   double robotRadius() const { return radius_; }

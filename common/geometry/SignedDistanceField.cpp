@@ -487,11 +487,30 @@ double SignedDistanceField::distance(const Eigen::Vector3d& p) const {
 
 double SignedDistanceField::largestPenetration(const Eigen::Isometry3d& pose,
                                                const std::vector<Eigen::Vector3d>& points) const {
+  std::size_t deepest = 0;
+  return largestPenetration(pose, points, std::numeric_limits<double>::infinity(), deepest);
+}
+
+double SignedDistanceField::largestPenetration(const Eigen::Isometry3d& pose,
+                                               const std::vector<Eigen::Vector3d>& points, double ceiling,
+                                               std::size_t& deepest) const {
   // grid(pose * p) = (R p + t - origin) / cell
   const Eigen::Matrix3d r = pose.linear() / cell_;
   const Eigen::Vector3d t = (pose.translation() - origin_) / cell_;
   double worst = -std::numeric_limits<double>::infinity();
-  for (const auto& p : points) worst = std::max(worst, -atGrid(r * p + t));
+  std::size_t worstIndex = deepest;
+  const auto read = [&](std::size_t i) {
+    const double depth = -atGrid(r * points[i] + t);
+    if (depth > worst) {  // false for NaN: a point on no finite position is skipped
+      worst = depth;
+      worstIndex = i;
+    }
+  };
+  const std::size_t first = deepest;
+  if (first < points.size()) read(first);
+  for (std::size_t i = 0; i < points.size() && !(worst > ceiling); ++i)
+    if (i != first) read(i);
+  deepest = worstIndex;
   return worst;
 }
 

@@ -54,6 +54,14 @@ class SignedDistanceField {
    * are skipped. */
   double largestPenetration(const Eigen::Isometry3d& pose, const std::vector<Eigen::Vector3d>& points) const;
 
+  /** The same, but it may stop as soon as some point is deeper than `ceiling`: the exact answer when
+   * that is at most `ceiling`, otherwise the depth of a point deeper than `ceiling` (so never above
+   * the exact answer). It reads points[deepest] first (any index; one out of range reads none first)
+   * and leaves in `deepest` the index of the deepest point it read, so that a caller querying nearby
+   * poses in turn meets a deep point at once. */
+  double largestPenetration(const Eigen::Isometry3d& pose, const std::vector<Eigen::Vector3d>& points,
+                            double ceiling, std::size_t& deepest) const;
+
   double cellSize() const { return cell_; }
   const Eigen::Vector3d& origin() const { return origin_; }
   const Eigen::Vector3i& dimensions() const { return dims_; }

@@ -72,9 +72,9 @@ ob::State* CostAwareFreeStateSampler::take() {
   return pool_[used_++];
 }
 
-void CostAwareFreeStateSampler::record(ob::State* state, double cost) {
+void CostAwareFreeStateSampler::record(ob::State* state, double cost, bool exact) {
   if (settings_.keepBest || settings_.validationBudget > 0 || settings_.update == MidpointUpdate::ADAPTIVE)
-    seen_.emplace_back(cost, state);
+    seen_.push_back({cost, seen_.size(), state, exact});
 }
 
 std::size_t CostAwareFreeStateSampler::sampleBatch(const ob::State* ps, const ob::State* mean, const ob::State* pg,
@@ -82,15 +82,27 @@ std::size_t CostAwareFreeStateSampler::sampleBatch(const ob::State* ps, const ob
                                                    const ob::PlannerTerminationCondition& ptc) {
   const std::size_t first = used_;
   batchCosts_.clear();
+  // The greedy update reads a batch's cheapest sample alone: a sample that costs more than the
+  // cheapest before it is only shown to (its cost in the batch is infinity, and seen_ keeps a lower
+  // bound that finish() makes exact if it ever needs it). EGD weighs every sample, so it reads all.
+  double batchBest = std::numeric_limits<double>::infinity();
   for (unsigned i = 0; i < settings_.k; ++i) {
     // At least one sample, so that a batch is never empty; cost evaluations are constant time.
     if (i > 0 && ptc()) break;
     ob::State* sample = take();
     gaussian_.sample(sample, mean, sigma, rotationSigma);
-    double clearance = 0.0;
-    const double c = cost_.evaluate(ps, sample, pg, clearance);
-    batchCosts_.push_back(c);
-    record(sample, c);
+    double c = 0.0;
+    bool exact = true;
+    if (egd_) {
+      double clearance = 0.0;
+      c = cost_.evaluate(ps, sample, pg, clearance);
+    } else {
+      c = cost_.evaluateUpTo(ps, sample, pg, batchBest, exact);
+    }
+    const double batchCost = exact ? c : std::numeric_limits<double>::infinity();
+    batchBest = std::min(batchBest, batchCost);
+    batchCosts_.push_back(batchCost);
+    record(sample, c, exact);
   }
   return first;
 }
@@ -176,34 +188,59 @@ CandidateValidity CostAwareFreeStateSampler::displace(const ob::State* ps, const
     if (std::isnan(pmCost)) {
       double clearance = 0.0;
       pmCost = cost_.evaluate(ps, pm, pg, clearance);
-      record(pm, pmCost);
+      record(pm, pmCost, true);
     }
     c = pmCost;
     if (!(cPrev - c > epsilon)) break;  // line 12
   }
 
-  return finish(pm, out, ptc);
+  return finish(pm, out, ps, pg, ptc);
 }
 
-CandidateValidity CostAwareFreeStateSampler::finish(ob::State* fallback, ob::State* out,
+bool CostAwareFreeStateSampler::cheaper(const Seen& a, const Seen& b) {
+  return a.cost < b.cost || (a.cost == b.cost && a.order < b.order);
+}
+
+ob::State* CostAwareFreeStateSampler::cheapestFrom(std::size_t& next, const ob::State* ps,
+                                                   const ob::State* pg) {
+  // seen_ is sorted by (cost, order); a bound is never above its exact cost, so an exact entry at the
+  // front of what is left is the next cheapest, ties in the order seen (as a stable sort of exact
+  // costs would give).
+  while (next < seen_.size() && !seen_[next].exact) {
+    double clearance = 0.0;
+    Seen refined = seen_[next];
+    refined.cost = cost_.evaluate(ps, refined.state, pg, clearance);
+    refined.exact = true;
+    const auto at = std::lower_bound(seen_.begin() + static_cast<std::ptrdiff_t>(next) + 1, seen_.end(),
+                                     refined, cheaper);
+    std::move(seen_.begin() + static_cast<std::ptrdiff_t>(next) + 1, at,
+              seen_.begin() + static_cast<std::ptrdiff_t>(next));
+    *(at - 1) = refined;
+  }
+  return next < seen_.size() ? seen_[next++].state : nullptr;
+}
+
+CandidateValidity CostAwareFreeStateSampler::finish(ob::State* fallback, ob::State* out, const ob::State* ps,
+                                                    const ob::State* pg,
                                                     const ob::PlannerTerminationCondition& ptc) {
   // Every state in seen_ was recorded once: batch samples when drawn, mid-points when evaluated.
-  std::stable_sort(seen_.begin(), seen_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::sort(seen_.begin(), seen_.end(), cheaper);
+  std::size_t next = 0;
+  ob::State* cheapest = cheapestFrom(next, ps, pg);
   if (settings_.validationBudget > 0) {
-    unsigned checked = 0;
-    for (const auto& entry : seen_) {
-      if (checked >= settings_.validationBudget || ptc() || !std::isfinite(entry.first)) break;
-      ++checked;
-      ob::State* state = entry.second;
+    ob::State* state = cheapest;
+    for (unsigned checked = 0; state != nullptr && !ptc() && std::isfinite(seen_[next - 1].cost);) {
       if (si_->isValid(state)) {
         si_->copyState(out, state);
         return CandidateValidity::VALID;
       }
+      if (++checked >= settings_.validationBudget) break;
+      state = cheapestFrom(next, ps, pg);
     }
-    si_->copyState(out, seen_.empty() ? fallback : seen_.front().second);
+    si_->copyState(out, cheapest == nullptr ? fallback : cheapest);
     return CandidateValidity::INVALID;
   }
-  si_->copyState(out, settings_.keepBest && !seen_.empty() ? seen_.front().second : fallback);
+  si_->copyState(out, settings_.keepBest && cheapest != nullptr ? cheapest : fallback);
   return CandidateValidity::UNCHECKED;
 }
 
@@ -219,7 +256,7 @@ CandidateValidity CostAwareFreeStateSampler::displaceAdaptive(const ob::State* p
   si_->copyState(best, pm0);
   double clearance = 0.0;  // f_clr of the last state evaluated; only the cost steers this search
   double bestCost = cost_.evaluate(ps, best, pg, clearance);
-  record(best, bestCost);
+  record(best, bestCost, true);
   // The greedy initialisation is the first batch; later batches are drawn around the best so far.
   for (unsigned iteration = 0; iteration <= settings_.maxIterations && !ptc(); ++iteration) {
     ob::State* batchBest = nullptr;
@@ -229,7 +266,7 @@ CandidateValidity CostAwareFreeStateSampler::displaceAdaptive(const ob::State* p
       const double r = rotationSigma < 0.0 ? -1.0 : rotationSigma * scale;
       gaussian_.sample(sample, best, sigma * scale, r);
       const double c = cost_.evaluate(ps, sample, pg, clearance);
-      record(sample, c);
+      record(sample, c, true);
       if (c < batchCost) {
         batchCost = c;
         batchBest = sample;
@@ -243,7 +280,7 @@ CandidateValidity CostAwareFreeStateSampler::displaceAdaptive(const ob::State* p
       if (scale < settings_.minSigmaRatio) break;
     }
   }
-  return finish(best, out, ptc);
+  return finish(best, out, ps, pg, ptc);
 }
 
 }  // namespace rmpd

@@ -89,14 +89,20 @@ class CostAwareFreeStateSampler : public MidpointSampler {
  private:
   ompl::base::State* take();
   /** Draws K samples around `mean` into the pool; returns the index of the first, costs in batchCosts_. */
-  std::size_t sampleBatch(const ompl::base::State* ps, const ompl::base::State* mean, const ompl::base::State* pg,
-                          double sigma, double rotationSigma, const ompl::base::PlannerTerminationCondition& ptc);
-  void record(ompl::base::State* state, double cost);
+  std::size_t sampleBatch(const ompl::base::State* ps, const ompl::base::State* mean,
+                          const ompl::base::State* pg, double sigma, double rotationSigma,
+                          const ompl::base::PlannerTerminationCondition& ptc);
+  /** Keeps `state` for finish() when it reads what was seen; `cost` is exact or a lower bound. */
+  void record(ompl::base::State* state, double cost, bool exact);
+  /** The next cheapest state of the sorted seen_ from index `next` on, with its exact cost (a bound
+   * met on the way is made exact and moved to its place); nullptr past the end. */
+  ompl::base::State* cheapestFrom(std::size_t& next, const ompl::base::State* ps,
+                                  const ompl::base::State* pg);
   CandidateValidity displaceAdaptive(const ompl::base::State* ps, const ompl::base::State* pm,
                                      const ompl::base::State* pg, ompl::base::State* out,
                                      const ompl::base::PlannerTerminationCondition& ptc);
-  CandidateValidity finish(ompl::base::State* fallback, ompl::base::State* out,
-                           const ompl::base::PlannerTerminationCondition& ptc);
+  CandidateValidity finish(ompl::base::State* fallback, ompl::base::State* out, const ompl::base::State* ps,
+                           const ompl::base::State* pg, const ompl::base::PlannerTerminationCondition& ptc);
 
   ompl::base::SpaceInformationPtr si_;
   LocalGaussianSampler& gaussian_;
@@ -106,7 +112,17 @@ class CostAwareFreeStateSampler : public MidpointSampler {
   std::vector<ompl::base::State*> pool_;  ///< reused across calls; used_ of them are live in a call
   std::size_t used_ = 0;
   std::vector<double> batchCosts_;
-  std::vector<std::pair<double, ompl::base::State*>> seen_;
+  /// A state recorded for finish(): its cost, or a lower bound of it (a sample shown to cost more
+  /// than its batch's cheapest), and when it was seen.
+  struct Seen {
+    double cost;
+    std::size_t order;
+    ompl::base::State* state;
+    bool exact;
+  };
+  /// By cost, then the order seen: a stable sort by cost.
+  static bool cheaper(const Seen& a, const Seen& b);
+  std::vector<Seen> seen_;
 };
 
 }  // namespace rmpd

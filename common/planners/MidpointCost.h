@@ -23,18 +23,30 @@ class MidpointCost {
   /** f(p), and f_clr(p) in `clearance` (positive in collision). */
   double evaluate(const ompl::base::State* ps, const ompl::base::State* p, const ompl::base::State* pg,
                   double& clearance) const;
+  /** f(p), exactly as evaluate() computes it; or, when f(p) is above `ceiling`, perhaps only a lower
+   * bound of it that is above `ceiling`, with `exact` false, found without reading all of f_clr when
+   * the checker's scene can stop early (Scene::signedClearanceUpTo). A candidate that cannot be the
+   * cheapest costs only what it takes to show it. */
+  double evaluateUpTo(const ompl::base::State* ps, const ompl::base::State* p, const ompl::base::State* pg,
+                      double ceiling, bool& exact) const;
   double clearanceCost(const ompl::base::State* p) const;
   double smoothnessCost(const ompl::base::State* ps, const ompl::base::State* p, const ompl::base::State* pg) const;
 
   double lambda() const { return lambda_; }
   void setLambda(double lambda) { lambda_ = lambda; }
   std::uint64_t evaluations() const { return evaluations_; }
-  void resetEvaluations() { evaluations_ = 0; }
+  /** Of those, the evaluateUpTo() calls that stopped at a lower bound above their ceiling. */
+  std::uint64_t evaluationsAboveCeiling() const { return aboveCeiling_; }
+  void resetEvaluations() {
+    evaluations_ = 0;
+    aboveCeiling_ = 0;
+  }
 
  private:
   ompl::base::SpaceInformationPtr si_;
   double lambda_;
   mutable std::uint64_t evaluations_ = 0;
+  mutable std::uint64_t aboveCeiling_ = 0;
 };
 
 }  // namespace rmpd

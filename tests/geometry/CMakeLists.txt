@@ -1,5 +1,7 @@
 add_executable(test_geometry
+  BoundedClearanceTest.cpp
   ClearanceOracleTest.cpp
+  FarthestPointOrderTest.cpp
   MeshLoaderTest.cpp
   MeshSceneTest.cpp
   SignAgreementTest.cpp

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "common/geometry/BoxMesh.h"
 #include "common/geometry/SignedDistanceField.h"
@@ -111,6 +112,35 @@ TEST(SignedDistanceFieldTest, LargestPenetrationIsTheWorstPoint) {
   for (const auto& p : points) expected = std::max(expected, -f.distance(pose * p));
   EXPECT_NEAR(f.largestPenetration(pose, points), expected, 1e-9);
   EXPECT_GT(expected, 0.0);  // all three points are inside the cube
+}
+
+TEST(SignedDistanceFieldTest, LargestPenetrationWithACeilingIsExactUpToItAndABoundAboveIt) {
+  const SignedDistanceField f(unitCube(), V(-1, -1, -1), V(2, 2, 2), 100000);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<V> points;
+  for (int i = 0; i < 200; ++i) points.push_back(0.4 * V(unit(rng), unit(rng), unit(rng)));
+  int cut = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = V(0.5, 0.5, 0.5) + 0.9 * V(unit(rng), unit(rng), unit(rng));
+    pose.linear() =
+        Eigen::AngleAxisd(3.0 * unit(rng), V(unit(rng), unit(rng), 1.0).normalized()).toRotationMatrix();
+    const double exact = f.largestPenetration(pose, points);
+    const double ceiling = exact + 0.2 * unit(rng);
+    std::size_t deepest = static_cast<std::size_t>(trial) % (points.size() + 3);  // some out of range
+    const double bounded = f.largestPenetration(pose, points, ceiling, deepest);
+    if (exact <= ceiling) {
+      EXPECT_EQ(bounded, exact) << trial;
+    } else {
+      EXPECT_GT(bounded, ceiling) << trial;
+      EXPECT_LE(bounded, exact) << trial;
+      cut += bounded < exact ? 1 : 0;
+    }
+    ASSERT_LT(deepest, points.size());
+    EXPECT_NEAR(-f.distance(pose * points[deepest]), bounded, 1e-9) << "deepest names the point that gave it";
+  }
+  EXPECT_GT(cut, 100) << "some queries must actually stop early";
 }
 
 TEST(SignedDistanceFieldTest, RejectsBadInput) {

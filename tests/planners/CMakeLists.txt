@@ -14,7 +14,7 @@ gtest_discover_tests(test_planners DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
 # The narrow-passage problems need the scene loaders (rmpd::problems) and, for Twistycool, the shared
 # OMPL.app data; those tests skip when it is absent.
-add_executable(test_planners_narrow NarrowPassageTest.cpp PathCertifierTest.cpp)
+add_executable(test_planners_narrow BoundedCostTest.cpp NarrowPassageTest.cpp PathCertifierTest.cpp)
 target_link_libraries(test_planners_narrow
   PRIVATE rmpd::planners rmpd::problems rmpd::tools rmpd_planner_test_scenes GTest::gtest_main rmpd_warnings)
 target_compile_definitions(test_planners_narrow PRIVATE RMPD_SHARED_DIR="${RMPD_SHARED_DIR}")
