@@ -157,7 +157,7 @@ ArmScene::ArmScene(std::shared_ptr<const ArmModel> arm, const TriangleMesh& envi
       linkRadii_[l] = std::max(linkRadii_[l], shape.origin.translation().norm() + shapeRadius(*shape.geometry));
       for (const Eigen::Vector3d& p : surfacePoints(*shape.geometry, spacing)) linkPoints_[l].push_back(shape.origin * p);
     }
-    orderFarthestFirst(linkPoints_[l]);
+    moveFarthestFirst(linkPoints_[l], kLeadingRobotPoints);
     if (!hulls[l].empty()) linkHulls_[l] = makeBvhModel(hulls[l]);
   }
   computeSweepRadii();

@@ -94,7 +94,7 @@ class ArmScene : public Scene, public ClearanceOracle {
   int toolLink() const { return tool_; }
   const SignedDistanceField& field() const { return *field_; }
   /// The points in each link's frame at which the field is read (empty for a link without shapes),
-  /// coarse to fine (see orderFarthestFirst).
+  /// a covering few first (see moveFarthestFirst).
   const std::vector<std::vector<Eigen::Vector3d>>& linkPoints() const { return linkPoints_; }
 
  private:

@@ -1,15 +1,23 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <vector>
 
 namespace rmpd {
 
-/** Reorders `points` coarse to fine: the first is the one farthest from their centroid, and each next
- * one the farthest from all before it (Gonzalez's farthest-point traversal), so that every prefix
- * covers the whole set about evenly. A query that may stop at the first point past a threshold
- * (SignedDistanceField::largestPenetration with a ceiling) then sees every part of the robot within
- * its first few reads. Deterministic (ties go to the lower original index); O(n^2). */
-void orderFarthestFirst(std::vector<Eigen::Vector3d>& points);
+/** Moves `count` of `points` to the front in farthest-point order (Gonzalez's traversal): the first
+ * is the one farthest from their centroid, each next the farthest from all before it, so that the
+ * front covers the whole set about evenly. The rest follow in their original order, which for the
+ * surface samplers is spatially coherent: reading the field at neighbours in turn shares its cache
+ * lines. A query that stops at the first point past a threshold
+ * (SignedDistanceField::largestPenetration with a ceiling) thus sees every part of the robot within
+ * its first reads, and a query that reads them all stays as fast. Deterministic (ties go to the lower
+ * original index); O(count n). */
+void moveFarthestFirst(std::vector<Eigen::Vector3d>& points, std::size_t count);
+
+/// How many points the scenes move first: enough to cover a robot (or a link) at an eighth of its
+/// size, few enough that a query's first reads stay cheap.
+constexpr std::size_t kLeadingRobotPoints = 64;
 
 }  // namespace rmpd

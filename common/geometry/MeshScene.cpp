@@ -87,7 +87,7 @@ MeshScene::MeshScene(SpaceKind space, const TriangleMesh& environment, const std
   }
   SurfaceSamples samples = sampleSurface(body, options.robotPoints);
   points_ = std::move(samples.points);
-  orderFarthestFirst(points_);
+  moveFarthestFirst(points_, kLeadingRobotPoints);
   // A sheet's skin in proportion to the points' spacing: a robot surface that crosses a sheet has
   // points on both sides, the nearest of them within about a spacing of the sheet.
   field_ = std::make_unique<const SignedDistanceField>(environment, lo, hi, options.fieldNodes,

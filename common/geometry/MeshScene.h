@@ -54,8 +54,8 @@ class MeshScene : public Scene, public ClearanceOracle {
 
   bool isCollisionFree(const ompl::base::State* state) const override;
   double signedClearance(const ompl::base::State* state) const override;
-  /** Reads the points in their coarse-to-fine order (see orderFarthestFirst), starting with the one
-   * that was deepest at the calling thread's last query of this scene. */
+  /** Starts with the point that was deepest at the calling thread's last query of this scene, then
+   * reads a covering few (see moveFarthestFirst), then the rest. */
   double signedClearanceUpTo(const ompl::base::State* state, double ceiling) const override;
   const ClearanceOracle* clearanceOracle() const override { return this; }
 
@@ -81,7 +81,7 @@ class MeshScene : public Scene, public ClearanceOracle {
 
   SpaceKind space() const { return space_; }
   const SignedDistanceField& field() const { return *field_; }
-  /// The robot-frame points signedClearance() reads the field at, coarse to fine.
+  /// The robot-frame points signedClearance() reads the field at, a covering few first.
   const std::vector<Eigen::Vector3d>& robotPoints() const { return points_; }
   /// The largest distance of a robot vertex from the robot frame's origin.
   double robotRadius() const { return radius_; }
