@@ -67,6 +67,10 @@ void ScopedCertifiedMotions::rejectGrazingMotions() {
   if (continuous_) continuous_->setGrazingSlack(kGrazingSlack * continuous_->oracle().lengthScale());
 }
 
+void ScopedCertifiedMotions::stopProvingWhen(const ob::PlannerTerminationCondition& ptc) {
+  if (continuous_) continuous_->setStopCondition([ptc] { return ptc(); });
+}
+
 ScopedCertifiedMotions::~ScopedCertifiedMotions() {
   if (!si_) return;
   si_->setMotionValidator(original_);

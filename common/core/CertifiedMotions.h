@@ -1,6 +1,7 @@
 #pragma once
 
 #include <ompl/base/MotionValidator.h>
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/SpaceInformation.h>
 
 #include <memory>
@@ -47,6 +48,11 @@ class ScopedCertifiedMotions {
    * post-processing's operators make, once the planner's own are proved: see CertifiedMotions.cpp.
    * Nothing changes where motions are not proved by distance (bitmaps, sampled scenes). */
   void rejectGrazingMotions();
+
+  /** From now on, once `ptc` fires, rejects every motion not yet proved instead of proving it
+   * (ContinuousMotionValidator::setStopCondition); motions already valid stay valid. For
+   * post-processing's operators, whose motions are optional, so that they end at the budget. */
+  void stopProvingWhen(const ompl::base::PlannerTerminationCondition& ptc);
 
  private:
   ompl::base::SpaceInformationPtr si_;

@@ -99,8 +99,10 @@ bool ContinuousMotionValidator::passesScreen(const ob::State* s1, const ob::Stat
   return free;
 }
 
+void ContinuousMotionValidator::setStopCondition(std::function<bool()> stop) { stop_ = std::move(stop); }
+
 bool ContinuousMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
-  if (settings_.screen && !passesScreen(s1, s2)) {
+  if (stopped() || (settings_.screen && !passesScreen(s1, s2))) {
     invalid_++;
     return false;
   }
@@ -114,6 +116,10 @@ bool ContinuousMotionValidator::checkMotion(const ob::State* s1, const ob::State
     ob::State* work = si_->allocState();
     std::deque<Stretch> todo{{0.0, 1.0, slack1, slack2, 0}};
     while (valid && !todo.empty()) {
+      if (stopped()) {
+        valid = false;
+        break;
+      }
       const Stretch s = todo.front();
       todo.pop_front();
       const double travel = (s.b - s.a) * sweep;
@@ -147,13 +153,13 @@ bool ContinuousMotionValidator::checkMotion(const ob::State* s1, const ob::State
   const double smallestStep = std::ldexp(1.0, -static_cast<int>(settings_.maxDepth));
   ob::State* work = si_->allocState();
   double t = 0.0;
-  double slackT = slack(s1, sweep);
+  double slackT = stopped() ? 0.0 : slack(s1, sweep);
   bool valid = slackT > tolerance;
   // Conservative advancement: the robot at t keeps its slack for slack / sweep of the motion, so the
   // next state to measure is that far on; [t, next] is proved once the next state has any slack.
   while (valid && t < 1.0) {
     const double step = sweep > 0.0 ? slackT / sweep : 1.0;
-    if (step < smallestStep) {
+    if (step < smallestStep || stopped()) {
       valid = false;
       break;
     }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 
 #include "common/core/ClearanceOracle.h"
@@ -87,6 +88,13 @@ class ContinuousMotionValidator : public ompl::base::MotionValidator {
    * cannot be proved needs a detour. Not for a validator another thread checks with at the time. */
   void setGrazingSlack(double slack);
 
+  /** Once `stop` returns true, a motion not yet proved is answered invalid (the advancement variant:
+   * valid up to where it got), and a proof under way gives up at its next stretch. Post-processing
+   * sets it to its budget for its operators' motions: they are optional, rejecting one only costs its
+   * gain, and one operator's call (a shortcut pass, a smoothing step) then ends within a distance query
+   * of the budget. Not for a validator another thread checks with at the time. */
+  void setStopCondition(std::function<bool()> stop);
+
   const Settings& settings() const { return settings_; }
   const ClearanceOracle& oracle() const { return oracle_; }
   /// Distance queries made so far.
@@ -98,12 +106,14 @@ class ContinuousMotionValidator : public ompl::base::MotionValidator {
   /// The slack at or below which a measured state rejects the motion.
   double rejectionSlack() const { return std::max(settings_.contactTolerance, settings_.grazingSlack); }
   bool passesScreen(const ompl::base::State* s1, const ompl::base::State* s2) const;
+  bool stopped() const { return stop_ && stop_(); }
 
   const ClearanceOracle& oracle_;
   Settings settings_;
   const CountingValidityChecker* counter_;  ///< si's checker, counting the queries; nullptr if another
   mutable std::atomic<std::uint64_t> queries_{0};
   mutable SafetyCertificates certificates_;
+  std::function<bool()> stop_;
 };
 
 }  // namespace rmpd

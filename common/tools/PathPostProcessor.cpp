@@ -130,8 +130,10 @@ PathPostProcessor::Result PathPostProcessor::process(const og::PathGeometric& ra
   Result result = certifyInScope(raw, proof, ptc);
   if (result.valid) report(kProvedStage, result.path);
   if (!result.valid || ptc) return result;
-  // Every new motion from here on is an operator's: one that grazes a wall is not worth proving.
+  // Every new motion from here on is an operator's: one that grazes a wall is not worth proving, and
+  // none is worth proving past the budget (one operator's call may try hundreds of them).
   proof.rejectGrazingMotions();
+  proof.stopProvingWhen(ptc);
   const og::PathGeometric certified(result.path);
   PathValidityLedger ledger(si_, proof.piecesOfValidMotionsAreValid());
   ledger.trust(certified);

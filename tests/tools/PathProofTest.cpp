@@ -5,6 +5,8 @@
 #include <ompl/base/StateSampler.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 
+#include <cstdio>
+
 #include "common/core/CertifiedMotions.h"
 #include "common/core/ContinuousMotionValidator.h"
 #include "common/core/CountingValidityChecker.h"
@@ -117,6 +119,82 @@ TEST(PathPostProcessor, ProvesEveryMotionOfAMeshPath) {
       EXPECT_LT(firstDenseCollision(*si, result.path.getState(i), result.path.getState(i + 1)), 0.0) << "motion " << i;
     }
   }
+}
+
+TEST(ContinuousMotionValidator, RejectsUnprovedMotionsOnceItsStopConditionFires) {
+  const auto problem = rmpd::buildProblem(rmpd::loadScene("wallhole"));
+  const auto si = problem->makeSpaceInformation(3);
+  const auto validator = std::dynamic_pointer_cast<rmpd::ContinuousMotionValidator>(
+      rmpd::makeCertifyingMotionValidator(si.get()));
+  ASSERT_TRUE(validator);
+  bool stop = false;
+  validator->setStopCondition([&stop] { return stop; });
+  auto sampler = si->allocStateSampler();
+  ob::State* a = si->allocState();
+  ob::State* b = si->allocState();
+  int proved = 0;
+  for (int i = 0; i < 200; ++i) {
+    do sampler->sampleUniform(a);
+    while (!si->isValid(a));
+    do sampler->sampleUniformNear(b, a, 0.05 * si->getMaximumExtent());
+    while (!si->isValid(b));
+    stop = false;
+    if (!validator->checkMotion(a, b)) continue;
+    ++proved;
+    stop = true;
+    const std::uint64_t queries = validator->queries();
+    const std::uint64_t checks = rmpd::collisionChecks(*si);
+    std::pair<ob::State*, double> lastValid{nullptr, 1.0};
+    EXPECT_FALSE(validator->checkMotion(a, b)) << "motion " << i;
+    EXPECT_FALSE(validator->checkMotion(a, b, lastValid)) << "motion " << i;
+    EXPECT_EQ(lastValid.second, 0.0) << "nothing of it proved";
+    EXPECT_EQ(validator->queries(), queries) << "no query once stopped";
+    EXPECT_EQ(rmpd::collisionChecks(*si), checks) << "no screen either";
+  }
+  EXPECT_GT(proved, 20);
+  si->freeState(a);
+  si->freeState(b);
+}
+
+TEST(PathPostProcessor, StopsProvingTheOperatorsMotionsAtTheBudget) {
+  // Post-processing that may make only a few checks after the proof of the planner's path: the
+  // budget fires in the middle of the shortcutting, and the operators end within a motion's screen of
+  // it, with a valid, proved path. Without a budget, the same post-processing makes far more.
+  const auto problem = rmpd::buildProblem(rmpd::loadScene("wallhole"));
+  const auto si = problem->makeSpaceInformation(2);
+  auto pdef = problem->makeProblemDefinition(si, *problem->defaultQuery());
+  auto planner = std::make_shared<og::RRTConnect>(si);
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  ASSERT_EQ(planner->solve(ob::timedPlannerTerminationCondition(120.0)), ob::PlannerStatus::EXACT_SOLUTION);
+  const auto raw = *pdef->getSolutionPath()->as<og::PathGeometric>();
+
+  std::uint64_t provedAt = 0;
+  const auto atProof = [&](const std::string& stage, const og::PathGeometric& /*path*/) {
+    if (stage == rmpd::PathPostProcessor::kProvedStage) provedAt = rmpd::collisionChecks(*si);
+  };
+  const rmpd::PathPostProcessor processor(si, 2);
+  const auto whole = processor.process(raw, ob::plannerNonTerminatingCondition(), atProof);
+  ASSERT_TRUE(whole.valid);
+  const std::uint64_t wholeAfterProof = rmpd::collisionChecks(*si) - provedAt;
+
+  constexpr std::uint64_t kBudgetChecks = 20;
+  const ob::PlannerTerminationCondition budget(
+      [&] { return provedAt > 0 && rmpd::collisionChecks(*si) > provedAt + kBudgetChecks; });
+  provedAt = 0;
+  const auto cut = processor.process(raw, budget, atProof);
+  ASSERT_TRUE(cut.valid) << cut.stage;
+  EXPECT_TRUE(cut.proved);
+  const std::uint64_t cutAfterProof = rmpd::collisionChecks(*si) - provedAt;
+  std::printf("[ budget ] wallhole: %llu checks after the proof without a budget, %llu with a budget of %llu\n",
+              static_cast<unsigned long long>(wholeAfterProof), static_cast<unsigned long long>(cutAfterProof),
+              static_cast<unsigned long long>(kBudgetChecks));
+  EXPECT_GT(wholeAfterProof, 10 * kBudgetChecks) << "the test needs a post-processing that outlasts the budget";
+  // What a motion's screen at the planning resolution may still check once the budget has fired.
+  EXPECT_LT(cutAfterProof, kBudgetChecks + 150) << "after " << wholeAfterProof << " without a budget";
+  const auto proof = rmpd::makeCertifyingMotionValidator(si.get());
+  for (std::size_t i = 0; i + 1 < cut.path.getStateCount(); ++i)
+    EXPECT_TRUE(proof->checkMotion(cut.path.getState(i), cut.path.getState(i + 1))) << "motion " << i;
 }
 
 TEST(PathPostProcessor, DoesNotPlanAroundAMotionThePlannerCheckRejects) {
