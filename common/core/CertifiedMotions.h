@@ -50,8 +50,8 @@ class ScopedCertifiedMotions {
   void rejectGrazingMotions();
 
   /** From now on, once `ptc` fires, rejects every motion not yet proved instead of proving it
-   * (ContinuousMotionValidator::setStopCondition); motions already valid stay valid. For
-   * post-processing's operators, whose motions are optional, so that they end at the budget. */
+   * (ContinuousMotionValidator::setStopCondition); motions already valid stay valid. So that a
+   * post-processing ends at its budget: a proof of a grazing motion can take seconds. */
   void stopProvingWhen(const ompl::base::PlannerTerminationCondition& ptc);
 
  private:

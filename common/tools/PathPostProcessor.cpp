@@ -114,7 +114,8 @@ PathPostProcessor::Result PathPostProcessor::certifyInScope(const og::PathGeomet
 
 PathPostProcessor::Result PathPostProcessor::certify(const og::PathGeometric& raw,
                                                      const ob::PlannerTerminationCondition& ptc) const {
-  const ScopedCertifiedMotions proof(si_);
+  ScopedCertifiedMotions proof(si_);
+  proof.stopProvingWhen(ptc);
   return certifyInScope(raw, proof, ptc);
 }
 
@@ -127,13 +128,14 @@ PathPostProcessor::Result PathPostProcessor::process(const og::PathGeometric& ra
   // Everything below proves motions, and remembers each motion's outcome: an operator's accepted
   // motions are then free to re-check.
   ScopedCertifiedMotions proof(si_, /*remember=*/true);
+  // No motion is worth proving past the budget: the raw path's proof then fails anyway, and one
+  // operator's call (a shortcut pass, a smoothing step) may try hundreds of motions.
+  proof.stopProvingWhen(ptc);
   Result result = certifyInScope(raw, proof, ptc);
   if (result.valid) report(kProvedStage, result.path);
   if (!result.valid || ptc) return result;
-  // Every new motion from here on is an operator's: one that grazes a wall is not worth proving, and
-  // none is worth proving past the budget (one operator's call may try hundreds of them).
+  // Every new motion from here on is an operator's: one that grazes a wall is not worth proving.
   proof.rejectGrazingMotions();
-  proof.stopProvingWhen(ptc);
   const og::PathGeometric certified(result.path);
   PathValidityLedger ledger(si_, proof.piecesOfValidMotionsAreValid());
   ledger.trust(certified);

@@ -59,11 +59,13 @@ class PathPostProcessor {
 
   /** Proves the raw path, then shortcuts and smooths it. The proof is not optional: when `ptc` fires
    * before it is complete the result is not valid. Once it is, `ptc` stops the improvement early,
-   * keeping the last valid stage. */
+   * keeping the last valid stage. Every motion not yet proved when `ptc` fires is rejected unproved,
+   * so a proof or an operator under way ends within a motion's screen of it. */
   Result process(const ompl::geometric::PathGeometric& raw, const ompl::base::PlannerTerminationCondition& ptc,
                  const StageObserver& onStage = {}) const;
 
-  /** The first stage of process() alone: the raw path checked, proved and repaired where needed. */
+  /** The first stage of process() alone: the raw path checked, proved and repaired where needed;
+   * `ptc` as in process(). */
   Result certify(const ompl::geometric::PathGeometric& raw, const ompl::base::PlannerTerminationCondition& ptc) const;
 
   /** The check at the planning resolution: OMPL's PathGeometric::check() plus every state's bounds

@@ -197,6 +197,32 @@ TEST(PathPostProcessor, StopsProvingTheOperatorsMotionsAtTheBudget) {
     EXPECT_TRUE(proof->checkMotion(cut.path.getState(i), cut.path.getState(i + 1))) << "motion " << i;
 }
 
+TEST(PathPostProcessor, GivesUpTheProofOfThePlannersPathAtTheBudget) {
+  // A budget that fires a few checks into the proof of the planner's path: the proof fails as
+  // "stopped" (the path is not proved, so not valid) within a motion's screen of it.
+  const auto problem = rmpd::buildProblem(rmpd::loadScene("wallhole"));
+  const auto si = problem->makeSpaceInformation(4);
+  auto pdef = problem->makeProblemDefinition(si, *problem->defaultQuery());
+  auto planner = std::make_shared<og::RRTConnect>(si);
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  ASSERT_EQ(planner->solve(ob::timedPlannerTerminationCondition(120.0)), ob::PlannerStatus::EXACT_SOLUTION);
+  const auto raw = *pdef->getSolutionPath()->as<og::PathGeometric>();
+  const rmpd::PathPostProcessor processor(si, 4);
+  const std::uint64_t before = rmpd::collisionChecks(*si);
+  ASSERT_TRUE(processor.certify(raw, ob::plannerNonTerminatingCondition()).valid);
+  const std::uint64_t wholeProof = rmpd::collisionChecks(*si) - before;
+
+  constexpr std::uint64_t kBudgetChecks = 5;
+  const std::uint64_t start = rmpd::collisionChecks(*si);
+  const ob::PlannerTerminationCondition budget([&] { return rmpd::collisionChecks(*si) > start + kBudgetChecks; });
+  const auto stopped = processor.certify(raw, budget);
+  EXPECT_FALSE(stopped.valid);
+  EXPECT_EQ(stopped.stage, "stopped");
+  EXPECT_GT(wholeProof, 10 * kBudgetChecks) << "the test needs a proof that outlasts the budget";
+  EXPECT_LT(rmpd::collisionChecks(*si) - start, kBudgetChecks + 150) << "the whole proof took " << wholeProof;
+}
+
 TEST(PathPostProcessor, DoesNotPlanAroundAMotionThePlannerCheckRejects) {
   // Straight from the start to the goal through wallhole's wall: the proof fails, and so does the
   // planning-resolution check, so the path is reported invalid, not repaired by a detour.
