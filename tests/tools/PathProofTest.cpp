@@ -33,6 +33,25 @@ double firstDenseCollision(const ob::SpaceInformation& si, const ob::State* a, c
   return hit;
 }
 
+/** A valid state `a` and a valid state `b` near it (within 5 % of the space's extent). */
+void sampleShortValidMotion(const ob::SpaceInformation& si, ob::StateSampler& sampler, ob::State* a, ob::State* b) {
+  do sampler.sampleUniform(a);
+  while (!si.isValid(a));
+  do sampler.sampleUniformNear(b, a, 0.05 * si.getMaximumExtent());
+  while (!si.isValid(b));
+}
+
+/** RRT-Connect's raw path for the problem's default query; empty when it found none. */
+og::PathGeometric rrtConnectPath(const rmpd::Problem& problem, const ob::SpaceInformationPtr& si) {
+  auto pdef = problem.makeProblemDefinition(si, *problem.defaultQuery());
+  auto planner = std::make_shared<og::RRTConnect>(si);
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  if (planner->solve(ob::timedPlannerTerminationCondition(120.0)) != ob::PlannerStatus::EXACT_SOLUTION)
+    return og::PathGeometric(si);
+  return *pdef->getSolutionPath()->as<og::PathGeometric>();
+}
+
 TEST(ContinuousMotionValidator, ProvesOnlyMotionsThatDenseSamplingFindsFree) {
   const auto problem = rmpd::buildProblem(rmpd::loadScene("wallhole"));
   const auto si = problem->makeSpaceInformation(3);
@@ -44,10 +63,7 @@ TEST(ContinuousMotionValidator, ProvesOnlyMotionsThatDenseSamplingFindsFree) {
   ob::State* last = si->allocState();
   int proved = 0, discreteOnly = 0;
   for (int i = 0; i < 600; ++i) {
-    do sampler->sampleUniform(a);
-    while (!si->isValid(a));
-    do sampler->sampleUniformNear(b, a, 0.05 * si->getMaximumExtent());
-    while (!si->isValid(b));
+    sampleShortValidMotion(*si, *sampler, a, b);
     const bool valid = validator->checkMotion(a, b);
     if (valid) {
       ++proved;
@@ -83,10 +99,7 @@ TEST(ContinuousMotionValidator, KeepsTheMarginOfTheValidityChecker) {
   ob::State* work = si->allocState();
   int proved = 0;
   for (int i = 0; i < 300; ++i) {
-    do sampler->sampleUniform(a);
-    while (!si->isValid(a));
-    do sampler->sampleUniformNear(b, a, 0.05 * si->getMaximumExtent());
-    while (!si->isValid(b));
+    sampleShortValidMotion(*si, *sampler, a, b);
     if (!validator->checkMotion(a, b)) continue;
     ++proved;
     for (int k = 0; k <= 100; ++k) {
@@ -102,12 +115,8 @@ TEST(PathPostProcessor, ProvesEveryMotionOfAMeshPath) {
   const auto problem = rmpd::buildProblem(rmpd::loadScene("wallhole"));
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     const auto si = problem->makeSpaceInformation(seed);
-    auto pdef = problem->makeProblemDefinition(si, *problem->defaultQuery());
-    auto planner = std::make_shared<og::RRTConnect>(si);
-    planner->setProblemDefinition(pdef);
-    planner->setup();
-    ASSERT_EQ(planner->solve(ob::timedPlannerTerminationCondition(120.0)), ob::PlannerStatus::EXACT_SOLUTION);
-    const auto raw = *pdef->getSolutionPath()->as<og::PathGeometric>();
+    const auto raw = rrtConnectPath(*problem, si);
+    ASSERT_GT(raw.getStateCount(), 1u);
     const auto result = rmpd::PathPostProcessor(si, seed).process(raw, ob::plannerNonTerminatingCondition());
     ASSERT_TRUE(result.valid) << result.stage;
     EXPECT_TRUE(result.proved);
@@ -134,10 +143,7 @@ TEST(ContinuousMotionValidator, RejectsUnprovedMotionsOnceItsStopConditionFires)
   ob::State* b = si->allocState();
   int proved = 0;
   for (int i = 0; i < 200; ++i) {
-    do sampler->sampleUniform(a);
-    while (!si->isValid(a));
-    do sampler->sampleUniformNear(b, a, 0.05 * si->getMaximumExtent());
-    while (!si->isValid(b));
+    sampleShortValidMotion(*si, *sampler, a, b);
     stop = false;
     if (!validator->checkMotion(a, b)) continue;
     ++proved;
@@ -162,12 +168,8 @@ TEST(PathPostProcessor, StopsProvingTheOperatorsMotionsAtTheBudget) {
   // it, with a valid, proved path. Without a budget, the same post-processing makes far more.
   const auto problem = rmpd::buildProblem(rmpd::loadScene("wallhole"));
   const auto si = problem->makeSpaceInformation(2);
-  auto pdef = problem->makeProblemDefinition(si, *problem->defaultQuery());
-  auto planner = std::make_shared<og::RRTConnect>(si);
-  planner->setProblemDefinition(pdef);
-  planner->setup();
-  ASSERT_EQ(planner->solve(ob::timedPlannerTerminationCondition(120.0)), ob::PlannerStatus::EXACT_SOLUTION);
-  const auto raw = *pdef->getSolutionPath()->as<og::PathGeometric>();
+  const auto raw = rrtConnectPath(*problem, si);
+  ASSERT_GT(raw.getStateCount(), 1u);
 
   std::uint64_t provedAt = 0;
   const auto atProof = [&](const std::string& stage, const og::PathGeometric& /*path*/) {
@@ -202,12 +204,8 @@ TEST(PathPostProcessor, GivesUpTheProofOfThePlannersPathAtTheBudget) {
   // "stopped" (the path is not proved, so not valid) within a motion's screen of it.
   const auto problem = rmpd::buildProblem(rmpd::loadScene("wallhole"));
   const auto si = problem->makeSpaceInformation(4);
-  auto pdef = problem->makeProblemDefinition(si, *problem->defaultQuery());
-  auto planner = std::make_shared<og::RRTConnect>(si);
-  planner->setProblemDefinition(pdef);
-  planner->setup();
-  ASSERT_EQ(planner->solve(ob::timedPlannerTerminationCondition(120.0)), ob::PlannerStatus::EXACT_SOLUTION);
-  const auto raw = *pdef->getSolutionPath()->as<og::PathGeometric>();
+  const auto raw = rrtConnectPath(*problem, si);
+  ASSERT_GT(raw.getStateCount(), 1u);
   const rmpd::PathPostProcessor processor(si, 4);
   const std::uint64_t before = rmpd::collisionChecks(*si);
   ASSERT_TRUE(processor.certify(raw, ob::plannerNonTerminatingCondition()).valid);
