@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -32,7 +33,19 @@ double cpuSeconds() {
 
 }  // namespace
 
+int measure(int argc, char** argv);
+
 int main(int argc, char** argv) {
+  // A scene that does not load or an option out of range ends with its message, not an abort.
+  try {
+    return measure(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rmpd_scene_benchmark: %s\n", e.what());
+    return 1;
+  }
+}
+
+int measure(int argc, char** argv) {
   std::size_t samples = 20000;
   rmpd::MeshSceneOptions options;
   std::vector<std::string> scenes;
@@ -46,7 +59,13 @@ int main(int argc, char** argv) {
       options.fieldNodes = std::strtoul(argv[++i], nullptr, 10);
     else if (arg == "--skin" && i + 1 < argc)
       options.sheetSkin = std::strtod(argv[++i], nullptr);
-    else
+    else if (arg == "-h" || arg == "--help") {
+      std::printf("usage: rmpd_scene_benchmark [--samples N] [--points P] [--nodes M] [--skin S] SCENE...\n");
+      return 0;
+    } else if (arg.rfind("--", 0) == 0) {
+      std::fprintf(stderr, "rmpd_scene_benchmark: unknown option or missing value: %s\n", arg.c_str());
+      return 2;
+    } else
       scenes.push_back(arg);
   }
   if (scenes.empty()) scenes = {"wallhole", "corridor"};
