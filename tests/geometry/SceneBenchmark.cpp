@@ -31,20 +31,6 @@ double cpuSeconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-}  // namespace
-
-int measure(int argc, char** argv);
-
-int main(int argc, char** argv) {
-  // A scene that does not load or an option out of range ends with its message, not an abort.
-  try {
-    return measure(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "rmpd_scene_benchmark: %s\n", e.what());
-    return 1;
-  }
-}
-
 int measure(int argc, char** argv) {
   std::size_t samples = 20000;
   rmpd::MeshSceneOptions options;
@@ -135,4 +121,16 @@ int measure(int argc, char** argv) {
     std::fflush(stdout);
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // A scene that does not load or cannot be built ends with its message, not an abort.
+  try {
+    return measure(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rmpd_scene_benchmark: %s\n", e.what());
+    return 1;
+  }
 }
