@@ -85,17 +85,27 @@ const ob::State* firstUsableStart(const ob::SpaceInformation& si, const ob::Prob
   return nullptr;
 }
 
-std::optional<const ob::State*> firstUsableGoalState(const ob::SpaceInformation& si,
-                                                     const ob::ProblemDefinition& pdef) {
+std::optional<std::vector<const ob::State*>> usableGoalStates(const ob::SpaceInformation& si,
+                                                              const ob::ProblemDefinition& pdef) {
   const ob::Goal* goal = pdef.getGoal().get();
-  if (const auto* single = dynamic_cast<const ob::GoalState*>(goal))
-    return isUsableEndpoint(si, single->getState()) ? single->getState() : nullptr;
+  std::vector<const ob::State*> usable;
+  if (const auto* single = dynamic_cast<const ob::GoalState*>(goal)) {
+    if (isUsableEndpoint(si, single->getState())) usable.push_back(single->getState());
+    return usable;
+  }
   if (const auto* several = dynamic_cast<const ob::GoalStates*>(goal)) {
     for (std::size_t i = 0; i < several->getStateCount(); ++i)
-      if (isUsableEndpoint(si, several->getState(i))) return several->getState(i);
-    return nullptr;
+      if (isUsableEndpoint(si, several->getState(i))) usable.push_back(several->getState(i));
+    return usable;
   }
   return std::nullopt;
+}
+
+std::optional<const ob::State*> firstUsableGoalState(const ob::SpaceInformation& si,
+                                                     const ob::ProblemDefinition& pdef) {
+  const auto usable = usableGoalStates(si, pdef);
+  if (!usable) return std::nullopt;
+  return usable->empty() ? nullptr : usable->front();
 }
 
 }  // namespace rmpd

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace rmpd {
 
@@ -26,6 +27,11 @@ inline bool isUsableEndpoint(const ompl::base::SpaceInformation& si, const ompl:
 /** The first start state of `pdef` that isUsableEndpoint(), nullptr when none is. */
 const ompl::base::State* firstUsableStart(const ompl::base::SpaceInformation& si,
                                           const ompl::base::ProblemDefinition& pdef);
+
+/** When the goal of `pdef` is one state (GoalState) or a list (GoalStates): those of them that
+ * isUsableEndpoint(), in the goal's order (empty when none is). Nothing for any other goal. */
+std::optional<std::vector<const ompl::base::State*>> usableGoalStates(const ompl::base::SpaceInformation& si,
+                                                                      const ompl::base::ProblemDefinition& pdef);
 
 /** When the goal of `pdef` is one state (GoalState) or a list (GoalStates): the first of them that
  * isUsableEndpoint(), nullptr when none is. Nothing for any other goal, which a planner samples

@@ -27,6 +27,7 @@ CrmpdRrt::CrmpdRrt(const ob::SpaceInformationPtr& si) : ob::Planner(si, "crmpd-r
   declareParam<unsigned>("rrt_iterations", this, &CrmpdRrt::setRrtIterations, &CrmpdRrt::getRrtIterations,
                          "0:10:100000");
   declareParam<double>("rrt_time_share", this, &CrmpdRrt::setRrtTimeShare, &CrmpdRrt::getRrtTimeShare, "0.:0.25:10.");
+  declareParam<unsigned>("goal_roots", this, &CrmpdRrt::setGoalRoots, &CrmpdRrt::getGoalRoots, "0:1:1000");
   declareParam<unsigned>("alternatives", this, &CrmpdRrt::setAlternatives, &CrmpdRrt::getAlternatives, "1:1:100");
   declareParam<unsigned>("k", this, &CrmpdRrt::setK, &CrmpdRrt::getK, "1:1:1000");
   declareParam<double>("lambda", this, &CrmpdRrt::setLambda, &CrmpdRrt::getLambda, "0.:0.1:100.");
@@ -237,10 +238,15 @@ CrmpdRrt::Motion* CrmpdRrt::nearestTo(const Tree& tree, const ob::State* state) 
   return tree->nearest(&probe);
 }
 
-bool CrmpdRrt::cRmpdAttempt(std::uint64_t round, bool fromStart, Motion* startRoot, Motion* goalRoot,
-                            const ob::PlannerTerminationCondition& ptc) {
+bool CrmpdRrt::cRmpdAttempt(std::uint64_t round, bool fromStart, Motion* startRoot,
+                            const std::vector<Motion*>& goalRoots, const ob::PlannerTerminationCondition& ptc) {
   const double kind = round == 0 ? 0.0 : rng_.uniform01();
-  if (kind < rootAttempts_) return attempt(fromStart ? startRoot : goalRoot, fromStart ? goalRoot : startRoot, ptc);
+  if (kind < rootAttempts_) {
+    Motion* goalRoot = goalRoots.front();
+    if (round != 0 && goalRoots.size() > 1)
+      goalRoot = goalRoots[rng_.uniformInt(0, static_cast<int>(goalRoots.size()) - 1)];
+    return attempt(fromStart ? startRoot : goalRoot, fromStart ? goalRoot : startRoot, ptc);
+  }
   Tree& fromTree = fromStart ? startTree_ : goalTree_;
   Tree& toTree = fromStart ? goalTree_ : startTree_;
   sampler_->sampleUniform(work_);
@@ -287,7 +293,9 @@ ob::PlannerStatus CrmpdRrt::solve(const ob::PlannerTerminationCondition& ptc) {
   const auto endpoints = SingleQueryEndpoints::take(*si_, pis_, pdef_, getName());
   if (endpoints.failure) return *endpoints.failure;
   Motion* startRoot = addMotion(startTree_, endpoints.start, nullptr, true);
-  Motion* goalRoot = addMotion(goalTree_, endpoints.goal, nullptr, false);
+  std::vector<Motion*> goalRoots;
+  for (const ob::State* goal : endpoints.goals)
+    if (goalRoots_ == 0 || goalRoots.size() < goalRoots_) goalRoots.push_back(addMotion(goalTree_, goal, nullptr, false));
 
   bool growStart = true;
   for (std::uint64_t round = 0; !ptc(); ++round) {
@@ -295,7 +303,7 @@ ob::PlannerStatus CrmpdRrt::solve(const ob::PlannerTerminationCondition& ptc) {
     const auto attemptStart = std::chrono::steady_clock::now();
     // Directions alternate; the first round is the paper's direct attempt, start to goal.
     const bool fromStart = round % 2 == 0;
-    if (cRmpdAttempt(round, fromStart, startRoot, goalRoot, ptc)) return ob::PlannerStatus::EXACT_SOLUTION;
+    if (cRmpdAttempt(round, fromStart, startRoot, goalRoots, ptc)) return ob::PlannerStatus::EXACT_SOLUTION;
     if (rrtConnectLayer(std::chrono::steady_clock::now() - attemptStart, growStart, ptc))
       return ob::PlannerStatus::EXACT_SOLUTION;
   }

@@ -70,6 +70,9 @@ namespace rmpd {
  *   rrt_time_share    0.25  and beyond them, RRT-Connect iterations until the layer has had this
  *                           fraction of the round's attempt time: where attempts keep failing (a
  *                           trap), the complete layer still gets a fixed share of the time
+ *   goal_roots        0     the goal tree grows from every listed goal state (an arm's IK
+ *                           solutions of a pose goal), not only the first; a root attempt aims at
+ *                           one of them at random (the first in the first round)
  *
  * Status as Rmpd: EXACT_SOLUTION, INVALID_START, INVALID_GOAL, UNRECOGNIZED_GOAL_TYPE, TIMEOUT. */
 class CrmpdRrt : public ompl::base::Planner, public SeedablePlanner {
@@ -97,6 +100,10 @@ class CrmpdRrt : public ompl::base::Planner, public SeedablePlanner {
   double getTreeAttempts() const { return treeAttempts_; }
   void setExtendRange(double v) { extendRange_ = v; }
   double getExtendRange() const { return extendRange_; }
+  /** The goal tree's roots: up to this many of the goal's listed states (0: every one), as
+   * RRT-Connect grows from each; 1 is a single goal, as in the paper. */
+  void setGoalRoots(unsigned v) { goalRoots_ = v; }
+  unsigned getGoalRoots() const { return goalRoots_; }
   void setRrtIterations(unsigned v) { rrtIterations_ = v; }
   /** After its rrt_iterations, the RRT-Connect layer of a round goes on until it has had this
    * fraction of the time the round's cRMPD attempt took (0: iterations only), so that where the
@@ -136,7 +143,7 @@ class CrmpdRrt : public ompl::base::Planner, public SeedablePlanner {
   Motion* nearestTo(const Tree& tree, const ompl::base::State* state) const;
   /** Step 1 of a round: one cRMPD attempt of the kind the round draws (root, tree or extend, see
    * the class comment), from the start tree's side when `fromStart`; true when the trees connected. */
-  bool cRmpdAttempt(std::uint64_t round, bool fromStart, Motion* startRoot, Motion* goalRoot,
+  bool cRmpdAttempt(std::uint64_t round, bool fromStart, Motion* startRoot, const std::vector<Motion*>& goalRoots,
                     const ompl::base::PlannerTerminationCondition& ptc);
   /** Step 2 of a round: rrt_iterations RRT-Connect iterations, then more until the layer has had
    * rrt_time_share of `attemptTime`; alternates `growStart`; true when the trees connected. */
@@ -176,6 +183,7 @@ class CrmpdRrt : public ompl::base::Planner, public SeedablePlanner {
   unsigned maxIterations_ = 5;
   unsigned validationBudget_ = 5;
   double rotationSigma_ = 0.6;
+  unsigned goalRoots_ = 0;
 
   ompl::RNG rng_;
   std::unique_ptr<LocalGaussianSampler> gaussian_;

@@ -25,12 +25,17 @@ SingleQueryEndpoints SingleQueryEndpoints::take(const ob::SpaceInformation& si, 
     return endpoints;
   }
   // A goal state (or list) is judged here; other regions are sampled, and OMPL keeps valid samples.
-  const auto listed = firstUsableGoalState(si, *pdef);
-  endpoints.goal = listed ? *listed : pis.nextGoal();
-  if (endpoints.goal == nullptr) {
+  const auto listed = usableGoalStates(si, *pdef);
+  if (listed)
+    endpoints.goals = *listed;
+  else if (const ob::State* sampled = pis.nextGoal())
+    endpoints.goals = {sampled};
+  if (endpoints.goals.empty()) {
     OMPL_ERROR("%s: no valid goal state (in collision or out of bounds)", planner.c_str());
     endpoints.failure = ob::PlannerStatus::INVALID_GOAL;
+    return endpoints;
   }
+  endpoints.goal = endpoints.goals.front();
   return endpoints;
 }
 

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace rmpd {
 
@@ -15,6 +16,9 @@ namespace rmpd {
 struct SingleQueryEndpoints {
   const ompl::base::State* start = nullptr;
   const ompl::base::State* goal = nullptr;
+  /// Every usable goal state when the goal lists states (goal first, then the rest in the goal's
+  /// order); just `goal` for a region that is sampled. For planners that can grow from several.
+  std::vector<const ompl::base::State*> goals;
   std::optional<ompl::base::PlannerStatus::StatusType> failure;
 
   static SingleQueryEndpoints take(const ompl::base::SpaceInformation& si, ompl::base::PlannerInputStates& pis,

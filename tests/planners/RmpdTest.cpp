@@ -1,6 +1,7 @@
 // RMPD and cRMPD specifics: the straight segment in free space, the bidirectional local planner, the
 // cost-aware sampler, the paper's defaults and seeded reproducibility.
 #include <gtest/gtest.h>
+#include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 
@@ -178,6 +179,45 @@ TEST(Rmpd, SameSeedSamePath) {
   }
 }
 
+// A goal of several states, the first walled in (a closed ring of discs round it), the second in the
+// open: crmpd-rrt grows its goal tree from every listed state, as RRT-Connect does, so it reaches the
+// second; with goal_roots = 1 it has only the first, which no path reaches.
+TEST(CrmpdRrt, GrowsFromEveryListedGoalState) {
+  std::vector<test::DiscScene::Disc> ring;
+  for (int i = 0; i < 24; ++i) {
+    const double a = 2.0 * M_PI * i / 24.0;
+    ring.push_back({7.0 + 2.0 * std::cos(a), 7.0 + 2.0 * std::sin(a), 0.5});
+  }
+  const auto problem = std::make_shared<Problem>("walled-goal", SpaceKind::R2, std::vector<double>{0, 0},
+                                                 std::vector<double>{10, 10}, std::make_shared<test::DiscScene>(ring),
+                                                 Query{{1, 1}, {7, 7}}, 0.005);
+  const auto solve = [&](const std::string& goalRoots, double seconds) {
+    auto si = problem->makeSpaceInformation(3);
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->addStartState(problem->toState(si, {1, 1}).get());
+    auto goals = std::make_shared<ob::GoalStates>(si);
+    goals->addState(problem->toState(si, {7, 7}).get());  // inside the ring
+    goals->addState(problem->toState(si, {9, 2}).get());
+    pdef->setGoal(goals);
+    auto planner = allocatePlanner("crmpd-rrt", si);
+    dynamic_cast<SeedablePlanner&>(*planner).setLocalSeed(3);
+    EXPECT_TRUE(planner->params().setParam("goal_roots", goalRoots));
+    planner->setProblemDefinition(pdef);
+    planner->setup();
+    const auto status = planner->solve(ob::timedPlannerTerminationCondition(seconds));
+    std::vector<double> end;
+    if (status == ob::PlannerStatus::EXACT_SOLUTION) {
+      const auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
+      end = problem->toValues(si, path->getState(path->getStateCount() - 1));
+    }
+    return std::make_pair(status, end);
+  };
+  const auto every = solve("0", 5.0);
+  ASSERT_EQ(every.first, ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_EQ(every.second, (std::vector<double>{9, 2}));
+  EXPECT_EQ(solve("1", 0.5).first, ob::PlannerStatus::TIMEOUT);
+}
+
 TEST(CrmpdRrt, IsTheDefaultAndDeclaresItsParameters) {
   EXPECT_EQ(defaultPlannerName(), "crmpd-rrt");
   const auto problem = test::oneDiscProblem();
@@ -185,7 +225,7 @@ TEST(CrmpdRrt, IsTheDefaultAndDeclaresItsParameters) {
   auto& params = planner->params();
   for (const char* key : {"attempt_waypoints", "alternatives", "rotation_sigma", "k", "lambda", "h", "sigma_fraction",
                           "max_iterations", "validation_budget", "root_attempts", "tree_attempts", "extend_range",
-                          "rrt_iterations", "range"})
+                          "rrt_iterations", "range", "goal_roots"})
     EXPECT_TRUE(params.hasParam(key)) << key;
   EXPECT_DOUBLE_EQ(std::stod(params["lambda"].getValue()), 0.5);
   EXPECT_DOUBLE_EQ(std::stod(params["k"].getValue()), 10);
