@@ -15,8 +15,8 @@ namespace rmpd {
  * the tool at `target`, found by inverse kinematics (`ik`, random restarts seeded by `seed`) before
  * planning, valid in `si` (within the limits, collision-free) and apart from each other — up to
  * `count` of them, from at most `attempts` IK solves. As OMPL's GoalStates (the set MoveIt gives its
- * sampling planners too): RRT-Connect and PRM grow from each, the single-query planners take the
- * first usable one (EndpointValidity), so ours and OMPL's plan to the same goal set. Empty when IK
+ * sampling planners too): RRT-Connect, PRM and crmpd-rrt grow from each, RMPD, cRMPD and STOMP take
+ * the first usable one (EndpointValidity), so ours and OMPL's plan to the same goal set. Empty when IK
  * found no valid state: planners then answer INVALID_GOAL. `si` must be over makeJointSpace(ik.arm()). */
 std::shared_ptr<ompl::base::GoalStates> makePoseGoal(const ompl::base::SpaceInformationPtr& si,
                                                      const ArmIk& ik, const PoseTarget& target,
