@@ -295,7 +295,8 @@ ob::PlannerStatus CrmpdRrt::solve(const ob::PlannerTerminationCondition& ptc) {
   Motion* startRoot = addMotion(startTree_, endpoints.start, nullptr, true);
   std::vector<Motion*> goalRoots;
   for (const ob::State* goal : endpoints.goals)
-    if (goalRoots_ == 0 || goalRoots.size() < goalRoots_) goalRoots.push_back(addMotion(goalTree_, goal, nullptr, false));
+    if (goalRoots_ == 0 || goalRoots.size() < goalRoots_)
+      goalRoots.push_back(addMotion(goalTree_, goal, nullptr, false));
 
   bool growStart = true;
   for (std::uint64_t round = 0; !ptc(); ++round) {

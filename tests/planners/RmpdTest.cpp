@@ -188,9 +188,9 @@ TEST(CrmpdRrt, GrowsFromEveryListedGoalState) {
     const double a = 2.0 * M_PI * i / 24.0;
     ring.push_back({7.0 + 2.0 * std::cos(a), 7.0 + 2.0 * std::sin(a), 0.5});
   }
-  const auto problem = std::make_shared<Problem>("walled-goal", SpaceKind::R2, std::vector<double>{0, 0},
-                                                 std::vector<double>{10, 10}, std::make_shared<test::DiscScene>(ring),
-                                                 Query{{1, 1}, {7, 7}}, 0.005);
+  const auto problem =
+      std::make_shared<Problem>("walled-goal", SpaceKind::R2, std::vector<double>{0, 0}, std::vector<double>{10, 10},
+                                std::make_shared<test::DiscScene>(ring), Query{{1, 1}, {7, 7}}, 0.005);
   const auto solve = [&](const std::string& goalRoots, double seconds) {
     auto si = problem->makeSpaceInformation(3);
     auto pdef = std::make_shared<ob::ProblemDefinition>(si);
