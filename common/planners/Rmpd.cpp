@@ -80,7 +80,7 @@ ob::PlannerStatus Rmpd::solve(const ob::PlannerTerminationCondition& ptc) {
   const auto endpoints = SingleQueryEndpoints::take(*si_, pis_, pdef_, getName());
   if (endpoints.failure) return *endpoints.failure;
   ob::State* startCopy = si_->cloneState(endpoints.start);
-  ob::State* goalCopy = si_->cloneState(endpoints.goal);
+  ob::State* goalCopy = si_->cloneState(endpoints.goal());
 
   ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
   for (unsigned attempt = 0; (attempts_ == 0 || attempt < attempts_) && !ptc(); ++attempt) {

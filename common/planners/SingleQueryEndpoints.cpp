@@ -33,9 +33,7 @@ SingleQueryEndpoints SingleQueryEndpoints::take(const ob::SpaceInformation& si, 
   if (endpoints.goals.empty()) {
     OMPL_ERROR("%s: no valid goal state (in collision or out of bounds)", planner.c_str());
     endpoints.failure = ob::PlannerStatus::INVALID_GOAL;
-    return endpoints;
   }
-  endpoints.goal = endpoints.goals.front();
   return endpoints;
 }
 

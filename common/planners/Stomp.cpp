@@ -404,7 +404,7 @@ ob::PlannerStatus Stomp::solve(const ob::PlannerTerminationCondition& ptc) {
   if (work_ == nullptr) work_ = si_->allocState();
 
   const Eigen::VectorXd first = toReals(endpoints.start);
-  Eigen::VectorXd last = toReals(endpoints.goal);
+  Eigen::VectorXd last = toReals(endpoints.goal());
   for (std::size_t k = 0; k < axes_.size(); ++k)
     if (axes_[k].so2) {
       const auto i = static_cast<Eigen::Index>(k);
@@ -471,7 +471,7 @@ ob::PlannerStatus Stomp::solve(const ob::PlannerTerminationCondition& ptc) {
     thetaValid = true;
   }
   if (thetaValid) {
-    reportPath(theta, n - 1, endpoints.start, endpoints.goal, false);
+    reportPath(theta, n - 1, endpoints.start, endpoints.goal(), false);
     return ob::PlannerStatus::EXACT_SOLUTION;
   }
   OMPL_DEBUG("%s: no valid trajectory after %u iterations (cost %g)", getName().c_str(), iterations_,
@@ -479,7 +479,7 @@ ob::PlannerStatus Stomp::solve(const ob::PlannerTerminationCondition& ptc) {
   if (iterations_ == 0) return ob::PlannerStatus::TIMEOUT;
   const unsigned prefix = validPrefix(theta);
   if (prefix == 0) return ob::PlannerStatus::TIMEOUT;
-  reportPath(theta, prefix, endpoints.start, endpoints.goal, true);
+  reportPath(theta, prefix, endpoints.start, endpoints.goal(), true);
   return ob::PlannerStatus::APPROXIMATE_SOLUTION;
 }
 
