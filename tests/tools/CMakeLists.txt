@@ -1,4 +1,5 @@
 add_executable(test_tools
+  EndpointShortcutterTest.cpp
   ParallelPlannerTest.cpp
   PathMetricsTest.cpp
   PathPostProcessorTest.cpp
