@@ -92,6 +92,8 @@ bool ContinuousMotionValidator::passesScreen(const ob::State* s1, const ob::Stat
   const int n = static_cast<int>(space->validSegmentCount(s1, s2));
   ob::State* work = si_->allocState();
   const bool free = visitMiddleOut(1, n - 1, [&](int j) {
+    // A screen stops with the proof: an arm's long motion has thousands of states to screen.
+    if (stopped()) return false;
     space->interpolate(s1, s2, static_cast<double>(j) / n, work);
     return isKnownFreeOrValid(work);
   });

@@ -89,11 +89,11 @@ class ContinuousMotionValidator : public ompl::base::MotionValidator {
   void setGrazingSlack(double slack);
 
   /** Once `stop` returns true, a motion not yet proved is answered invalid (the advancement variant:
-   * valid up to where it got), and a proof under way gives up at its next stretch. Post-processing
-   * sets it to its budget: past it, a raw path's proof fails anyway, an operator's motions are
-   * optional (rejecting one costs only its gain), and one operator's call (a shortcut pass, a
-   * smoothing step) then ends within a distance query of the budget. Not for a validator another
-   * thread checks with at the time. */
+   * valid up to where it got), a proof under way gives up at its next stretch and a screen at its next
+   * state. Post-processing sets it to its budget: past it, a raw path's proof fails anyway, an
+   * operator's motions are optional (rejecting one costs only its gain), and one operator's call (a
+   * shortcut pass, a smoothing step) then ends within a distance query or collision check of the
+   * budget. Not for a validator another thread checks with at the time. */
   void setStopCondition(std::function<bool()> stop);
 
   const Settings& settings() const { return settings_; }

@@ -162,6 +162,37 @@ TEST(ContinuousMotionValidator, RejectsUnprovedMotionsOnceItsStopConditionFires)
   si->freeState(b);
 }
 
+TEST(ContinuousMotionValidator, StopsAScreenUnderWayAtItsNextState) {
+  // The stop condition fires after a few states of a long motion's screen: the screen ends there, the
+  // motion is rejected, and the rest of its states are never checked (an arm's motion can have
+  // thousands, and a post-processing's budget must not wait for them).
+  const auto problem = rmpd::buildProblem(rmpd::loadScene("wallhole"));
+  const auto si = problem->makeSpaceInformation(3);
+  auto sampler = si->allocStateSampler();
+  ob::State* a = si->allocState();
+  ob::State* b = si->allocState();
+  constexpr int kChecksBeforeStop = 3;
+  int tested = 0;
+  for (int i = 0; i < 500 && tested < 20; ++i) {
+    sampleShortValidMotion(*si, *sampler, a, b);
+    if (si->getStateSpace()->validSegmentCount(a, b) < 10 * kChecksBeforeStop) continue;
+    const auto unstopped = rmpd::makeCertifyingMotionValidator(si.get());
+    if (!unstopped->checkMotion(a, b)) continue;  // its screen would end early anyway
+    ++tested;
+    const auto validator = std::dynamic_pointer_cast<rmpd::ContinuousMotionValidator>(
+        rmpd::makeCertifyingMotionValidator(si.get()));
+    ASSERT_TRUE(validator);
+    const std::uint64_t checks = rmpd::collisionChecks(*si);
+    validator->setStopCondition([&si, checks] { return rmpd::collisionChecks(*si) >= checks + kChecksBeforeStop; });
+    EXPECT_FALSE(validator->checkMotion(a, b)) << "motion " << i;
+    EXPECT_EQ(rmpd::collisionChecks(*si), checks + kChecksBeforeStop) << "motion " << i;
+    EXPECT_EQ(validator->queries(), 0u) << "no proof once stopped";
+  }
+  EXPECT_EQ(tested, 20);
+  si->freeState(a);
+  si->freeState(b);
+}
+
 TEST(PathPostProcessor, StopsProvingTheOperatorsMotionsAtTheBudget) {
   // Post-processing that may make only a few checks after the proof of the planner's path: the
   // budget fires in the middle of the shortcutting, and the operators end within a motion's screen of
