@@ -15,8 +15,8 @@ namespace rmpd {
  * the turn costs smoothness (q_smt adds up a path's turning). Here each end's point is found by
  * bisecting the arc length between the farthest point tried and the nearest known to connect (the
  * first state itself tried only when every point tried connected), so an end costs at most
- * `bisections` + 1 motion checks. Feasibility need not be monotone along the
- * path: the point found is the earliest of those tried, and the path only ever gets shorter.
+ * `bisections` + 1 motion checks. Feasibility need not be monotone along the path: the point found
+ * is the earliest of those tried, and the path only ever gets shorter.
  *
  * Motions are checked through the SpaceInformation's motion validator; the new point lies on a
  * motion of the path, so its state is as valid as that motion. */

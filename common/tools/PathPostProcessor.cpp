@@ -32,7 +32,6 @@ constexpr unsigned kRepeats = 5;
 constexpr unsigned kMaxRounds = 5;
 // The ends are reconnected once per post-processing (EndpointShortcutter), bisecting the path 4 times
 // an end: each try is a long motion, the costliest kind to prove or reject.
-constexpr unsigned kEndShortcuts = 1;
 constexpr unsigned kEndBisections = 4;
 // smoothBSpline() as OMPL's simplify() calls it: 3 subdivide-and-average steps, stopping when no
 // state moves by more than 1% of the path length.
@@ -148,10 +147,10 @@ PathPostProcessor::Result PathPostProcessor::process(const og::PathGeometric& ra
 
   // Stage 1, iterative shortcutting: vertex reduction, collapsing of close vertices and shortcuts
   // between random points on the path, repeated while a round still improves the path, and once the
-  // two ends reconnected further along it. Each
-  // operator's result is re-checked at once: the operators check the motions they create, but
-  // shortcutPath() also splits the motions it cuts into, and the pieces, checked at their own
-  // sample points, can clip a corner that the whole motion's samples stepped over.
+  // two ends reconnected further along it. Each operator's result is re-checked at once: the
+  // operators check the motions they create, but shortcutPath() also splits the motions it cuts
+  // into, and the pieces, checked at their own sample points, can clip a corner that the whole
+  // motion's samples stepped over.
   og::PathGeometric shortcut(certified);
   const auto reduceVertices = [&](og::PathGeometric& p) { return simplifier.reduceVertices(p); };
   const auto collapseCloseVertices = [&](og::PathGeometric& p) { return simplifier.collapseCloseVertices(p); };
@@ -159,7 +158,7 @@ PathPostProcessor::Result PathPostProcessor::process(const og::PathGeometric& ra
   const EndpointShortcutter endpointShortcutter(si_, kEndBisections);
   const auto shortcutEnds = [&](og::PathGeometric& p) { return endpointShortcutter.shortcutEnds(p); };
   bool shortened = false;
-  unsigned endShortcuts = 0;
+  bool endsTried = false;
   for (unsigned round = 0; round < kMaxRounds && !ptc; ++round) {
     bool changed = false;
     for (unsigned i = 0; i < kRepeats && !ptc && applyChecked(shortcut, ledger, reduceVertices); ++i) changed = true;
@@ -167,8 +166,8 @@ PathPostProcessor::Result PathPostProcessor::process(const og::PathGeometric& ra
     for (unsigned i = 0; i < kRepeats && !ptc && applyChecked(shortcut, ledger, shortcutPath); ++i) changed = true;
     // The ends last, once the other operators have nothing left to gain (or in the last round): a
     // reconnection costs a few long motions, and it gains most on a path already short elsewhere.
-    if (!ptc && (!changed || round + 1 == kMaxRounds) && endShortcuts < kEndShortcuts) {
-      ++endShortcuts;
+    if (!ptc && (!changed || round + 1 == kMaxRounds) && !endsTried) {
+      endsTried = true;
       if (applyChecked(shortcut, ledger, shortcutEnds)) changed = true;
     }
     if (!changed) break;

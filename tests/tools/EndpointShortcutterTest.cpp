@@ -1,11 +1,11 @@
 #include "common/tools/EndpointShortcutter.h"
 
 #include <gtest/gtest.h>
-#include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
-#include <cmath>
 #include <memory>
+
+#include "tests/tools/TestProblems.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -26,14 +26,7 @@ class EndpointShortcutterTest : public ::testing::Test {
     si_->setup();
   }
   og::PathGeometric path(std::initializer_list<std::pair<double, double>> points) const {
-    og::PathGeometric p(si_);
-    for (const auto& [x, y] : points) {
-      ob::ScopedState<> s(space_);
-      s[0] = x;
-      s[1] = y;
-      p.append(s.get());
-    }
-    return p;
+    return rmpd::test::planarPath(si_, points);
   }
   static double x(const og::PathGeometric& p, std::size_t i) { return value(p, i, 0); }
   static double y(const og::PathGeometric& p, std::size_t i) { return value(p, i, 1); }

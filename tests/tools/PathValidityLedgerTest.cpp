@@ -1,12 +1,12 @@
 #include "common/tools/PathValidityLedger.h"
 
 #include <gtest/gtest.h>
-#include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include <memory>
 
 #include "common/core/MemoizedMotionValidator.h"
+#include "tests/tools/TestProblems.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -28,14 +28,7 @@ class PathValidityLedgerTest : public ::testing::Test {
     si_->setup();
   }
   og::PathGeometric path(std::initializer_list<std::pair<double, double>> points) const {
-    og::PathGeometric p(si_);
-    for (const auto& [x, y] : points) {
-      ob::ScopedState<> s(space_);
-      s[0] = x;
-      s[1] = y;
-      p.append(s.get());
-    }
-    return p;
+    return rmpd::test::planarPath(si_, points);
   }
 
   std::shared_ptr<ob::RealVectorStateSpace> space_ = std::make_shared<ob::RealVectorStateSpace>(2);

@@ -4,7 +4,9 @@
 #include <ompl/geometric/PathGeometric.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <memory>
+#include <utility>
 
 #include "common/bitmap/BitmapScene.h"
 #include "common/bitmap/Narrow2dMap.h"
@@ -48,6 +50,21 @@ inline bool fineCheck(const Problem& problem, const std::vector<std::vector<doub
       if (!inside(path[i][0] + dx * j / n, path[i][1] + dy * j / n)) return false;
   }
   return true;
+}
+
+/** The path through `points` in `si`'s space, a 2D real vector space. */
+inline ompl::geometric::PathGeometric planarPath(const ompl::base::SpaceInformationPtr& si,
+                                                 std::initializer_list<std::pair<double, double>> points) {
+  ompl::geometric::PathGeometric path(si);
+  ompl::base::State* state = si->allocState();
+  for (const auto& [x, y] : points) {
+    double* values = state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+    values[0] = x;
+    values[1] = y;
+    path.append(state);
+  }
+  si->freeState(state);
+  return path;
 }
 
 inline std::vector<std::vector<double>> toValues(const ompl::geometric::PathGeometric& path) {
