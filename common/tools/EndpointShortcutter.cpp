@@ -21,20 +21,25 @@ EndpointShortcutter::EndpointShortcutter(ob::SpaceInformationPtr si, unsigned bi
 }
 
 bool EndpointShortcutter::shortcutEnds(og::PathGeometric& path) const {
-  const bool lastChanged = shortcutLastState(path);
+  const bool lastChanged = shortcutLastState(path, /*reversed=*/false);
   // The start's end is the goal's end of the reversed path.
   path.reverse();
-  const bool firstChanged = shortcutLastState(path);
+  const bool firstChanged = shortcutLastState(path, /*reversed=*/true);
   path.reverse();
   return lastChanged || firstChanged;
 }
 
-bool EndpointShortcutter::shortcutLastState(og::PathGeometric& path) const {
+bool EndpointShortcutter::shortcutLastState(og::PathGeometric& path, bool reversed) const {
   const std::size_t n = path.getStateCount();
   if (n < 3) return false;
   std::vector<double> arc(n, 0.0);
   for (std::size_t i = 1; i < n; ++i) arc[i] = arc[i - 1] + si_->distance(path.getState(i - 1), path.getState(i));
   const ob::State* last = path.getState(n - 1);
+  // Each try is checked in the direction the path will run it, so that the re-check of the result
+  // finds it in the motion validator's memory instead of proving it again.
+  const auto reaches = [&](const ob::State* from) {
+    return reversed ? si_->checkMotion(last, from) : si_->checkMotion(from, last);
+  };
 
   ob::State* point = si_->allocState();
   // The point at arc length s, and the index of the motion it lies on.
@@ -52,10 +57,10 @@ bool EndpointShortcutter::shortcutLastState(og::PathGeometric& path) const {
   for (unsigned k = 0; k < bisections_; ++k) {
     const double middle = 0.5 * (fails + connects);
     pointAt(middle);
-    (si_->checkMotion(point, last) ? connects : fails) = middle;
+    (reaches(point) ? connects : fails) = middle;
   }
   // Every point tried connected: perhaps the first state does too (a straight path).
-  if (fails == 0.0 && connects < arc[n - 2] && si_->checkMotion(path.getState(0), last)) connects = 0.0;
+  if (fails == 0.0 && connects < arc[n - 2] && reaches(path.getState(0))) connects = 0.0;
   // A point further along a straight stretch of the path reaches the last state just as well: only a
   // shorter path is a change.
   const std::size_t motion = pointAt(connects);

@@ -28,8 +28,10 @@ class EndpointShortcutter {
   bool shortcutEnds(ompl::geometric::PathGeometric& path) const;
 
  private:
-  /** The goal end: `path` ends at the earliest point found that reaches its last state. */
-  bool shortcutLastState(ompl::geometric::PathGeometric& path) const;
+  /** The goal end: `path` ends at the earliest point found that reaches its last state. With
+   * `reversed`, `path` is the reversed path (the start's end) and motions are checked from its last
+   * state. */
+  bool shortcutLastState(ompl::geometric::PathGeometric& path, bool reversed) const;
 
   ompl::base::SpaceInformationPtr si_;
   unsigned bisections_;

@@ -5,6 +5,7 @@
 
 #include <memory>
 
+#include "common/core/MemoizedMotionValidator.h"
 #include "tests/tools/TestProblems.h"
 
 namespace ob = ompl::base;
@@ -15,16 +16,7 @@ namespace {
 // The unit square with a wall at 0.4 <= x <= 0.6 below y = 0.5, motions checked every 0.001.
 class EndpointShortcutterTest : public ::testing::Test {
  protected:
-  EndpointShortcutterTest() {
-    space_->setBounds(0.0, 1.0);
-    si_ = std::make_shared<ob::SpaceInformation>(space_);
-    si_->setStateValidityChecker([](const ob::State* s) {
-      const auto* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
-      return !(v[0] >= 0.4 && v[0] <= 0.6 && v[1] < 0.5);
-    });
-    si_->setStateValidityCheckingResolution(0.001);
-    si_->setup();
-  }
+  EndpointShortcutterTest() : si_(rmpd::test::makeWalledSquare(0.5, 0.001)) {}
   og::PathGeometric path(std::initializer_list<std::pair<double, double>> points) const {
     return rmpd::test::planarPath(si_, points);
   }
@@ -39,7 +31,6 @@ class EndpointShortcutterTest : public ::testing::Test {
     return true;
   }
 
-  std::shared_ptr<ob::RealVectorStateSpace> space_ = std::make_shared<ob::RealVectorStateSpace>(2);
   ob::SpaceInformationPtr si_;
 };
 
@@ -62,6 +53,22 @@ TEST_F(EndpointShortcutterTest, LeavesAndEntersTheEndsAlongNewDirectionsOverTheW
   EXPECT_DOUBLE_EQ(y(p, n - 1), 0.1);
   EXPECT_GT(x(p, 1), 0.2);
   EXPECT_LT(x(p, n - 2), 0.8);
+}
+
+TEST_F(EndpointShortcutterTest, ChecksEachNewMotionInTheDirectionThePathRunsIt) {
+  // Post-processing re-checks the result behind a MemoizedMotionValidator, which knows a motion by
+  // its two states in order: the start's new motion, tried on the reversed path, must be answered
+  // from its memory. (The last motion may be a piece of the goal's new one, which is not checked.)
+  const auto memo = std::make_shared<rmpd::MemoizedMotionValidator>(si_.get(), si_->getMotionValidator());
+  si_->setMotionValidator(memo);
+  si_->setup();
+  auto p = path({{0.1, 0.1}, {0.1, 0.9}, {0.9, 0.9}, {0.9, 0.1}});
+  const rmpd::EndpointShortcutter shortcutter(si_);
+  ASSERT_TRUE(shortcutter.shortcutEnds(p));
+  ASSERT_GT(x(p, 1), 0.2) << "the start reconnected";
+  const std::size_t hits = memo->hits();
+  EXPECT_TRUE(si_->checkMotion(p.getState(0), p.getState(1)));
+  EXPECT_EQ(memo->hits(), hits + 1);
 }
 
 TEST_F(EndpointShortcutterTest, JoinsTheEndsWhenTheyConnect) {

@@ -16,24 +16,13 @@ namespace {
 // The unit square with a wall at 0.4 <= x <= 0.6 below y = 0.8; counts the validity checks made.
 class PathValidityLedgerTest : public ::testing::Test {
  protected:
-  PathValidityLedgerTest() {
-    space_->setBounds(0.0, 1.0);
-    si_ = std::make_shared<ob::SpaceInformation>(space_);
-    si_->setStateValidityChecker([this](const ob::State* s) {
-      ++checks_;
-      const auto* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
-      return !(v[0] >= 0.4 && v[0] <= 0.6 && v[1] < 0.8);
-    });
-    si_->setStateValidityCheckingResolution(0.01);
-    si_->setup();
-  }
+  PathValidityLedgerTest() : si_(rmpd::test::makeWalledSquare(0.8, 0.01, &checks_)) {}
   og::PathGeometric path(std::initializer_list<std::pair<double, double>> points) const {
     return rmpd::test::planarPath(si_, points);
   }
 
-  std::shared_ptr<ob::RealVectorStateSpace> space_ = std::make_shared<ob::RealVectorStateSpace>(2);
+  int checks_ = 0;  // before si_, whose checker counts into it
   ob::SpaceInformationPtr si_;
-  int checks_ = 0;
 };
 
 TEST_F(PathValidityLedgerTest, TrustsTheInputsStatesAndLeavesMotionsToTheMemoizedValidator) {

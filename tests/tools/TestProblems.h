@@ -52,6 +52,22 @@ inline bool fineCheck(const Problem& problem, const std::vector<std::vector<doub
   return true;
 }
 
+/** The unit square with a wall at 0.4 <= x <= 0.6 below y = `wallTop`, motions checked every
+ * `resolution` of the extent; each validity check adds one to `*checks` when given. */
+inline ompl::base::SpaceInformationPtr makeWalledSquare(double wallTop, double resolution, int* checks = nullptr) {
+  auto space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
+  space->setBounds(0.0, 1.0);
+  auto si = std::make_shared<ompl::base::SpaceInformation>(space);
+  si->setStateValidityChecker([wallTop, checks](const ompl::base::State* s) {
+    if (checks) ++*checks;
+    const auto* v = s->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+    return !(v[0] >= 0.4 && v[0] <= 0.6 && v[1] < wallTop);
+  });
+  si->setStateValidityCheckingResolution(resolution);
+  si->setup();
+  return si;
+}
+
 /** The path through `points` in `si`'s space, a 2D real vector space. */
 inline ompl::geometric::PathGeometric planarPath(const ompl::base::SpaceInformationPtr& si,
                                                  std::initializer_list<std::pair<double, double>> points) {
