@@ -1,6 +1,7 @@
 # Shared machinery around the planners: post-processing, path metrics, the parallel best-of-N runner,
 # OMPL-to-spdlog logging.
 add_library(rmpd_tools
+  CornerRelaxer.cpp
   EndpointShortcutter.cpp
   MatrixPathFile.cpp
   ParallelPlanner.cpp

@@ -7,7 +7,9 @@
 #include <vector>
 
 #include "common/core/CertifiedMotions.h"
+#include "common/core/CountingValidityChecker.h"
 #include "common/planners/PathCertifier.h"
+#include "common/tools/CornerRelaxer.h"
 #include "common/tools/EndpointShortcutter.h"
 #include "common/tools/PathValidityLedger.h"
 
@@ -33,6 +35,19 @@ constexpr unsigned kMaxRounds = 5;
 // The ends are reconnected once per post-processing (EndpointShortcutter), bisecting the path 4 times
 // an end: each try is a long motion, the costliest kind to prove or reject.
 constexpr unsigned kEndBisections = 4;
+// The corners are relaxed once, after shortcutting: a corner pushed out of the obstacles to 1 % of the
+// robot's size, then 4 bisections of the way back, to a 16th of the push.
+constexpr double kCornerPushClearance = 0.01;
+constexpr unsigned kCornerBisections = 4;
+
+/** The robot's size in the scene's workspace units: the scene's own when it has distance queries,
+ * else the space's extent (a point robot's space is its workspace). */
+double workspaceLengthScale(const ob::SpaceInformation& si) {
+  const auto* checker = dynamic_cast<const CountingValidityChecker*>(si.getStateValidityChecker().get());
+  if (checker != nullptr)
+    if (const ClearanceOracle* oracle = checker->scene()->clearanceOracle()) return oracle->lengthScale();
+  return si.getMaximumExtent();
+}
 // smoothBSpline() as OMPL's simplify() calls it: 3 subdivide-and-average steps, stopping when no
 // state moves by more than 1% of the path length.
 constexpr unsigned kSmoothingSteps = 3;
@@ -173,6 +188,11 @@ PathPostProcessor::Result PathPostProcessor::process(const og::PathGeometric& ra
     if (!changed) break;
     shortened = true;
   }
+  // Then each corner the shortcuts left is relaxed towards the line between its neighbours, once: it
+  // is the only operator here that moves a vertex off the path.
+  const CornerRelaxer cornerRelaxer(si_, workspaceLengthScale(*si_), kCornerPushClearance, kCornerBisections);
+  const auto relaxCorners = [&](og::PathGeometric& p) { return cornerRelaxer.relaxCorners(p); };
+  if (!ptc && applyChecked(shortcut, ledger, relaxCorners)) shortened = true;
   if (shortened) {
     result.path = shortcut;
     result.stage = kShortcutStage;

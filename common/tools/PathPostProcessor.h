@@ -12,8 +12,8 @@ namespace rmpd {
 class ScopedCertifiedMotions;
 
 /** The paper's post-processing, identical for every planner: the raw path's motions proved free,
- * then OMPL's PathSimplifier shortcutting (with the path's ends reconnected: EndpointShortcutter),
- * then B-spline smoothing.
+ * then OMPL's PathSimplifier shortcutting (with the path's ends reconnected: EndpointShortcutter, and
+ * its corners moved next to the obstacles' near side: CornerRelaxer), then B-spline smoothing.
  *
  * Every motion the returned path has is proved free where the scene allows it (ScopedCertifiedMotions:
  * on mesh scenes the robot keeps a distance from the obstacles along all of the motion; on bitmaps the

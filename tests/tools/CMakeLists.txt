@@ -1,4 +1,5 @@
 add_executable(test_tools
+  CornerRelaxerTest.cpp
   EndpointShortcutterTest.cpp
   ParallelPlannerTest.cpp
   PathMetricsTest.cpp
