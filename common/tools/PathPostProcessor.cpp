@@ -48,6 +48,7 @@ double workspaceLengthScale(const ob::SpaceInformation& si) {
     if (const ClearanceOracle* oracle = checker->scene()->clearanceOracle()) return oracle->lengthScale();
   return si.getMaximumExtent();
 }
+
 // smoothBSpline() as OMPL's simplify() calls it: 3 subdivide-and-average steps, stopping when no
 // state moves by more than 1% of the path length.
 constexpr unsigned kSmoothingSteps = 3;
@@ -188,8 +189,9 @@ PathPostProcessor::Result PathPostProcessor::process(const og::PathGeometric& ra
     if (!changed) break;
     shortened = true;
   }
-  // Then each corner the shortcuts left is relaxed towards the line between its neighbours, once: it
-  // is the only operator here that moves a vertex off the path.
+  // Then the corners the shortcuts left, once: the path's as a whole between its ends, then each
+  // vertex's between its neighbours, moved to the near side of what blocks the straight motion. It is
+  // the only operator here that puts a vertex off the path.
   const CornerRelaxer cornerRelaxer(si_, workspaceLengthScale(*si_), kCornerPushClearance, kCornerBisections);
   const auto relaxCorners = [&](og::PathGeometric& p) { return cornerRelaxer.relaxCorners(p); };
   if (!ptc && applyChecked(shortcut, ledger, relaxCorners)) shortened = true;
