@@ -121,6 +121,10 @@ bool CornerRelaxer::relaxCorner(og::PathGeometric& path, std::size_t first, std:
       deepest = t;
     }
   }
+  if (least >= pushTarget_) {
+    si_->freeState(line);
+    return false;
+  }
   space->interpolate(before, after, deepest, line);
 
   const double length = path.length();
@@ -145,7 +149,6 @@ bool CornerRelaxer::relaxCorner(og::PathGeometric& path, std::size_t first, std:
   bool relaxed = false;
   for (unsigned push = 0; push < kPushes && !relaxed; ++push) {
     const double target = std::ldexp(pushTarget_, static_cast<int>(push));
-    if (least >= target) break;
     si_->copyState(corner, line);
     relaxed = pushClear(corner, before, after, target) && gains() && isFree();
   }

@@ -189,9 +189,9 @@ PathPostProcessor::Result PathPostProcessor::process(const og::PathGeometric& ra
     if (!changed) break;
     shortened = true;
   }
-  // Then the corners the shortcuts left, once: the path's as a whole between its ends, then each
-  // vertex's between its neighbours, moved to the near side of what blocks the straight motion. It is
-  // the only operator here that puts a vertex off the path.
+  // Then the corners the shortcuts left, once (the whole path as one corner between its ends, then
+  // each vertex between its neighbours), each moved to the near side of what blocks the straight
+  // motion. It is the only operator here that puts a vertex off the path.
   const CornerRelaxer cornerRelaxer(si_, workspaceLengthScale(*si_), kCornerPushClearance, kCornerBisections);
   const auto relaxCorners = [&](og::PathGeometric& p) { return cornerRelaxer.relaxCorners(p); };
   if (!ptc && applyChecked(shortcut, ledger, relaxCorners)) shortened = true;

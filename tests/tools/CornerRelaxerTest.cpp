@@ -1,7 +1,6 @@
 #include "common/tools/CornerRelaxer.h"
 
 #include <gtest/gtest.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include <memory>
 
@@ -33,11 +32,8 @@ class CornerRelaxerTest : public ::testing::Test {
     return rmpd::test::planarPath(si_, points);
   }
   rmpd::CornerRelaxer relaxer() const { return rmpd::CornerRelaxer(si_, si_->getMaximumExtent()); }
-  static double x(const og::PathGeometric& p, std::size_t i) { return value(p, i, 0); }
-  static double y(const og::PathGeometric& p, std::size_t i) { return value(p, i, 1); }
-  static double value(const og::PathGeometric& p, std::size_t i, unsigned k) {
-    return p.getState(i)->as<ob::RealVectorStateSpace::StateType>()->values[k];
-  }
+  static double x(const og::PathGeometric& p, std::size_t i) { return rmpd::test::coordinate(p, i, 0); }
+  static double y(const og::PathGeometric& p, std::size_t i) { return rmpd::test::coordinate(p, i, 1); }
   bool valid(const og::PathGeometric& p) const {
     for (std::size_t i = 0; i + 1 < p.getStateCount(); ++i)
       if (!si_->isValid(p.getState(i)) || !si_->checkMotion(p.getState(i), p.getState(i + 1))) return false;
@@ -111,7 +107,7 @@ TEST(CornerRelaxer, LeavesEveryCornerAloneWithoutAClearance) {
   auto p = rmpd::test::planarPath(si, {{0.1, 0.1}, {0.5, 0.9}, {0.9, 0.1}});
   const rmpd::CornerRelaxer relaxer(si, 1.0);
   EXPECT_FALSE(relaxer.relaxCorners(p));
-  EXPECT_DOUBLE_EQ(p.getState(1)->as<ob::RealVectorStateSpace::StateType>()->values[1], 0.9);
+  EXPECT_DOUBLE_EQ(rmpd::test::coordinate(p, 1, 1), 0.9);
 }
 
 TEST(CornerRelaxer, RejectsALengthScaleThatIsNotPositive) {

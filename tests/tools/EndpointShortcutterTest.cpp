@@ -1,7 +1,6 @@
 #include "common/tools/EndpointShortcutter.h"
 
 #include <gtest/gtest.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include <memory>
 
@@ -20,11 +19,8 @@ class EndpointShortcutterTest : public ::testing::Test {
   og::PathGeometric path(std::initializer_list<std::pair<double, double>> points) const {
     return rmpd::test::planarPath(si_, points);
   }
-  static double x(const og::PathGeometric& p, std::size_t i) { return value(p, i, 0); }
-  static double y(const og::PathGeometric& p, std::size_t i) { return value(p, i, 1); }
-  static double value(const og::PathGeometric& p, std::size_t i, unsigned k) {
-    return p.getState(i)->as<ob::RealVectorStateSpace::StateType>()->values[k];
-  }
+  static double x(const og::PathGeometric& p, std::size_t i) { return rmpd::test::coordinate(p, i, 0); }
+  static double y(const og::PathGeometric& p, std::size_t i) { return rmpd::test::coordinate(p, i, 1); }
   bool valid(const og::PathGeometric& p) const {
     for (std::size_t i = 0; i + 1 < p.getStateCount(); ++i)
       if (!si_->checkMotion(p.getState(i), p.getState(i + 1))) return false;

@@ -52,6 +52,11 @@ inline bool fineCheck(const Problem& problem, const std::vector<std::vector<doub
   return true;
 }
 
+/** Coordinate `k` of state `i` of a path in a RealVectorStateSpace. */
+inline double coordinate(const ompl::geometric::PathGeometric& path, std::size_t i, unsigned k) {
+  return path.getState(i)->as<ompl::base::RealVectorStateSpace::StateType>()->values[k];
+}
+
 /** The unit square with a wall at 0.4 <= x <= 0.6 below y = `wallTop`, motions checked every
  * `resolution` of the extent; each validity check adds one to `*checks` when given. */
 inline ompl::base::SpaceInformationPtr makeWalledSquare(double wallTop, double resolution, int* checks = nullptr) {
