@@ -38,7 +38,8 @@ class CornerRelaxer {
   CornerRelaxer(ompl::base::SpaceInformationPtr si, double lengthScale, double pushClearance = 0.01,
                 unsigned bisections = 4);
 
-  /** Relaxes the corners of `path` in order, first to last; true when the path changed. */
+  /** Relaxes `path` as above: the whole path between its ends, then each corner, first to last; true
+   * when the path changed. */
   bool relaxCorners(ompl::geometric::PathGeometric& path) const;
 
  private:
