@@ -33,7 +33,9 @@ CornerRelaxer::CornerRelaxer(ob::SpaceInformationPtr si, double lengthScale, dou
 
 bool CornerRelaxer::relaxCorners(og::PathGeometric& path) const {
   // The whole path first, as one corner between its ends; then each corner between its neighbours.
-  bool changed = path.getStateCount() > 3 && relaxCorner(path, 0, path.getStateCount() - 1);
+  // A path replaced whole has one corner, between the same two ends: trying it again redoes the same push.
+  if (path.getStateCount() > 3 && relaxCorner(path, 0, path.getStateCount() - 1)) return true;
+  bool changed = false;
   for (std::size_t i = 1; i + 1 < path.getStateCount(); ++i)
     if (relaxCorner(path, i - 1, i + 1)) changed = true;
   return changed;
@@ -155,21 +157,14 @@ bool CornerRelaxer::relaxCorner(og::PathGeometric& path, std::size_t first, std:
   if (relaxed) {
     // Back towards the line: fractions of the way from the pushed point, known free and known blocked.
     ob::State* pushed = si_->cloneState(corner);
-    ob::State* best = si_->cloneState(corner);
     double free = 0.0;
     double blocked = 1.0;
     for (unsigned k = 0; k < bisections_; ++k) {
       const double middle = 0.5 * (free + blocked);
       space->interpolate(pushed, line, middle, corner);
-      if (gains() && isFree()) {
-        free = middle;
-        si_->copyState(best, corner);
-      } else {
-        blocked = middle;
-      }
+      (gains() && isFree() ? free : blocked) = middle;
     }
-    si_->copyState(corner, best);
-    si_->freeState(best);
+    space->interpolate(pushed, line, free, corner);
     si_->freeState(pushed);
   }
   si_->freeState(line);
