@@ -1,5 +1,6 @@
 #include "common/tools/CornerRelaxer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -24,8 +25,11 @@ constexpr double kMinimumGain = 1e-6;
 }  // namespace
 
 CornerRelaxer::CornerRelaxer(ob::SpaceInformationPtr si, double lengthScale, double pushClearance,
-                             unsigned bisections)
-    : si_(std::move(si)), pushTarget_(pushClearance * lengthScale), bisections_(bisections) {
+                             unsigned bisections, unsigned vertexSeeds)
+    : si_(std::move(si)),
+      pushTarget_(pushClearance * lengthScale),
+      bisections_(bisections),
+      vertexSeeds_(vertexSeeds) {
   if (!si_) throw std::invalid_argument("CornerRelaxer: no space information");
   if (!(pushTarget_ > 0.0) || !std::isfinite(pushTarget_))
     throw std::invalid_argument("CornerRelaxer: the length scale and the push clearance must be positive");
@@ -129,46 +133,85 @@ bool CornerRelaxer::relaxCorner(og::PathGeometric& path, std::size_t first, std:
   }
   space->interpolate(before, after, deepest, line);
 
+  // The line's deepest point first; then, for a corner that replaces several vertices, those vertices
+  // with the shortest detour between the two: a push from the line may end in a pocket where the
+  // motions are blocked, while a vertex of the path lies in the passage the path already found.
+  std::vector<const ob::State*> seeds{line};
+  if (last - first > 2 && vertexSeeds_ > 0) {
+    std::vector<std::pair<double, const ob::State*>> vertices;
+    for (std::size_t k = first + 1; k < last; ++k) {
+      const ob::State* vertex = path.getState(k);
+      vertices.emplace_back(si_->distance(before, vertex) + si_->distance(vertex, after), vertex);
+    }
+    const std::size_t count = std::min<std::size_t>(vertexSeeds_, vertices.size());
+    std::partial_sort(vertices.begin(), vertices.begin() + static_cast<std::ptrdiff_t>(count), vertices.end(),
+                      [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (std::size_t k = 0; k < count; ++k) seeds.push_back(vertices[k].second);
+  }
+
+  og::PathGeometric moved(si_);
+  bool relaxed = false;
+  for (std::size_t k = 0; k < seeds.size() && !relaxed; ++k) relaxed = relaxFrom(path, first, last, seeds[k], moved);
+  si_->freeState(line);
+  if (relaxed) path = moved;
+  return relaxed;
+}
+
+bool CornerRelaxer::relaxFrom(const og::PathGeometric& path, std::size_t first, std::size_t last,
+                              const ob::State* seed, og::PathGeometric& moved) const {
+  const ob::State* before = path.getState(first);
+  const ob::State* after = path.getState(last);
+  const auto& space = si_->getStateSpace();
   const double length = path.length();
   const double turning = smoothnessQsmt(path);
-  og::PathGeometric moved(si_);
+  moved = og::PathGeometric(si_);
   for (std::size_t k = 0; k <= first; ++k) moved.append(path.getState(k));
-  moved.append(line);
+  moved.append(seed);
   for (std::size_t k = last; k < path.getStateCount(); ++k) moved.append(path.getState(k));
   ob::State* corner = moved.getState(first + 1);
-  // A candidate is checked only when it would make the path smoother and no longer.
-  const auto gains = [&]() {
-    return smoothnessQsmt(moved) < (1.0 - kMinimumGain) * turning && moved.length() <= length;
-  };
+  // A candidate is checked only when it would make the path smoother. The pushed point may make the
+  // path longer where one nearer the seed would not (the path length falls towards the line, and a
+  // short path's corner lies close to it): it is checked when the nearest point the bisection can
+  // reach is no longer, and the result is kept only when it is.
+  const auto smoother = [&]() { return smoothnessQsmt(moved) < (1.0 - kMinimumGain) * turning; };
+  const auto noLonger = [&]() { return moved.length() <= length; };
   const auto isFree = [&]() {
     if (!si_->isValid(corner)) return false;
     const auto in = [&] { return si_->checkMotion(before, corner); };
     const auto out = [&] { return si_->checkMotion(corner, after); };
     return si_->distance(before, corner) <= si_->distance(corner, after) ? in() && out() : out() && in();
   };
-  // A push far enough for the line's deepest point may leave the motions to the pushed point blocked
-  // elsewhere: each further push aims at twice the clearance.
+  ob::State* pushed = si_->allocState();
+  const double nearest = 1.0 - std::ldexp(1.0, -static_cast<int>(bisections_));
+  const auto bisectionCanBeNoLonger = [&]() {
+    si_->copyState(pushed, corner);
+    space->interpolate(pushed, seed, nearest, corner);
+    const bool can = noLonger();
+    si_->copyState(corner, pushed);
+    return can;
+  };
+  // A push far enough for the seed may leave the motions to the pushed point blocked elsewhere: each
+  // further push aims at twice the clearance.
   bool relaxed = false;
   for (unsigned push = 0; push < kPushes && !relaxed; ++push) {
     const double target = std::ldexp(pushTarget_, static_cast<int>(push));
-    si_->copyState(corner, line);
-    relaxed = pushClear(corner, before, after, target) && gains() && isFree();
+    si_->copyState(corner, seed);
+    relaxed = pushClear(corner, before, after, target) && smoother() && bisectionCanBeNoLonger() && isFree();
   }
   if (relaxed) {
-    // Back towards the line: fractions of the way from the pushed point, known free and known blocked.
-    ob::State* pushed = si_->cloneState(corner);
+    // Back towards the seed: fractions of the way from the pushed point, known free and known blocked.
+    si_->copyState(pushed, corner);
     double free = 0.0;
     double blocked = 1.0;
     for (unsigned k = 0; k < bisections_; ++k) {
       const double middle = 0.5 * (free + blocked);
-      space->interpolate(pushed, line, middle, corner);
-      (gains() && isFree() ? free : blocked) = middle;
+      space->interpolate(pushed, seed, middle, corner);
+      (smoother() && isFree() ? free : blocked) = middle;
     }
-    space->interpolate(pushed, line, free, corner);
-    si_->freeState(pushed);
+    space->interpolate(pushed, seed, free, corner);
+    relaxed = noLonger();
   }
-  si_->freeState(line);
-  if (relaxed) path = moved;
+  si_->freeState(pushed);
   return relaxed;
 }
 

@@ -81,6 +81,49 @@ TEST_F(CornerRelaxerTest, ReplacesTheWholePathByOneCornerBetweenItsEnds) {
   EXPECT_LT(y(p, 1), 48.0);
 }
 
+TEST_F(CornerRelaxerTest, KeepsACornerThatTheBisectionMakesNoLongerThoughThePushDidNot) {
+  // Below the block already, turning sharply into the goal. The corner pushed from the line to a
+  // clearance that frees both its motions (about (72.5, 42.3)) is longer than this one; the
+  // bisection's, nearer the line, is shorter.
+  auto p = path({{10, 50}, {79, 44}, {90, 50}});
+  ASSERT_TRUE(valid(p));
+  const double length = p.length();
+  const double turning = rmpd::smoothnessQsmt(p);
+  ASSERT_TRUE(relaxer().relaxCorners(p));
+  ASSERT_EQ(p.getStateCount(), 3U);
+  EXPECT_TRUE(valid(p));
+  EXPECT_LT(p.length(), length);
+  EXPECT_LT(rmpd::smoothnessQsmt(p), turning);
+}
+
+TEST(CornerRelaxer, SeedsTheWholePathAtOneOfItsVerticesWhenThePushFromTheLineIsBlocked) {
+  // A block on the straight line (40 <= x < 60, 46 <= y < 58) above a wall (30 <= x < 70,
+  // 30 <= y < 44): pushed down from the line, the corner meets the wall; the path over the block has
+  // a vertex that, alone between the ends, clears the block's top corners.
+  rmpd::OccupancyGrid grid;
+  grid.width = grid.height = 100;
+  grid.occupied.assign(100 * 100, 0);
+  for (int y = 30; y < 58; ++y)
+    for (int x = 30; x < 70; ++x)
+      if (y >= 46 ? x >= 40 && x < 60 : y < 44) grid.occupied[static_cast<std::size_t>(y) * 100 + x] = 1;
+  const auto problem = rmpd::test::makeBitmapProblem("block-over-wall", grid, rmpd::Query{{10, 50}, {90, 50}});
+  const auto si = problem->makeSpaceInformation();
+  const auto over = {std::pair<double, double>{10, 50}, {30, 62}, {50, 64}, {70, 62}, {90, 50}};
+  auto p = rmpd::test::planarPath(si, over);
+  for (std::size_t i = 0; i + 1 < p.getStateCount(); ++i) ASSERT_TRUE(si->checkMotion(p.getState(i), p.getState(i + 1)));
+  const double length = p.length();
+  ASSERT_TRUE(rmpd::CornerRelaxer(si, si->getMaximumExtent()).relaxCorners(p));
+  ASSERT_EQ(p.getStateCount(), 3U);
+  EXPECT_GT(rmpd::test::coordinate(p, 1, 1), 58.0);
+  EXPECT_TRUE(si->checkMotion(p.getState(0), p.getState(1)));
+  EXPECT_TRUE(si->checkMotion(p.getState(1), p.getState(2)));
+  EXPECT_LT(p.length(), length);
+  // Without vertex seeds the whole path keeps its vertices.
+  auto unseeded = rmpd::test::planarPath(si, over);
+  rmpd::CornerRelaxer(si, si->getMaximumExtent(), 0.01, 4, /*vertexSeeds=*/0).relaxCorners(unseeded);
+  EXPECT_GT(unseeded.getStateCount(), 3U);
+}
+
 TEST_F(CornerRelaxerTest, ChecksEachNewMotionInTheDirectionThePathRunsIt) {
   // Post-processing re-checks the result behind a MemoizedMotionValidator, which knows a motion by its
   // two states in order.
