@@ -36,9 +36,11 @@ constexpr unsigned kMaxRounds = 5;
 // an end: each try is a long motion, the costliest kind to prove or reject.
 constexpr unsigned kEndBisections = 4;
 // The corners are relaxed once, after shortcutting: a corner pushed out of the obstacles to 1 % of the
-// robot's size, then 4 bisections of the way back, to a 16th of the push.
+// robot's size, then 4 bisections of the way back, to a 16th of the push; the whole path's corner also
+// from 4 of its vertices when the push from its line fails.
 constexpr double kCornerPushClearance = 0.01;
 constexpr unsigned kCornerBisections = 4;
+constexpr unsigned kCornerVertexSeeds = 4;
 
 /** The robot's size in the scene's workspace units: the scene's own when it has distance queries,
  * else the space's extent (a point robot's space is its workspace). */
@@ -191,8 +193,10 @@ PathPostProcessor::Result PathPostProcessor::process(const og::PathGeometric& ra
   }
   // Then the corners the shortcuts left, once (the whole path as one corner between its ends, then
   // each vertex between its neighbours), each moved to the near side of what blocks the straight
-  // motion. It is the only operator here that puts a vertex off the path.
-  const CornerRelaxer cornerRelaxer(si_, workspaceLengthScale(*si_), kCornerPushClearance, kCornerBisections);
+  // motion, or off one of the path's vertices. It is the only operator here that puts a vertex off
+  // the path.
+  const CornerRelaxer cornerRelaxer(si_, workspaceLengthScale(*si_), kCornerPushClearance, kCornerBisections,
+                                    kCornerVertexSeeds);
   const auto relaxCorners = [&](og::PathGeometric& p) { return cornerRelaxer.relaxCorners(p); };
   if (!ptc && applyChecked(shortcut, ledger, relaxCorners)) shortened = true;
   if (shortened) {
