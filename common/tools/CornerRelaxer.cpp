@@ -170,9 +170,9 @@ bool CornerRelaxer::relaxFrom(const og::PathGeometric& path, std::size_t first, 
   for (std::size_t k = last; k < path.getStateCount(); ++k) moved.append(path.getState(k));
   ob::State* corner = moved.getState(first + 1);
   // A candidate is checked only when it would make the path smoother. The pushed point may make the
-  // path longer where one nearer the seed would not (the path length falls towards the line, and a
-  // short path's corner lies close to it): it is checked when the nearest point the bisection can
-  // reach is no longer, and the result is kept only when it is.
+  // path longer where one nearer the seed would not (towards the line the length falls, and a short
+  // path's corner lies close to it): it is checked when the nearest point the bisection can reach is
+  // no longer, and the result is kept only when it is.
   const auto smoother = [&]() { return smoothnessQsmt(moved) < (1.0 - kMinimumGain) * turning; };
   const auto noLonger = [&]() { return moved.length() <= length; };
   const auto isFree = [&]() {
@@ -200,13 +200,15 @@ bool CornerRelaxer::relaxFrom(const og::PathGeometric& path, std::size_t first, 
   }
   if (relaxed) {
     // Back towards the seed: fractions of the way from the pushed point, known free and known blocked.
+    // From a pushed point no longer than the path, every point kept on the way is no longer either.
     si_->copyState(pushed, corner);
+    const bool pushedNoLonger = noLonger();
     double free = 0.0;
     double blocked = 1.0;
     for (unsigned k = 0; k < bisections_; ++k) {
       const double middle = 0.5 * (free + blocked);
       space->interpolate(pushed, seed, middle, corner);
-      (smoother() && isFree() ? free : blocked) = middle;
+      (smoother() && (!pushedNoLonger || noLonger()) && isFree() ? free : blocked) = middle;
     }
     space->interpolate(pushed, seed, free, corner);
     relaxed = noLonger();
