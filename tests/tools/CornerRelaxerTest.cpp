@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <utility>
 
 #include "common/core/MemoizedMotionValidator.h"
 #include "common/tools/PathMetrics.h"
@@ -39,6 +40,16 @@ class CornerRelaxerTest : public ::testing::Test {
       if (!si_->isValid(p.getState(i)) || !si_->checkMotion(p.getState(i), p.getState(i + 1))) return false;
     return true;
   }
+  /** Relaxes `p`, expecting a valid path before and one valid corner between its ends after; returns
+   * its length and q_smt before. */
+  std::pair<double, double> relaxToOneCorner(og::PathGeometric& p) const {
+    EXPECT_TRUE(valid(p));
+    const std::pair<double, double> before{p.length(), rmpd::smoothnessQsmt(p)};
+    EXPECT_TRUE(relaxer().relaxCorners(p));
+    EXPECT_EQ(p.getStateCount(), 3U);
+    EXPECT_TRUE(valid(p));
+    return before;
+  }
 
   std::shared_ptr<rmpd::Problem> problem_;
   ob::SpaceInformationPtr si_;
@@ -50,12 +61,7 @@ constexpr std::initializer_list<std::pair<double, double>> kHook = {{10, 50}, {8
 
 TEST_F(CornerRelaxerTest, MovesAHookingCornerToTheNearSideOfTheObstacle) {
   auto p = path(kHook);
-  ASSERT_TRUE(valid(p));
-  const double length = p.length();
-  const double turning = rmpd::smoothnessQsmt(p);
-  ASSERT_TRUE(relaxer().relaxCorners(p));
-  ASSERT_EQ(p.getStateCount(), 3U);
-  EXPECT_TRUE(valid(p));
+  const auto [length, turning] = relaxToOneCorner(p);
   // Below the block now, and the ends where they were. The corner is pushed from the line's deepest
   // point, the block's front (72.5, 50), at most to a clearance of 4 times 1 % of the extent; its
   // motion to the goal clears the block's back corner (84, 48) below y = 44.16 there, and 4
@@ -74,10 +80,7 @@ TEST_F(CornerRelaxerTest, ReplacesTheWholePathByOneCornerBetweenItsEnds) {
   // Over the block in three corners: the straight line between the ends, pushed below the block,
   // makes one.
   auto p = path({{10, 50}, {40, 70}, {86, 62}, {90, 50}});
-  ASSERT_TRUE(valid(p));
-  ASSERT_TRUE(relaxer().relaxCorners(p));
-  ASSERT_EQ(p.getStateCount(), 3U);
-  EXPECT_TRUE(valid(p));
+  relaxToOneCorner(p);
   EXPECT_LT(y(p, 1), 48.0);
 }
 
@@ -86,12 +89,7 @@ TEST_F(CornerRelaxerTest, KeepsACornerThatTheBisectionMakesNoLongerThoughThePush
   // clearance that frees both its motions (about (72.5, 42.3)) is longer than this one; the
   // bisection's, nearer the line, is shorter.
   auto p = path({{10, 50}, {79, 44}, {90, 50}});
-  ASSERT_TRUE(valid(p));
-  const double length = p.length();
-  const double turning = rmpd::smoothnessQsmt(p);
-  ASSERT_TRUE(relaxer().relaxCorners(p));
-  ASSERT_EQ(p.getStateCount(), 3U);
-  EXPECT_TRUE(valid(p));
+  const auto [length, turning] = relaxToOneCorner(p);
   EXPECT_LT(p.length(), length);
   EXPECT_LT(rmpd::smoothnessQsmt(p), turning);
 }
