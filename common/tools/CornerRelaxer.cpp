@@ -149,21 +149,23 @@ bool CornerRelaxer::relaxCorner(og::PathGeometric& path, std::size_t first, std:
     for (std::size_t k = 0; k < count; ++k) seeds.push_back(vertices[k].second);
   }
 
+  const Measures measures{path.length(), smoothnessQsmt(path)};
   og::PathGeometric moved(si_);
   bool relaxed = false;
-  for (std::size_t k = 0; k < seeds.size() && !relaxed; ++k) relaxed = relaxFrom(path, first, last, seeds[k], moved);
+  for (std::size_t k = 0; k < seeds.size() && !relaxed; ++k)
+    relaxed = relaxFrom(path, measures, first, last, seeds[k], moved);
   si_->freeState(line);
   if (relaxed) path = moved;
   return relaxed;
 }
 
-bool CornerRelaxer::relaxFrom(const og::PathGeometric& path, std::size_t first, std::size_t last,
-                              const ob::State* seed, og::PathGeometric& moved) const {
+bool CornerRelaxer::relaxFrom(const og::PathGeometric& path, const Measures& measures, std::size_t first,
+                              std::size_t last, const ob::State* seed, og::PathGeometric& moved) const {
   const ob::State* before = path.getState(first);
   const ob::State* after = path.getState(last);
   const auto& space = si_->getStateSpace();
-  const double length = path.length();
-  const double turning = smoothnessQsmt(path);
+  const double length = measures.length;
+  const double turning = measures.qsmt;
   moved = og::PathGeometric(si_);
   for (std::size_t k = 0; k <= first; ++k) moved.append(path.getState(k));
   moved.append(seed);

@@ -52,11 +52,17 @@ class CornerRelaxer {
    * two; true when it did. */
   bool relaxCorner(ompl::geometric::PathGeometric& path, std::size_t first, std::size_t last) const;
 
-  /** Tries the corner between `first` and `last` of `path` from `seed`: pushed, checked, bisected back
-   * towards `seed` as above. True when it found one; `moved` is then `path` with that corner (else
-   * anything). */
-  bool relaxFrom(const ompl::geometric::PathGeometric& path, std::size_t first, std::size_t last,
-                 const ompl::base::State* seed, ompl::geometric::PathGeometric& moved) const;
+  /** A path's length and q_smt, which every seed of its corner is compared with. */
+  struct Measures {
+    double length;
+    double qsmt;
+  };
+
+  /** Tries the corner between `first` and `last` of `path` (whose `measures` they are) from `seed`:
+   * pushed, checked, bisected back towards `seed` as above. True when it found one; `moved` is then
+   * `path` with that corner (else anything). */
+  bool relaxFrom(const ompl::geometric::PathGeometric& path, const Measures& measures, std::size_t first,
+                 std::size_t last, const ompl::base::State* seed, ompl::geometric::PathGeometric& moved) const;
 
   /** Moves `state`, a point of the straight motion from `from` to `to`, up the clearance's gradient
    * across that motion until its clearance reaches `target`; false when it could not. */

@@ -104,11 +104,13 @@ TEST(CornerRelaxer, SeedsTheWholePathAtOneOfItsVerticesWhenThePushFromTheLineIsB
   for (int y = 30; y < 58; ++y)
     for (int x = 30; x < 70; ++x)
       if (y >= 46 ? x >= 40 && x < 60 : y < 44) grid.occupied[static_cast<std::size_t>(y) * 100 + x] = 1;
-  const auto problem = rmpd::test::makeBitmapProblem("block-over-wall", grid, rmpd::Query{{10, 50}, {90, 50}});
+  const auto problem =
+      rmpd::test::makeBitmapProblem("block-over-wall", grid, rmpd::Query{{10, 50}, {90, 50}});
   const auto si = problem->makeSpaceInformation();
   const auto over = {std::pair<double, double>{10, 50}, {30, 62}, {50, 64}, {70, 62}, {90, 50}};
   auto p = rmpd::test::planarPath(si, over);
-  for (std::size_t i = 0; i + 1 < p.getStateCount(); ++i) ASSERT_TRUE(si->checkMotion(p.getState(i), p.getState(i + 1)));
+  for (std::size_t i = 0; i + 1 < p.getStateCount(); ++i)
+    ASSERT_TRUE(si->checkMotion(p.getState(i), p.getState(i + 1)));
   const double length = p.length();
   ASSERT_TRUE(rmpd::CornerRelaxer(si, si->getMaximumExtent()).relaxCorners(p));
   ASSERT_EQ(p.getStateCount(), 3U);
