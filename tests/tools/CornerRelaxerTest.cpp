@@ -35,11 +35,7 @@ class CornerRelaxerTest : public ::testing::Test {
   rmpd::CornerRelaxer relaxer() const { return rmpd::CornerRelaxer(si_, si_->getMaximumExtent()); }
   static double x(const og::PathGeometric& p, std::size_t i) { return rmpd::test::coordinate(p, i, 0); }
   static double y(const og::PathGeometric& p, std::size_t i) { return rmpd::test::coordinate(p, i, 1); }
-  bool valid(const og::PathGeometric& p) const {
-    for (std::size_t i = 0; i + 1 < p.getStateCount(); ++i)
-      if (!si_->isValid(p.getState(i)) || !si_->checkMotion(p.getState(i), p.getState(i + 1))) return false;
-    return true;
-  }
+  bool valid(const og::PathGeometric& p) const { return rmpd::test::isFreePath(*si_, p); }
   /** Relaxes `p`, expecting a valid path before and one valid corner between its ends after; returns
    * its length and q_smt before. */
   std::pair<double, double> relaxToOneCorner(og::PathGeometric& p) const {
@@ -109,14 +105,12 @@ TEST(CornerRelaxer, SeedsTheWholePathAtOneOfItsVerticesWhenThePushFromTheLineIsB
   const auto si = problem->makeSpaceInformation();
   const auto over = {std::pair<double, double>{10, 50}, {30, 62}, {50, 64}, {70, 62}, {90, 50}};
   auto p = rmpd::test::planarPath(si, over);
-  for (std::size_t i = 0; i + 1 < p.getStateCount(); ++i)
-    ASSERT_TRUE(si->checkMotion(p.getState(i), p.getState(i + 1)));
+  ASSERT_TRUE(rmpd::test::isFreePath(*si, p));
   const double length = p.length();
   ASSERT_TRUE(rmpd::CornerRelaxer(si, si->getMaximumExtent()).relaxCorners(p));
   ASSERT_EQ(p.getStateCount(), 3U);
   EXPECT_GT(rmpd::test::coordinate(p, 1, 1), 58.0);
-  EXPECT_TRUE(si->checkMotion(p.getState(0), p.getState(1)));
-  EXPECT_TRUE(si->checkMotion(p.getState(1), p.getState(2)));
+  EXPECT_TRUE(rmpd::test::isFreePath(*si, p));
   EXPECT_LT(p.length(), length);
   // Without vertex seeds the whole path keeps its vertices.
   auto unseeded = rmpd::test::planarPath(si, over);

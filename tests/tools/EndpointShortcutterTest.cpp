@@ -21,11 +21,7 @@ class EndpointShortcutterTest : public ::testing::Test {
   }
   static double x(const og::PathGeometric& p, std::size_t i) { return rmpd::test::coordinate(p, i, 0); }
   static double y(const og::PathGeometric& p, std::size_t i) { return rmpd::test::coordinate(p, i, 1); }
-  bool valid(const og::PathGeometric& p) const {
-    for (std::size_t i = 0; i + 1 < p.getStateCount(); ++i)
-      if (!si_->checkMotion(p.getState(i), p.getState(i + 1))) return false;
-    return true;
-  }
+  bool valid(const og::PathGeometric& p) const { return rmpd::test::isFreePath(*si_, p); }
 
   ob::SpaceInformationPtr si_;
 };

@@ -57,6 +57,16 @@ inline double coordinate(const ompl::geometric::PathGeometric& path, std::size_t
   return path.getState(i)->as<ompl::base::RealVectorStateSpace::StateType>()->values[k];
 }
 
+/** True when every state of `path` is valid and every motion between two of them free, by `si`'s
+ * checkers. */
+inline bool isFreePath(const ompl::base::SpaceInformation& si, const ompl::geometric::PathGeometric& path) {
+  for (std::size_t i = 0; i < path.getStateCount(); ++i)
+    if (!si.isValid(path.getState(i))) return false;
+  for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+    if (!si.checkMotion(path.getState(i), path.getState(i + 1))) return false;
+  return true;
+}
+
 /** The unit square with a wall at 0.4 <= x <= 0.6 below y = `wallTop`, motions checked every
  * `resolution` of the extent; each validity check adds one to `*checks` when given. */
 inline ompl::base::SpaceInformationPtr makeWalledSquare(double wallTop, double resolution, int* checks = nullptr) {
