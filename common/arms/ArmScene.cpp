@@ -153,11 +153,12 @@ ArmScene::ArmScene(std::shared_ptr<const ArmModel> arm, const TriangleMesh& envi
   linkHulls_.resize(links.size());
   const std::vector<TriangleMesh> hulls = linkMeshes(*arm_);
   for (std::size_t l = 0; l < links.size(); ++l) {
+    std::vector<Eigen::Vector3d> points;
     for (const ArmShape& shape : links[l].shapes) {
       linkRadii_[l] = std::max(linkRadii_[l], shape.origin.translation().norm() + shapeRadius(*shape.geometry));
-      for (const Eigen::Vector3d& p : surfacePoints(*shape.geometry, spacing)) linkPoints_[l].push_back(shape.origin * p);
+      for (const Eigen::Vector3d& p : surfacePoints(*shape.geometry, spacing)) points.push_back(shape.origin * p);
     }
-    moveFarthestFirst(linkPoints_[l], kLeadingRobotPoints);
+    linkPoints_[l] = PointCover(std::move(points), kLeadingRobotPoints);
     if (!hulls[l].empty()) linkHulls_[l] = makeBvhModel(hulls[l]);
   }
   computeSweepRadii();

@@ -94,8 +94,8 @@ class ArmScene : public Scene, public ClearanceOracle {
   int toolLink() const { return tool_; }
   const SignedDistanceField& field() const { return *field_; }
   /// The points in each link's frame at which the field is read (empty for a link without shapes),
-  /// a covering few first (see moveFarthestFirst).
-  const std::vector<std::vector<Eigen::Vector3d>>& linkPoints() const { return linkPoints_; }
+  /// grouped into balls (see PointCover).
+  const std::vector<PointCover>& linkPoints() const { return linkPoints_; }
 
  private:
   std::vector<double> jointValuesOf(const ompl::base::State* state) const;
@@ -106,7 +106,7 @@ class ArmScene : public Scene, public ClearanceOracle {
   int tool_ = -1;
   std::unique_ptr<const ArmIk> ik_;
   std::unique_ptr<const SignedDistanceField> field_;
-  std::vector<std::vector<Eigen::Vector3d>> linkPoints_;
+  std::vector<PointCover> linkPoints_;
   /// Per link: a mesh enclosing its shapes, in its frame, for distance queries; null without shapes.
   std::vector<std::shared_ptr<const BvhModel>> linkHulls_;
   std::vector<double> linkRadii_;   ///< per link: its shapes' farthest point from the link's origin

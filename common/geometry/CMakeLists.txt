@@ -3,10 +3,12 @@ add_library(rmpd_geometry
   BoxMesh.cpp
   CylinderMesh.cpp
   FarthestPointOrder.cpp
+  FieldSlopeMap.cpp
   FclModel.cpp
   MeshLoader.cpp
   MeshScene.cpp
   MeshWelding.cpp
+  PointCover.cpp
   RigidPose.cpp
   SignedDistanceField.cpp
   SurfaceSampler.cpp

@@ -86,8 +86,7 @@ MeshScene::MeshScene(SpaceKind space, const TriangleMesh& environment, const std
     }
   }
   SurfaceSamples samples = sampleSurface(body, options.robotPoints);
-  points_ = std::move(samples.points);
-  moveFarthestFirst(points_, kLeadingRobotPoints);
+  cover_ = PointCover(std::move(samples.points), kLeadingRobotPoints);
   // A sheet's skin in proportion to the points' spacing: a robot surface that crosses a sheet has
   // points on both sides, the nearest of them within about a spacing of the sheet.
   field_ = std::make_unique<const SignedDistanceField>(environment, lo, hi, options.fieldNodes,
@@ -169,7 +168,8 @@ double MeshScene::triangleDistance(const Eigen::Isometry3d& pose, std::size_t ro
 
 double MeshScene::signedClearance(const Eigen::Isometry3d& pose) const {
   if (!pose.matrix().allFinite()) return std::numeric_limits<double>::infinity();
-  return field_->largestPenetration(pose, points_);
+  std::size_t first = 0;
+  return field_->largestPenetration(pose, cover_, std::numeric_limits<double>::infinity(), first);
 }
 
 double MeshScene::signedClearanceUpTo(const Eigen::Isometry3d& pose, double ceiling) const {
@@ -182,7 +182,7 @@ double MeshScene::signedClearanceUpTo(const Eigen::Isometry3d& pose, double ceil
   };
   thread_local DeepestPoint last;
   if (last.scene != this) last = {this, 0};
-  return field_->largestPenetration(pose, points_, ceiling, last.index);
+  return field_->largestPenetration(pose, cover_, ceiling, last.index);
 }
 
 }  // namespace rmpd

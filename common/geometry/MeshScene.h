@@ -55,7 +55,7 @@ class MeshScene : public Scene, public ClearanceOracle {
   bool isCollisionFree(const ompl::base::State* state) const override;
   double signedClearance(const ompl::base::State* state) const override;
   /** Starts with the point that was deepest at the calling thread's last query of this scene, then
-   * reads a covering few (see moveFarthestFirst), then the rest. */
+   * reads a covering few, then only what can matter (see PointCover). */
   double signedClearanceUpTo(const ompl::base::State* state, double ceiling) const override;
   const ClearanceOracle* clearanceOracle() const override { return this; }
 
@@ -81,8 +81,8 @@ class MeshScene : public Scene, public ClearanceOracle {
 
   SpaceKind space() const { return space_; }
   const SignedDistanceField& field() const { return *field_; }
-  /// The robot-frame points signedClearance() reads the field at, a covering few first.
-  const std::vector<Eigen::Vector3d>& robotPoints() const { return points_; }
+  /// The robot-frame points signedClearance() reads the field at, a covering few first (see PointCover).
+  const std::vector<Eigen::Vector3d>& robotPoints() const { return cover_.points(); }
   /// The largest distance of a robot vertex from the robot frame's origin.
   double robotRadius() const { return radius_; }
   /// The largest distance of a robot vertex from the robot frame's z axis (what a yaw turns).
@@ -98,7 +98,7 @@ class MeshScene : public Scene, public ClearanceOracle {
   std::shared_ptr<const BvhModel> environment_;
   std::shared_ptr<const BvhModel> robot_;
   std::unique_ptr<const SignedDistanceField> field_;
-  std::vector<Eigen::Vector3d> points_;
+  PointCover cover_;
   double radius_ = 0.0;
   double planarRadius_ = 0.0;
 };

@@ -478,6 +478,7 @@ SignedDistanceField::SignedDistanceField(const TriangleMesh& input, const Eigen:
     const double v = nodeValue(g, found, k, skin, meshLo, meshHi);
     values_[k] = static_cast<std::int16_t>(std::lround(std::clamp(v / quantum_, -32767.0, 32767.0)));
   }
+  slopes_ = FieldSlopeMap(values_, dims_, quantum_, cell_);
   buildSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 }
 
@@ -512,6 +513,56 @@ double SignedDistanceField::largestPenetration(const Eigen::Isometry3d& pose,
     if (i != first) read(i);
   deepest = worstIndex;
   return worst;
+}
+
+double SignedDistanceField::largestPenetration(const Eigen::Isometry3d& pose, const PointCover& cover,
+                                               double ceiling, std::size_t& deepest) const {
+  const std::vector<Eigen::Vector3d>& points = cover.points();
+  if (!pose.matrix().allFinite()) return largestPenetration(pose, points, ceiling, deepest);
+  const Eigen::Matrix3d r = pose.linear() / cell_;
+  const Eigen::Vector3d t = (pose.translation() - origin_) / cell_;
+  double worst = -std::numeric_limits<double>::infinity();
+  std::size_t worstIndex = deepest;
+  const auto read = [&](std::size_t i) {
+    const double depth = -atGrid(r * points[i] + t);
+    if (depth > worst) {
+      worst = depth;
+      worstIndex = i;
+    }
+    return depth;
+  };
+  const std::size_t first = deepest;
+  if (first < points.size()) read(first);
+
+  // The balls that might hold a point deeper than `worst`: (bound on their depth, ball), deepest first.
+  // Reused per thread, so that a query allocates nothing.
+  thread_local std::vector<std::pair<double, std::size_t>> open;
+  open.clear();
+  const std::vector<PointCover::Ball>& balls = cover.balls();
+  for (std::size_t k = 0; k < balls.size() && !(worst > ceiling); ++k) {
+    const Eigen::Vector3d g = r * points[k] + t;
+    const double depth = k == first ? -atGrid(g) : read(k);
+    const PointCover::Ball& ball = balls[k];
+    if (ball.begin == ball.end) continue;
+    const Eigen::Vector3d reach = Eigen::Vector3d::Constant(ball.radius / cell_);
+    // The slack covers the rounding of the reads, far below the field's 64th of a cell.
+    const double bound = depth + slopes_.over(g - reach, g + reach) * ball.radius * (1.0 + 1e-9) + 1e-9 * cell_;
+    open.emplace_back(bound, k);
+  }
+  std::sort(open.begin(), open.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (const auto& [bound, k] : open) {
+    if (worst > ceiling || !(bound > worst)) break;
+    for (std::size_t i = balls[k].begin; i < balls[k].end && !(worst > ceiling); ++i)
+      if (i != first) read(i);
+  }
+  deepest = worstIndex;
+  return worst;
+}
+
+double SignedDistanceField::slopeBound(const Eigen::Vector3d& center, double radius) const {
+  const Eigen::Vector3d g = (center - origin_) / cell_;
+  const Eigen::Vector3d reach = Eigen::Vector3d::Constant(radius / cell_);
+  return slopes_.over(g - reach, g + reach);
 }
 
 double SignedDistanceField::atGrid(const Eigen::Vector3d& g) const {

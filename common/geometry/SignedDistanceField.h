@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "common/core/TriangleMesh.h"
+#include "common/geometry/FieldSlopeMap.h"
+#include "common/geometry/PointCover.h"
 
 namespace rmpd {
 
@@ -62,6 +64,18 @@ class SignedDistanceField {
   double largestPenetration(const Eigen::Isometry3d& pose, const std::vector<Eigen::Vector3d>& points,
                             double ceiling, std::size_t& deepest) const;
 
+  /** The same value as largestPenetration(pose, cover.points(), ceiling, deepest), with fewer reads:
+   * after points()[deepest] and the balls' centers, a ball's other points are read only when its
+   * center's depth plus the most the field can change over the ball's radius (slopeBound) exceeds the
+   * deepest depth read so far, balls in the order of that bound, deepest first. `deepest` indexes
+   * cover.points(). */
+  double largestPenetration(const Eigen::Isometry3d& pose, const PointCover& cover, double ceiling,
+                            std::size_t& deepest) const;
+
+  /** An upper bound on |distance(a) - distance(b)| / |a - b| for any a and b within `radius` of
+   * `center` (a finite point): the steepest the interpolated field gets there (FieldSlopeMap). */
+  double slopeBound(const Eigen::Vector3d& center, double radius) const;
+
   double cellSize() const { return cell_; }
   const Eigen::Vector3d& origin() const { return origin_; }
   const Eigen::Vector3i& dimensions() const { return dims_; }
@@ -87,6 +101,7 @@ class SignedDistanceField {
   /// +-32767 quanta (512 cells) are clamped; they are far from any surface.
   std::vector<std::int16_t> values_;
   double quantum_ = 1.0;
+  FieldSlopeMap slopes_;
   double buildSeconds_ = 0.0;
 };
 

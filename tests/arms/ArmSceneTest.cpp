@@ -107,7 +107,7 @@ TEST(ArmSceneTest, NoPointOfTheArmTravelsFartherThanTheSweepBound) {
       const auto poses = scene.arm().linkPoses(jointValues(*space, state.get()));
       std::vector<std::vector<Eigen::Vector3d>> points(links.size());
       for (std::size_t l = 0; l < links.size(); ++l)
-        for (const auto& p : scene.linkPoints()[l]) points[l].push_back(poses[l] * p);
+        for (const auto& p : scene.linkPoints()[l].points()) points[l].push_back(poses[l] * p);
       if (step > 0) {
         std::size_t k = 0;
         for (std::size_t l = 0; l < links.size(); ++l)

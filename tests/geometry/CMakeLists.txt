@@ -4,6 +4,7 @@ add_executable(test_geometry
   FarthestPointOrderTest.cpp
   MeshLoaderTest.cpp
   MeshSceneTest.cpp
+  PointCoverTest.cpp
   SignAgreementTest.cpp
   SignedDistanceFieldTest.cpp
   TriangleDistanceTest.cpp

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -139,6 +140,74 @@ TEST(SignedDistanceFieldTest, LargestPenetrationWithACeilingIsExactUpToItAndABou
     }
     ASSERT_LT(deepest, points.size());
     EXPECT_NEAR(-f.distance(pose * points[deepest]), bounded, 1e-9) << "deepest names the point that gave it";
+  }
+  EXPECT_GT(cut, 100) << "some queries must actually stop early";
+}
+
+/// A cube and a skinned open sheet beside it: the sheet's skin makes the field steeper than a distance.
+SignedDistanceField cubeAndSheet() {
+  TriangleMesh mesh = unitCube();
+  TriangleMesh sheet;
+  sheet.vertices = {{1.5, 0, 0}, {2.5, 0, 0}, {2.5, 1, 0.3}, {1.5, 1, 0.3}};
+  sheet.triangles = {{0, 1, 2}, {0, 2, 3}};
+  mesh.append(sheet);
+  return SignedDistanceField(mesh, V(-1, -1, -1), V(3.5, 2, 2), 150000, 0.05);
+}
+
+TEST(SignedDistanceFieldTest, SlopeBoundHoldsBetweenAnyTwoPointsOfTheBall) {
+  const SignedDistanceField f = cubeAndSheet();
+  const double h = f.cellSize();
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  double steepest = 0.0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    // Centres in the grid and beyond it (where the field clamps), balls up to 20 cells across.
+    const V center = V(1.25, 0.5, 0.5) + V(2.6 * unit(rng), 1.8 * unit(rng), 1.8 * unit(rng));
+    const double radius = 10.0 * h * (0.5 + 0.5 * unit(rng));
+    const double bound = f.slopeBound(center, radius);
+    const auto inBall = [&] {
+      V offset;
+      do offset = V(unit(rng), unit(rng), unit(rng));
+      while (offset.norm() > 1.0);
+      return V(center + radius * offset);
+    };
+    const V a = inBall();
+    const V b = trial % 2 == 0 ? inBall() : V(a + 0.05 * h * V(unit(rng), unit(rng), unit(rng)));
+    const double slope = std::abs(f.distance(a) - f.distance(b)) / (a - b).norm();
+    ASSERT_LE(slope, bound * (1 + 1e-9)) << "trial " << trial;
+    steepest = std::max(steepest, slope);
+  }
+  EXPECT_GT(steepest, 1.0) << "the skin and the interpolation make the field steeper than 1 somewhere";
+  EXPECT_LT(f.slopeBound(V(0.5, 0.5, 1.6), 2 * h), 2.0) << "above the cube, a distance's slope (up to sqrt 3)";
+}
+
+TEST(SignedDistanceFieldTest, ReadingACoverGivesTheValueOfReadingEveryPoint) {
+  const SignedDistanceField f = cubeAndSheet();
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<V> points;
+  for (int i = 0; i < 400; ++i) points.push_back(V(0.6 * unit(rng), 0.2 * unit(rng), 0.1 * unit(rng)));
+  const rmpd::PointCover cover(points, 16);
+  std::size_t deepest = 0;
+  int cut = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = V(1.25, 0.5, 0.5) + V(2.0 * unit(rng), 1.0 * unit(rng), 1.0 * unit(rng));
+    pose.linear() =
+        Eigen::AngleAxisd(3.0 * unit(rng), V(unit(rng), unit(rng), 1.0).normalized()).toRotationMatrix();
+    const double exact = f.largestPenetration(pose, points);
+    ASSERT_EQ(f.largestPenetration(pose, cover, std::numeric_limits<double>::infinity(), deepest), exact) << trial;
+    ASSERT_NEAR(-f.distance(pose * cover.points()[deepest]), exact, 1e-9) << "deepest names the point that gave it";
+    const double ceiling = exact + 0.2 * unit(rng);
+    deepest = static_cast<std::size_t>(trial) % (points.size() + 3);  // some out of range
+    const double bounded = f.largestPenetration(pose, cover, ceiling, deepest);
+    if (exact <= ceiling) {
+      ASSERT_EQ(bounded, exact) << trial;
+    } else {
+      ASSERT_GT(bounded, ceiling) << trial;
+      ASSERT_LE(bounded, exact) << trial;
+      cut += bounded < exact ? 1 : 0;
+    }
   }
   EXPECT_GT(cut, 100) << "some queries must actually stop early";
 }

@@ -1,0 +1,42 @@
+#include "common/geometry/PointCover.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "common/geometry/FarthestPointOrder.h"
+
+namespace rmpd {
+
+PointCover::PointCover(std::vector<Eigen::Vector3d> points, std::size_t centers) {
+  centers = std::min(centers, points.size());
+  moveFarthestFirst(points, centers);
+  // ball[i]: the center nearest points[i], for each point after the centers (ties to the lower index).
+  std::vector<std::size_t> ball(points.size(), 0);
+  std::vector<std::size_t> count(centers, 0);
+  balls_.assign(centers, Ball{});
+  for (std::size_t i = centers; i < points.size(); ++i) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < centers; ++k) {
+      const double d = (points[i] - points[k]).squaredNorm();
+      if (d < nearest) {
+        nearest = d;
+        ball[i] = k;
+      }
+    }
+    ++count[ball[i]];
+  }
+  std::size_t next = centers;
+  for (std::size_t k = 0; k < centers; ++k) {
+    balls_[k].begin = balls_[k].end = next;
+    next += count[k];
+  }
+  points_.resize(points.size());
+  std::copy(points.begin(), points.begin() + static_cast<std::ptrdiff_t>(centers), points_.begin());
+  for (std::size_t i = centers; i < points.size(); ++i) {
+    Ball& b = balls_[ball[i]];
+    points_[b.end++] = points[i];
+    b.radius = std::max(b.radius, (points[i] - points[ball[i]]).norm());
+  }
+}
+
+}  // namespace rmpd
