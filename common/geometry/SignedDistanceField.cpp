@@ -523,8 +523,8 @@ double SignedDistanceField::largestPenetration(const Eigen::Isometry3d& pose, co
   const Eigen::Vector3d t = (pose.translation() - origin_) / cell_;
   double worst = -std::numeric_limits<double>::infinity();
   std::size_t worstIndex = deepest;
-  const auto read = [&](std::size_t i) {
-    const double depth = -atGrid(r * points[i] + t);
+  const auto readAt = [&](std::size_t i, const Eigen::Vector3d& g) {
+    const double depth = -atGrid(g);
     if (depth > worst) {
       worst = depth;
       worstIndex = i;
@@ -532,7 +532,7 @@ double SignedDistanceField::largestPenetration(const Eigen::Isometry3d& pose, co
     return depth;
   };
   const std::size_t first = deepest;
-  if (first < points.size()) read(first);
+  const double firstDepth = first < points.size() ? readAt(first, r * points[first] + t) : 0.0;
 
   // The balls that might hold a point deeper than `worst`: (bound on their depth, ball), deepest first.
   // Reused per thread, so that a query allocates nothing.
@@ -541,7 +541,7 @@ double SignedDistanceField::largestPenetration(const Eigen::Isometry3d& pose, co
   const std::vector<PointCover::Ball>& balls = cover.balls();
   for (std::size_t k = 0; k < balls.size() && !(worst > ceiling); ++k) {
     const Eigen::Vector3d g = r * points[k] + t;
-    const double depth = k == first ? -atGrid(g) : read(k);
+    const double depth = k == first ? firstDepth : readAt(k, g);
     const PointCover::Ball& ball = balls[k];
     if (ball.begin == ball.end) continue;
     const Eigen::Vector3d reach = Eigen::Vector3d::Constant(ball.radius / cell_);
@@ -553,7 +553,7 @@ double SignedDistanceField::largestPenetration(const Eigen::Isometry3d& pose, co
   for (const auto& [bound, k] : open) {
     if (worst > ceiling || !(bound > worst)) break;
     for (std::size_t i = balls[k].begin; i < balls[k].end && !(worst > ceiling); ++i)
-      if (i != first) read(i);
+      if (i != first) readAt(i, r * points[i] + t);
   }
   deepest = worstIndex;
   return worst;
