@@ -35,7 +35,8 @@ struct MeshSceneOptions {
  * signedClearance() is constant-time: the environment's signed distance field (built once) read at
  * a fixed set of points on the robot's surface; f_clr = max over the points of -sdf(point), so it is
  * positive (an estimate of the penetration depth) when some point lies inside an obstacle and
- * otherwise minus the smallest distance from the robot to the obstacles.
+ * otherwise minus the smallest distance from the robot to the obstacles. The points are read ball by
+ * ball (PointCover), skipping the balls that cannot hold the one that decides it.
  *
  * It is also its own ClearanceOracle: distanceUpTo() is FCL's exact distance between the same two
  * BVHs, cut off at the cap (see there), and sweepBound() the largest distance a robot vertex can

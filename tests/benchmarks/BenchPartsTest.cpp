@@ -6,6 +6,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iterator>
+#include <map>
+#include <sstream>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -17,6 +20,7 @@
 #include "tests/benchmarks/JsonReport.h"
 #include "common/tools/MatrixPathFile.h"
 #include "tests/benchmarks/PlannerSummary.h"
+#include "tests/benchmarks/ResultTable.h"
 
 namespace rb = rmpd::bench;
 using Json = nlohmann::ordered_json;
@@ -149,6 +153,33 @@ TEST(BenchSummary, TimesOverEveryRunAtTheLimitAndPathMetricsOverSolvedRuns) {
   EXPECT_DOUBLE_EQ(*summary.ccMedian, 200.0);
   EXPECT_DOUBLE_EQ(*rb::median({4.0, 1.0, 3.0, 2.0}), 2.5);
   EXPECT_FALSE(rb::median({}).has_value());
+}
+
+TEST(BenchResultTable, NormalisesAStraightLinesQsmtAsZeroNotAsTheRoundingItCarries) {
+  rb::PlannerSummary straight;
+  straight.name = "straight";
+  straight.lengthMedian = 14.0;
+  straight.qsmtMedian = 3e-14;
+  rb::PlannerSummary alsoStraight = straight;
+  alsoStraight.name = "also-straight";
+  alsoStraight.qsmtMedian = 5e-14;
+  rb::PlannerSummary bent = straight;
+  bent.name = "bent";
+  bent.qsmtMedian = 0.02;
+  std::ostringstream out;
+  rb::printResultTable(out, "title", {straight, alsoStraight, bent});
+  std::istringstream lines(out.str());
+  std::string line;
+  std::map<std::string, std::vector<std::string>> columns;
+  while (std::getline(lines, line)) {
+    std::istringstream words(line);
+    std::vector<std::string> row{std::istream_iterator<std::string>(words), std::istream_iterator<std::string>()};
+    if (!row.empty()) columns[row[0]] = row;
+  }
+  // name, Time, Length, q_smt: the planners have no time, so Time reads "-".
+  EXPECT_EQ(columns.at("straight")[3], "1.00*");
+  EXPECT_EQ(columns.at("also-straight")[3], "1.00*");
+  EXPECT_EQ(columns.at("bent")[3], "inf");
 }
 
 TEST(BenchPathFile, RoundTripsExactly) {

@@ -19,6 +19,9 @@ std::optional<double> bestOf(const std::vector<PlannerSummary>& planners, const 
   return best;
 }
 
+/// A q_smt at most this fraction of the path's length is a straight line's, rounding left in it.
+constexpr double kStraightLineQsmt = 1e-9;
+
 std::string format(const char* pattern, double value) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, pattern, value);
@@ -48,7 +51,12 @@ std::string pad(const std::string& text, std::size_t width, bool left = false) {
 void printResultTable(std::ostream& out, const std::string& title, const std::vector<PlannerSummary>& planners) {
   const Metric time = [](const PlannerSummary& s) { return s.timeMedian; };
   const Metric length = [](const PlannerSummary& s) { return s.lengthMedian; };
-  const Metric qsmt = [](const PlannerSummary& s) { return s.qsmtMedian; };
+  // Normalised as 0 when straight, so that rounding (1e-13 of a straight path) does not make the best
+  // of the column and every other planner's ratio to it a figure like 4e11.
+  const Metric qsmt = [](const PlannerSummary& s) -> std::optional<double> {
+    if (!s.qsmtMedian || !s.lengthMedian) return s.qsmtMedian;
+    return *s.qsmtMedian <= kStraightLineQsmt * *s.lengthMedian ? 0.0 : *s.qsmtMedian;
+  };
   const Metric checks = [](const PlannerSummary& s) { return s.ccMedian; };
   const auto bestTime = bestOf(planners, time);
   const auto bestLength = bestOf(planners, length);

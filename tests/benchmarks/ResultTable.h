@@ -13,7 +13,8 @@ namespace rmpd::bench {
  * beside them the raw medians (time over every run, an unsolved one at the limit; the path's metrics
  * over solved runs), where the time went (the median time to the planner's first solution and of
  * post-processing), the slowest run, the checks post-processing made, and the median of each path's
- * minimum clearance. A metric without a value shows '-'. */
+ * minimum clearance. A metric without a value shows '-'. A q_smt of rounding size (a straight line's) is
+ * normalised as 0: every planner with a straight path reads 1.00*, every other inf. */
 void printResultTable(std::ostream& out, const std::string& title, const std::vector<PlannerSummary>& planners);
 
 }  // namespace rmpd::bench
