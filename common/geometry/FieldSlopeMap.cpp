@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <stdexcept>
 
 namespace rmpd {
@@ -65,6 +66,7 @@ FieldSlopeMap::FieldSlopeMap(const std::vector<std::int16_t>& values, const Eige
 }
 
 double FieldSlopeMap::over(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) const {
+  if (!lo.allFinite() || !hi.allFinite()) return std::numeric_limits<double>::infinity();
   int first[3];
   int last[3];
   bool beyond = false;

@@ -28,7 +28,8 @@ class FieldSlopeMap {
 
   /** An upper bound on the gradient's norm over the grid-coordinate box [lo, hi] (cells from the
    * origin) clamped to the grid; 1 more when the box reaches past the grid, where the field clamps
-   * and adds the distance to its box (which changes by at most the distance moved). */
+   * and adds the distance to its box (which changes by at most the distance moved). Infinity for a
+   * box that is not finite. */
   double over(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) const;
 
  private:

@@ -64,11 +64,12 @@ class SignedDistanceField {
   double largestPenetration(const Eigen::Isometry3d& pose, const std::vector<Eigen::Vector3d>& points,
                             double ceiling, std::size_t& deepest) const;
 
-  /** The same value as largestPenetration(pose, cover.points(), ceiling, deepest), with fewer reads:
+  /** largestPenetration(pose, cover.points(), ceiling, deepest) with fewer reads, under its contract
+   * (the exact value whenever that is at most `ceiling`; above it, the point found first may differ):
    * after points()[deepest] and the balls' centers, a ball's other points are read only when its
    * center's depth plus the most the field can change over the ball's radius (slopeBound) exceeds the
    * deepest depth read so far, balls in the order of that bound, deepest first. `deepest` indexes
-   * cover.points(). */
+   * cover.points(); `pose` must be rigid, as a robot's is (the balls' radii are measured in its frame). */
   double largestPenetration(const Eigen::Isometry3d& pose, const PointCover& cover, double ceiling,
                             std::size_t& deepest) const;
 

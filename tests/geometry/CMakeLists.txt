@@ -2,6 +2,7 @@ add_executable(test_geometry
   BoundedClearanceTest.cpp
   ClearanceOracleTest.cpp
   FarthestPointOrderTest.cpp
+  FieldSlopeMapTest.cpp
   MeshLoaderTest.cpp
   MeshSceneTest.cpp
   PointCoverTest.cpp
