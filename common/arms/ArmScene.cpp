@@ -18,7 +18,6 @@
 #include "common/arms/ArmMeshes.h"
 #include "common/arms/JointSpace.h"
 #include "common/arms/PoseGoal.h"
-#include "common/geometry/FarthestPointOrder.h"
 
 namespace ob = ompl::base;
 
@@ -158,7 +157,8 @@ ArmScene::ArmScene(std::shared_ptr<const ArmModel> arm, const TriangleMesh& envi
       linkRadii_[l] = std::max(linkRadii_[l], shape.origin.translation().norm() + shapeRadius(*shape.geometry));
       for (const Eigen::Vector3d& p : surfacePoints(*shape.geometry, spacing)) points.push_back(shape.origin * p);
     }
-    linkPoints_[l] = PointCover(std::move(points), kLeadingRobotPoints);
+    const std::size_t centers = coverCenters(points.size());
+    linkPoints_[l] = PointCover(std::move(points), centers);
     if (!hulls[l].empty()) linkHulls_[l] = makeBvhModel(hulls[l]);
   }
   computeSweepRadii();

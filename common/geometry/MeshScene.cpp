@@ -8,7 +8,6 @@
 #include <limits>
 #include <stdexcept>
 
-#include "common/geometry/FarthestPointOrder.h"
 #include "common/geometry/RigidPose.h"
 #include "common/geometry/SurfaceSampler.h"
 
@@ -86,7 +85,8 @@ MeshScene::MeshScene(SpaceKind space, const TriangleMesh& environment, const std
     }
   }
   SurfaceSamples samples = sampleSurface(body, options.robotPoints);
-  cover_ = PointCover(std::move(samples.points), kLeadingRobotPoints);
+  const std::size_t centers = coverCenters(samples.points.size());
+  cover_ = PointCover(std::move(samples.points), centers);
   // A sheet's skin in proportion to the points' spacing: a robot surface that crosses a sheet has
   // points on both sides, the nearest of them within about a spacing of the sheet.
   field_ = std::make_unique<const SignedDistanceField>(environment, lo, hi, options.fieldNodes,

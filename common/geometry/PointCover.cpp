@@ -39,4 +39,9 @@ PointCover::PointCover(std::vector<Eigen::Vector3d> points, std::size_t centers)
   }
 }
 
+std::size_t coverCenters(std::size_t points) {
+  constexpr std::size_t kPointsPerBall = 15;
+  return std::min(kLeadingRobotPoints, std::max<std::size_t>(1, points / kPointsPerBall));
+}
+
 }  // namespace rmpd

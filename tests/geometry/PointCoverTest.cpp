@@ -74,4 +74,10 @@ TEST(PointCover, FewerPointsThanCentersAreAllCenters) {
   EXPECT_TRUE(rmpd::PointCover({}, 64).empty());
 }
 
+TEST(PointCover, ScenesCoverWithAtMost64CentersAndAtLeast15PointsABall) {
+  EXPECT_EQ(rmpd::coverCenters(1000), 64u);
+  EXPECT_EQ(rmpd::coverCenters(90), 6u);
+  EXPECT_EQ(rmpd::coverCenters(7), 1u);
+}
+
 }  // namespace
