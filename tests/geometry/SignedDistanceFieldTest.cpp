@@ -25,6 +25,27 @@ TriangleMesh reversed(const TriangleMesh& mesh) {
   return r;
 }
 
+/// A pose about `center`, up to `spread` off it along each axis, turned by up to 3 rad.
+Eigen::Isometry3d randomPose(std::mt19937& rng, const V& center, const V& spread) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = center + spread.cwiseProduct(V(unit(rng), unit(rng), unit(rng)));
+  pose.linear() = Eigen::AngleAxisd(3.0 * unit(rng), V(unit(rng), unit(rng), 1.0).normalized()).toRotationMatrix();
+  return pose;
+}
+
+/// largestPenetration's contract under a ceiling: exact up to it; above it, past the ceiling and no
+/// larger than the exact value. Counts in `cut` the answers that stopped below the exact one.
+void expectCeilingContract(double bounded, double exact, double ceiling, int trial, int& cut) {
+  if (exact <= ceiling) {
+    EXPECT_EQ(bounded, exact) << trial;
+    return;
+  }
+  EXPECT_GT(bounded, ceiling) << trial;
+  EXPECT_LE(bounded, exact) << trial;
+  cut += bounded < exact ? 1 : 0;
+}
+
 TEST(SignedDistanceFieldTest, CubeInsideNegativeOutsidePositive) {
   const SignedDistanceField f(unitCube(), V(-1, -1, -1), V(2, 2, 2), 200000);
   const double h = f.cellSize();
@@ -123,21 +144,12 @@ TEST(SignedDistanceFieldTest, LargestPenetrationWithACeilingIsExactUpToItAndABou
   for (int i = 0; i < 200; ++i) points.push_back(0.4 * V(unit(rng), unit(rng), unit(rng)));
   int cut = 0;
   for (int trial = 0; trial < 2000; ++trial) {
-    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    pose.translation() = V(0.5, 0.5, 0.5) + 0.9 * V(unit(rng), unit(rng), unit(rng));
-    pose.linear() =
-        Eigen::AngleAxisd(3.0 * unit(rng), V(unit(rng), unit(rng), 1.0).normalized()).toRotationMatrix();
+    const Eigen::Isometry3d pose = randomPose(rng, V(0.5, 0.5, 0.5), V(0.9, 0.9, 0.9));
     const double exact = f.largestPenetration(pose, points);
     const double ceiling = exact + 0.2 * unit(rng);
     std::size_t deepest = static_cast<std::size_t>(trial) % (points.size() + 3);  // some out of range
     const double bounded = f.largestPenetration(pose, points, ceiling, deepest);
-    if (exact <= ceiling) {
-      EXPECT_EQ(bounded, exact) << trial;
-    } else {
-      EXPECT_GT(bounded, ceiling) << trial;
-      EXPECT_LE(bounded, exact) << trial;
-      cut += bounded < exact ? 1 : 0;
-    }
+    expectCeilingContract(bounded, exact, ceiling, trial, cut);
     ASSERT_LT(deepest, points.size());
     EXPECT_NEAR(-f.distance(pose * points[deepest]), bounded, 1e-9) << "deepest names the point that gave it";
   }
@@ -191,23 +203,14 @@ TEST(SignedDistanceFieldTest, ReadingACoverGivesTheValueOfReadingEveryPoint) {
   std::size_t deepest = 0;
   int cut = 0;
   for (int trial = 0; trial < 4000; ++trial) {
-    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    pose.translation() = V(1.25, 0.5, 0.5) + V(2.0 * unit(rng), 1.0 * unit(rng), 1.0 * unit(rng));
-    pose.linear() =
-        Eigen::AngleAxisd(3.0 * unit(rng), V(unit(rng), unit(rng), 1.0).normalized()).toRotationMatrix();
+    const Eigen::Isometry3d pose = randomPose(rng, V(1.25, 0.5, 0.5), V(2.0, 1.0, 1.0));
     const double exact = f.largestPenetration(pose, points);
     ASSERT_EQ(f.largestPenetration(pose, cover, std::numeric_limits<double>::infinity(), deepest), exact) << trial;
     ASSERT_NEAR(-f.distance(pose * cover.points()[deepest]), exact, 1e-9) << "deepest names the point that gave it";
     const double ceiling = exact + 0.2 * unit(rng);
     deepest = static_cast<std::size_t>(trial) % (points.size() + 3);  // some out of range
     const double bounded = f.largestPenetration(pose, cover, ceiling, deepest);
-    if (exact <= ceiling) {
-      ASSERT_EQ(bounded, exact) << trial;
-    } else {
-      ASSERT_GT(bounded, ceiling) << trial;
-      ASSERT_LE(bounded, exact) << trial;
-      cut += bounded < exact ? 1 : 0;
-    }
+    expectCeilingContract(bounded, exact, ceiling, trial, cut);
   }
   EXPECT_GT(cut, 100) << "some queries must actually stop early";
 }
