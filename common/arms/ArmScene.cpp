@@ -157,8 +157,7 @@ ArmScene::ArmScene(std::shared_ptr<const ArmModel> arm, const TriangleMesh& envi
       linkRadii_[l] = std::max(linkRadii_[l], shape.origin.translation().norm() + shapeRadius(*shape.geometry));
       for (const Eigen::Vector3d& p : surfacePoints(*shape.geometry, spacing)) points.push_back(shape.origin * p);
     }
-    const std::size_t centers = coverCenters(points.size());
-    linkPoints_[l] = PointCover(std::move(points), centers);
+    linkPoints_[l] = PointCover(std::move(points));
     if (!hulls[l].empty()) linkHulls_[l] = makeBvhModel(hulls[l]);
   }
   computeSweepRadii();

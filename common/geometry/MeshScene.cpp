@@ -85,8 +85,7 @@ MeshScene::MeshScene(SpaceKind space, const TriangleMesh& environment, const std
     }
   }
   SurfaceSamples samples = sampleSurface(body, options.robotPoints);
-  const std::size_t centers = coverCenters(samples.points.size());
-  cover_ = PointCover(std::move(samples.points), centers);
+  cover_ = PointCover(std::move(samples.points));
   // A sheet's skin in proportion to the points' spacing: a robot surface that crosses a sheet has
   // points on both sides, the nearest of them within about a spacing of the sheet.
   field_ = std::make_unique<const SignedDistanceField>(environment, lo, hi, options.fieldNodes,

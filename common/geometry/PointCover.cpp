@@ -7,7 +7,16 @@
 
 namespace rmpd {
 
+PointCover::PointCover(std::vector<Eigen::Vector3d> points) {
+  const std::size_t centers = coverCenters(points.size());
+  build(std::move(points), centers);
+}
+
 PointCover::PointCover(std::vector<Eigen::Vector3d> points, std::size_t centers) {
+  build(std::move(points), centers);
+}
+
+void PointCover::build(std::vector<Eigen::Vector3d> points, std::size_t centers) {
   centers = std::min(centers, points.size());
   moveFarthestFirst(points, centers);
   // ball[i]: the center nearest points[i], for each point after the centers (ties to the lower index).

@@ -25,6 +25,8 @@ class PointCover {
   };
 
   PointCover() = default;
+  /** Groups `points` around coverCenters(points.size()) centers, as the scenes do. */
+  explicit PointCover(std::vector<Eigen::Vector3d> points);
   /** Groups `points` around min(centers, points.size()) centers. O(centers * points.size()). */
   PointCover(std::vector<Eigen::Vector3d> points, std::size_t centers);
 
@@ -35,6 +37,8 @@ class PointCover {
   bool empty() const { return points_.empty(); }
 
  private:
+  void build(std::vector<Eigen::Vector3d> points, std::size_t centers);
+
   std::vector<Eigen::Vector3d> points_;
   std::vector<Ball> balls_;
 };

@@ -78,6 +78,7 @@ TEST(PointCover, ScenesCoverWithAtMost64CentersAndAtLeast15PointsABall) {
   EXPECT_EQ(rmpd::coverCenters(1000), 64u);
   EXPECT_EQ(rmpd::coverCenters(90), 6u);
   EXPECT_EQ(rmpd::coverCenters(7), 1u);
+  EXPECT_EQ(rmpd::PointCover(randomPoints(90, 4)).balls().size(), 6u);
 }
 
 }  // namespace
