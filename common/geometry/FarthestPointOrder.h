@@ -16,8 +16,4 @@ namespace rmpd {
  * original index); O(count n). */
 void moveFarthestFirst(std::vector<Eigen::Vector3d>& points, std::size_t count);
 
-/// How many points the scenes' covers lead with at most (PointCover's centers): enough to cover a
-/// robot at an eighth of its size, few enough that a query's first reads stay cheap.
-constexpr std::size_t kLeadingRobotPoints = 64;
-
 }  // namespace rmpd

@@ -49,8 +49,11 @@ void PointCover::build(std::vector<Eigen::Vector3d> points, std::size_t centers)
 }
 
 std::size_t coverCenters(std::size_t points) {
+  // Enough centers to cover a robot at an eighth of its size, few enough that a query's first reads
+  // stay cheap; and a ball's bound costs about what reading a few of its points does.
+  constexpr std::size_t kMostCenters = 64;
   constexpr std::size_t kPointsPerBall = 15;
-  return std::min(kLeadingRobotPoints, std::max<std::size_t>(1, points / kPointsPerBall));
+  return std::min(kMostCenters, std::max<std::size_t>(1, points / kPointsPerBall));
 }
 
 }  // namespace rmpd

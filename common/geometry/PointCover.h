@@ -43,9 +43,8 @@ class PointCover {
   std::vector<Ball> balls_;
 };
 
-/** How many centers the scenes cover `points` points with: kLeadingRobotPoints (64), but at least 15
- * points a ball, since a ball's bound costs about what reading a few of its points costs (an arm's
- * link holds 40-190 points, a rigid robot 1,000). */
+/** How many centers the scenes cover `points` points with: 64, but at least 15 points a ball (an
+ * arm's link holds 40-190 points, a rigid robot 1,000). */
 std::size_t coverCenters(std::size_t points);
 
 }  // namespace rmpd

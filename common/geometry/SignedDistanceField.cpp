@@ -544,11 +544,10 @@ double SignedDistanceField::largestPenetration(const Eigen::Isometry3d& pose, co
     const double depth = k == first ? firstDepth : readAt(k, g);
     const PointCover::Ball& ball = balls[k];
     if (ball.begin == ball.end) continue;
-    const Eigen::Vector3d reach = Eigen::Vector3d::Constant(ball.radius / cell_);
     // The slack covers the rounding of the reads, far below the field's 64th of a cell. A bound that
     // is not a number (a pose too far out to transform) reads the ball.
-    const double bound = depth + slopes_.over(g - reach, g + reach) * ball.radius * (1.0 + 1e-9) +
-                         1e-9 * (cell_ + std::abs(depth));
+    const double bound =
+        depth + slopeAroundGrid(g, ball.radius) * ball.radius * (1.0 + 1e-9) + 1e-9 * (cell_ + std::abs(depth));
     open.emplace_back(std::isnan(bound) ? std::numeric_limits<double>::infinity() : bound, k);
   }
   std::sort(open.begin(), open.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
@@ -562,7 +561,10 @@ double SignedDistanceField::largestPenetration(const Eigen::Isometry3d& pose, co
 }
 
 double SignedDistanceField::slopeBound(const Eigen::Vector3d& center, double radius) const {
-  const Eigen::Vector3d g = (center - origin_) / cell_;
+  return slopeAroundGrid((center - origin_) / cell_, radius);
+}
+
+double SignedDistanceField::slopeAroundGrid(const Eigen::Vector3d& g, double radius) const {
   const Eigen::Vector3d reach = Eigen::Vector3d::Constant(radius / cell_);
   return slopes_.over(g - reach, g + reach);
 }

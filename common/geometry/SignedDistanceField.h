@@ -88,6 +88,8 @@ class SignedDistanceField {
  private:
   /// The interpolated value at `g`, in grid coordinates (cells from the origin).
   double atGrid(const Eigen::Vector3d& g) const;
+  /// slopeBound() about `g`, in grid coordinates, for a world `radius`.
+  double slopeAroundGrid(const Eigen::Vector3d& g, double radius) const;
 
   std::size_t index(int x, int y, int z) const {
     return (static_cast<std::size_t>(z) * dims_.y() + static_cast<std::size_t>(y)) * dims_.x() +
