@@ -11,6 +11,7 @@ add_library(rmpd_geometry
   PointCover.cpp
   RigidPose.cpp
   SignedDistanceField.cpp
+  SurfaceCoverage.cpp
   SurfaceSampler.cpp
   TriangleDistance.cpp
 )

@@ -5,10 +5,12 @@
 #include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
 #include "common/geometry/RigidPose.h"
+#include "common/geometry/SurfaceCoverage.h"
 #include "common/geometry/SurfaceSampler.h"
 
 namespace rmpd {
@@ -42,8 +44,10 @@ MeshScene::MeshScene(SpaceKind space, const TriangleMesh& environment, const std
   environment_ = makeBvhModel(environment);
   robot_ = makeBvhModel(body);
 
-  Eigen::Vector3d robotLo = body.boundsMin();
-  Eigen::Vector3d robotHi = body.boundsMax();
+  const Eigen::Vector3d robotLo = body.boundsMin();
+  const Eigen::Vector3d robotHi = body.boundsMax();
+  robotBoxCenter_ = 0.5 * (robotLo + robotHi);
+  robotBoxHalf_ = 0.5 * (robotHi - robotLo);
   for (const auto& v : body.vertices) {
     radius_ = std::max(radius_, v.norm());
     planarRadius_ = std::max(planarRadius_, v.head<2>().norm());
@@ -85,11 +89,15 @@ MeshScene::MeshScene(SpaceKind space, const TriangleMesh& environment, const std
     }
   }
   SurfaceSamples samples = sampleSurface(body, options.robotPoints);
+  // A 64th of the spacing: the radius is overestimated by at most that, and computed in milliseconds.
+  coverageRadius_ = surfaceCoverageRadius(body, samples.points, std::max(samples.spacing, 1e-9 * radius_) / 64.0);
   cover_ = PointCover(std::move(samples.points));
   // A sheet's skin in proportion to the points' spacing: a robot surface that crosses a sheet has
   // points on both sides, the nearest of them within about a spacing of the sheet.
   field_ = std::make_unique<const SignedDistanceField>(environment, lo, hi, options.fieldNodes,
                                                        options.sheetSkin * samples.spacing);
+  for (int a = 0; a < 3; ++a)
+    fieldHoldsEnvironmentAlong_[a] = envLo[a] >= field_->origin()[a] && envHi[a] <= field_->upperCorner()[a];
 }
 
 bool MeshScene::isCollisionFree(const ompl::base::State* state) const {
@@ -105,6 +113,31 @@ double MeshScene::signedClearanceUpTo(const ompl::base::State* state, double cei
 }
 
 bool MeshScene::isCollisionFree(const Eigen::Isometry3d& pose) const {
+  return fieldProvesClearance(pose, 0.0) || isCollisionFreeByFcl(pose);
+}
+
+bool MeshScene::fieldProvesClearance(const Eigen::Isometry3d& pose, double clearance) const {
+  if (!pose.matrix().allFinite()) return false;
+  // A contact lies on the environment and on the robot: along each axis within the one or the other's
+  // box (the robot's, posed: the box about its box's posed center).
+  const Eigen::Vector3d center = pose * robotBoxCenter_;
+  const Eigen::Vector3d half = pose.linear().cwiseAbs() * robotBoxHalf_;
+  for (int a = 0; a < 3; ++a)
+    if (!fieldHoldsEnvironmentAlong_[a] &&
+        !(center[a] - half[a] >= field_->origin()[a] && center[a] + half[a] <= field_->upperCorner()[a]))
+      return false;
+  // Keyed by the scene's address, as distanceUpTo()'s pair: a later scene at the same address only
+  // starts at another point.
+  struct ShortPoint {
+    const MeshScene* scene = nullptr;
+    std::size_t index = 0;
+  };
+  thread_local ShortPoint last;
+  if (last.scene != this) last = {this, 0};
+  return field_->provesClearance(pose, cover_, coverageRadius_, clearance, last.index);
+}
+
+bool MeshScene::isCollisionFreeByFcl(const Eigen::Isometry3d& pose) const {
   if (!pose.matrix().allFinite()) return false;  // no such pose; FCL is not to see it
   const fcl::CollisionRequestd request;          // one contact is enough to know
   fcl::CollisionResultd result;
@@ -127,6 +160,7 @@ Eigen::Vector3d MeshScene::robotPoint(const ompl::base::State* state) const {
 
 double MeshScene::distanceUpTo(const Eigen::Isometry3d& pose, double cap) const {
   if (!pose.matrix().allFinite() || !(cap > 0.0)) return 0.0;
+  if (std::isfinite(cap) && fieldProvesClearance(pose, cap)) return cap;
   // The closest pair of this thread's last query that found one. Keyed by the scene's address only: a
   // later scene at the same address gets a pair of its own triangles (the indices are checked), which
   // is still a true distance, only a worse start.

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <array>
 #include <cstddef>
 #include <memory>
 #include <vector>
@@ -30,7 +31,8 @@ struct MeshSceneOptions {
  *
  * isCollisionFree() is FCL's exact triangle-intersection test of the robot's and the environment's
  * OBBRSS BVHs, as in OMPL.app (a robot wholly inside a closed obstacle without touching its surface
- * therefore counts as free, as there).
+ * therefore counts as free, as there), unless the signed distance field proves the pose free first
+ * (fieldProvesClearance()): what FCL would answer then, at the cost of a few dozen field reads.
  *
  * signedClearance() is constant-time: the environment's signed distance field (built once) read at
  * a fixed set of points on the robot's surface; f_clr = max over the points of -sdf(point), so it is
@@ -39,7 +41,8 @@ struct MeshSceneOptions {
  * ball (PointCover), skipping the balls that cannot hold the one that decides it.
  *
  * It is also its own ClearanceOracle: distanceUpTo() is FCL's exact distance between the same two
- * BVHs, cut off at the cap (see there), and sweepBound() the largest distance a robot vertex can
+ * BVHs, cut off at the cap (see there; the cap itself when the field proves that much), and
+ * sweepBound() the largest distance a robot vertex can
  * travel along a motion as OMPL interpolates SE2 and SE3 (see RigidPose.h).
  *
  * Thread safe: everything is built in the constructor and read-only afterwards; each FCL query uses
@@ -80,6 +83,17 @@ class MeshScene : public Scene, public ClearanceOracle {
    * queries of a proof are at nearby poses, whose closest pair is usually the same or next to it). */
   double distanceUpTo(const Eigen::Isometry3d& pose, double cap) const;
 
+  /** FCL's check alone, without the field's proof: what isCollisionFree() must agree with. */
+  bool isCollisionFreeByFcl(const Eigen::Isometry3d& pose) const;
+  /** True only when the field proves the robot at `pose` more than `clearance` from the environment:
+   * every point of the robot's surface lies within coverageRadius() of one of its points, so the
+   * field's readings there, less their error bound and that radius, bound the distance
+   * (SignedDistanceField::provesClearance). The field's box must hold every contact: along each axis,
+   * it holds the environment's extent or that of the robot's bounding box at `pose`. */
+  bool fieldProvesClearance(const Eigen::Isometry3d& pose, double clearance) const;
+  /// The largest distance of a point of the robot's surface from the nearest of robotPoints().
+  double coverageRadius() const { return coverageRadius_; }
+
   SpaceKind space() const { return space_; }
   const SignedDistanceField& field() const { return *field_; }
   /// The robot-frame points signedClearance() reads the field at, a covering few first (see PointCover).
@@ -102,6 +116,11 @@ class MeshScene : public Scene, public ClearanceOracle {
   PointCover cover_;
   double radius_ = 0.0;
   double planarRadius_ = 0.0;
+  double coverageRadius_ = 0.0;
+  Eigen::Vector3d robotBoxCenter_ = Eigen::Vector3d::Zero();  ///< the robot's box in its frame
+  Eigen::Vector3d robotBoxHalf_ = Eigen::Vector3d::Zero();
+  /// Per axis, whether the field's box holds the environment's extent along it.
+  std::array<bool, 3> fieldHoldsEnvironmentAlong_{};
 };
 
 }  // namespace rmpd

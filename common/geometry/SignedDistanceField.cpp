@@ -560,6 +560,58 @@ double SignedDistanceField::largestPenetration(const Eigen::Isometry3d& pose, co
   return worst;
 }
 
+double SignedDistanceField::readingError() const {
+  // A far node q at distance d from its nearest surface point s: the node nearest the point z of
+  // segment qs at rho from s is within half a diagonal of z, so at most rho + halfDiagonal from the
+  // surface, a band node when that is within the band; q's nearest band node is then at most
+  // d - rho + halfDiagonal away, and q's value (that distance plus the band node's, at most the band)
+  // at most d + farField.
+  const double halfDiagonal = 0.5 * std::sqrt(3.0);
+  const double rho = kBandCells - halfDiagonal - 1.0 / 128.0;  // a little inside the band, for rounding
+  const double farField = halfDiagonal - rho + kBandCells;
+  const double interpolation = halfDiagonal;  // sum of w_i |p - n_i| over a cell's corners
+  const double rounding = 1.0 / 128.0;                // half the 64th of a cell the values are stored in
+  const double storage = 1.0 / 64.0;                  // float distances, the weld's 1e-9 of the mesh
+  return (farField + interpolation + rounding + storage) * cell_;
+}
+
+bool SignedDistanceField::provesClearance(const Eigen::Isometry3d& pose, const PointCover& cover, double spread,
+                                          double clearance, std::size_t& hint) const {
+  const std::vector<Eigen::Vector3d>& points = cover.points();
+  if (points.empty() || !pose.matrix().allFinite() || !(spread >= 0.0) || !(clearance >= 0.0)) return false;
+  const Eigen::Matrix3d r = pose.linear() / cell_;
+  const Eigen::Vector3d t = (pose.translation() - origin_) / cell_;
+  // A point x within `spread` of a read point p is at least d(p) - spread from the surface (the distance
+  // is 1-Lipschitz); for a ball's points, at least that less the ball's radius from its center. Beyond
+  // the grid, d(p) is at least d at p's nearest point of the grid's box (the box holds the surface it
+  // bounds, and projecting onto it brings no point closer to that surface), and at least p's distance
+  // to the box; in the grid, d(p) >= reading - readingError().
+  const double error = readingError();
+  const double need = clearance + spread;
+  const auto clears = [&](const Eigen::Vector3d& g, double more) {
+    if (!g.allFinite()) return false;
+    double outside2 = 0.0;
+    const double atBox = interpolateClamped(g, outside2) - error;
+    return std::max(atBox, std::sqrt(outside2) * cell_) > need + more;
+  };
+  if (hint < points.size() && !clears(r * points[hint] + t, 0.0)) return false;
+  const std::vector<PointCover::Ball>& balls = cover.balls();
+  for (std::size_t k = 0; k < balls.size(); ++k) {
+    const Eigen::Vector3d g = r * points[k] + t;
+    if (clears(g, balls[k].radius)) continue;
+    if (!clears(g, 0.0)) {
+      hint = k;
+      return false;
+    }
+    for (std::size_t i = balls[k].begin; i < balls[k].end; ++i)
+      if (!clears(r * points[i] + t, 0.0)) {
+        hint = i;
+        return false;
+      }
+  }
+  return true;
+}
+
 double SignedDistanceField::slopeBound(const Eigen::Vector3d& center, double radius) const {
   return slopeAroundGrid((center - origin_) / cell_, radius);
 }
@@ -572,6 +624,11 @@ double SignedDistanceField::slopeAroundGrid(const Eigen::Vector3d& g, double rad
 double SignedDistanceField::atGrid(const Eigen::Vector3d& g) const {
   if (!g.allFinite()) return std::numeric_limits<double>::quiet_NaN();
   double outside2 = 0.0;
+  const double value = interpolateClamped(g, outside2);
+  return outside2 > 0.0 ? value + std::sqrt(outside2) * cell_ : value;
+}
+
+double SignedDistanceField::interpolateClamped(const Eigen::Vector3d& g, double& outside2) const {
   int i[3];
   double f[3];
   for (int a = 0; a < 3; ++a) {
@@ -596,8 +653,7 @@ double SignedDistanceField::atGrid(const Eigen::Vector3d& g) const {
   const double c11 = c[sz + sy] + f[0] * (c[sz + sy + 1] - c[sz + sy]);
   const double c0 = c00 + f[1] * (c10 - c00);
   const double c1 = c01 + f[1] * (c11 - c01);
-  const double value = (c0 + f[2] * (c1 - c0)) * quantum_;
-  return outside2 > 0.0 ? value + std::sqrt(outside2) * cell_ : value;
+  return (c0 + f[2] * (c1 - c0)) * quantum_;
 }
 
 }  // namespace rmpd

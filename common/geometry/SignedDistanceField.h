@@ -73,12 +73,31 @@ class SignedDistanceField {
   double largestPenetration(const Eigen::Isometry3d& pose, const PointCover& cover, double ceiling,
                             std::size_t& deepest) const;
 
+  /** How much distance(p) can exceed the distance from a point p of the grid to the nearest point of the
+   * mesh's surface inside the grid, in world units (2.63 cells): the far field's overestimate (at most a
+   * cell's diagonal, see the definition), the interpolation between nodes (at most half a cell's diagonal,
+   * as the distance is 1-Lipschitz), the 16-bit rounding and the float storage of the steps. Nothing
+   * raises it further: inside, sheets and the skin only lower the field. */
+  double readingError() const;
+
+  /** True only when every point within `spread` of a point of `cover`, posed, is more than `clearance`
+   * from the mesh's surface inside the grid, as the readings prove (readingError()): a ball's center
+   * alone when its reading clears the ball's radius as well, else each of the ball's points. A point
+   * beyond the grid is read at the grid's nearest point. False as soon as a reading it needs falls
+   * short. Reads points()[hint] first (any index; one out of range reads none first) and leaves `hint`
+   * at the point that fell short, so that a caller asking about nearby poses in turn meets it at once.
+   * `pose` must be rigid. */
+  bool provesClearance(const Eigen::Isometry3d& pose, const PointCover& cover, double spread, double clearance,
+                       std::size_t& hint) const;
+
   /** An upper bound on |distance(a) - distance(b)| / |a - b| for any a and b within `radius` of
    * `center` (a finite point): the steepest the interpolated field gets there (FieldSlopeMap). */
   double slopeBound(const Eigen::Vector3d& center, double radius) const;
 
   double cellSize() const { return cell_; }
   const Eigen::Vector3d& origin() const { return origin_; }
+  /// The grid's last node: with origin(), the box the field's readings bound distances in.
+  Eigen::Vector3d upperCorner() const { return origin_ + cell_ * (dims_.array() - 1).cast<double>().matrix(); }
   const Eigen::Vector3i& dimensions() const { return dims_; }
   std::size_t nodeCount() const { return values_.size(); }
   std::size_t memoryBytes() const { return values_.size() * sizeof(values_[0]); }
@@ -88,6 +107,9 @@ class SignedDistanceField {
  private:
   /// The interpolated value at `g`, in grid coordinates (cells from the origin).
   double atGrid(const Eigen::Vector3d& g) const;
+  /// The interpolated value at `g` (finite, in grid coordinates) clamped to the grid; the squared
+  /// distance (in cells) from `g` to the grid's box in `outside2`.
+  double interpolateClamped(const Eigen::Vector3d& g, double& outside2) const;
   /// slopeBound() about `g`, in grid coordinates, for a world `radius`.
   double slopeAroundGrid(const Eigen::Vector3d& g, double radius) const;
 

@@ -8,6 +8,7 @@ add_executable(test_geometry
   PointCoverTest.cpp
   SignAgreementTest.cpp
   SignedDistanceFieldTest.cpp
+  SurfaceCoverageTest.cpp
   TriangleDistanceTest.cpp
 )
 target_link_libraries(test_geometry PRIVATE rmpd::geometry rmpd::problems Threads::Threads GTest::gtest_main rmpd_warnings)

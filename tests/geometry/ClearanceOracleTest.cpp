@@ -84,7 +84,7 @@ TEST_P(ClearanceOracle, NeverCallsACollidingStateFreeAndIsExactBelowItsCap) {
     ASSERT_LE(bound, cap);
     if (bound > 0.0) {
       ++provedFree;
-      if (!scene->isCollisionFree(state)) ++wrong;
+      if (!scene->isCollisionFreeByFcl(rmpd::poseFromState(scene->space(), state))) ++wrong;
     }
     if (i < kExactComparisons) {
       const double exact = scene->distanceUpTo(state, std::numeric_limits<double>::infinity());
@@ -100,6 +100,47 @@ TEST_P(ClearanceOracle, NeverCallsACollidingStateFreeAndIsExactBelowItsCap) {
   EXPECT_EQ(inexact, 0) << "the capped distance differs from the exact one below the cap";
   EXPECT_GT(provedFree, 0);
   EXPECT_GT(nearContact, kStates / kNearContactEvery / 20) << "too few states next to contact to say anything";
+}
+
+TEST_P(ClearanceOracle, FieldProofNeverCallsACollidingStateFreeNorOverstatesTheDistance) {
+  const auto problem = rmpd::buildProblem(rmpd::loadScene(GetParam()));
+  const auto* scene = dynamic_cast<const rmpd::MeshScene*>(problem->scene().get());
+  ASSERT_NE(scene, nullptr);
+  const auto si = problem->makeSpaceInformation(80);
+  auto sampler = si->allocStateSampler();
+  ob::State* state = si->allocState();
+  ob::State* a = si->allocState();
+  ob::State* b = si->allocState();
+  ompl::RNG rng(8);
+  int provedFree = 0, fclFree = 0, nearContact = 0, wrongFree = 0, provedClear = 0, wrongClear = 0;
+  for (int i = 0; i < kStates; ++i) {
+    if (i % kNearContactEvery == 0 && sampleNearContact(*si, *scene, *sampler, state, a, b))
+      ++nearContact;
+    else
+      sampler->sampleUniform(state);
+    const auto pose = rmpd::poseFromState(scene->space(), state);
+    const bool free = scene->isCollisionFreeByFcl(pose);
+    fclFree += free ? 1 : 0;
+    if (scene->fieldProvesClearance(pose, 0.0)) {
+      ++provedFree;
+      wrongFree += free ? 0 : 1;
+    }
+    if (i < kExactComparisons) {
+      const double clearance = rng.uniformReal(0.0, 0.5) * scene->lengthScale();
+      if (scene->fieldProvesClearance(pose, clearance)) {
+        ++provedClear;
+        if (!(scene->distanceUpTo(pose, std::numeric_limits<double>::infinity()) > clearance)) ++wrongClear;
+      }
+    }
+  }
+  for (auto* s : {state, a, b}) si->freeState(s);
+  std::printf("[ field proof ] %s: %d states (%d next to contact), %d free by FCL, %d of them proved by the field "
+              "(%d proved but colliding); %d of %d proved a random clearance (%d wrongly)\n",
+              GetParam().c_str(), kStates, nearContact, fclFree, provedFree, wrongFree, provedClear,
+              kExactComparisons, wrongClear);
+  EXPECT_EQ(wrongFree, 0) << "the field proved colliding states free";
+  EXPECT_EQ(wrongClear, 0) << "the field proved a clearance FCL's exact distance does not have";
+  EXPECT_GT(provedFree, 0);
 }
 
 TEST_P(ClearanceOracle, SweepBoundCoversEveryVertexAlongInterpolatedMotions) {

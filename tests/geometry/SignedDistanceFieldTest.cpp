@@ -7,7 +7,10 @@
 #include <vector>
 
 #include "common/geometry/BoxMesh.h"
+#include "common/geometry/PointCover.h"
 #include "common/geometry/SignedDistanceField.h"
+#include "common/geometry/SurfaceSampler.h"
+#include "common/geometry/TriangleDistance.h"
 
 namespace {
 
@@ -213,6 +216,93 @@ TEST(SignedDistanceFieldTest, ReadingACoverGivesTheValueOfReadingEveryPoint) {
     expectCeilingContract(bounded, exact, ceiling, trial, cut);
   }
   EXPECT_GT(cut, 100) << "some queries must actually stop early";
+}
+
+/// The distance from `p` to the nearest triangle of `mesh`, by brute force.
+double exactDistance(const TriangleMesh& mesh, const V& p) {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const auto& t : mesh.triangles)
+    nearest = std::min(nearest,
+                       rmpd::distanceToTriangle(p, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]));
+  return nearest;
+}
+
+/// Disjoint random boxes in [0, 10]^3, at least 0.2 apart.
+TriangleMesh boxSoup(std::mt19937& rng, std::size_t count) {
+  std::uniform_real_distribution<double> pos(0.0, 9.0), size(0.3, 1.0);
+  std::vector<std::pair<V, V>> boxes;
+  TriangleMesh mesh;
+  while (boxes.size() < count) {
+    const V lo(pos(rng), pos(rng), pos(rng));
+    const V hi = lo + V(size(rng), size(rng), size(rng));
+    bool clear = true;
+    for (const auto& [a, b] : boxes)
+      if ((lo.array() < b.array() + 0.2).all() && (hi.array() + 0.2 > a.array()).all()) clear = false;
+    if (!clear) continue;
+    boxes.emplace_back(lo, hi);
+    mesh.append(rmpd::makeBox(lo, hi));
+  }
+  return mesh;
+}
+
+TEST(SignedDistanceFieldTest, ReadingNeverExceedsTheDistanceByMoreThanItsErrorBound) {
+  std::mt19937 rng(17);
+  TriangleMesh sheet;  // an open square: outside on both sides, given a skin
+  sheet.vertices = {{0, 0, 5}, {10, 0, 5.3}, {10, 10, 5}, {0, 10, 4.6}};
+  sheet.triangles = {{0, 1, 2}, {0, 2, 3}};
+  TriangleMesh room;  // a closed room's air reads outside
+  room.append(rmpd::makeBox(V(1, 1, 1), V(9, 9, 1.3)));
+  room.append(rmpd::makeBox(V(1, 1, 8.7), V(9, 9, 9)));
+  room.append(rmpd::makeBox(V(1, 1, 1.3), V(1.3, 9, 8.7)));
+  room.append(rmpd::makeBox(V(8.7, 1, 1.3), V(9, 9, 8.7)));
+  const std::vector<TriangleMesh> meshes = {boxSoup(rng, 12), sheet, room};
+  std::uniform_real_distribution<double> any(-1.0, 11.0);
+  for (std::size_t m = 0; m < meshes.size(); ++m) {
+    const SignedDistanceField f(meshes[m], V(-1, -1, -1), V(11, 11, 11), 300000, m == 1 ? 0.1 : 0.0);
+    double worstExcess = -std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 20000; ++i) {
+      const V p(any(rng), any(rng), any(rng));
+      const double excess = f.distance(p) - exactDistance(meshes[m], p);
+      worstExcess = std::max(worstExcess, excess);
+      ASSERT_LE(excess, f.readingError()) << "mesh " << m << " at " << p.transpose();
+    }
+    EXPECT_GT(worstExcess, 0.0) << "mesh " << m << ": the field should overstate somewhere";
+  }
+}
+
+TEST(SignedDistanceFieldTest, ProvesClearanceOnlyWhereEveryPointNearTheCoverIsThatFar) {
+  std::mt19937 rng(23);
+  const TriangleMesh obstacles = boxSoup(rng, 12);
+  const SignedDistanceField f(obstacles, V(-1, -1, -1), V(11, 11, 11), 300000);
+  TriangleMesh robot = rmpd::makeBox(V(-0.6, -0.1, -0.1), V(0.6, 0.1, 0.1));
+  robot.append(rmpd::makeBox(V(-0.1, 0.1, -0.1), V(0.1, 0.5, 0.1)));
+  const rmpd::PointCover cover(rmpd::sampleSurface(robot, 200).points);
+  const double spread = 0.05;
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), clearanceOf(0.0, 1.0);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::size_t hint = 0;
+  int proved = 0, refused = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const Eigen::Isometry3d pose = randomPose(rng, V(5, 5, 5), V(6, 6, 6));
+    const double clearance = trial % 2 == 0 ? 0.0 : clearanceOf(rng);
+    if (!f.provesClearance(pose, cover, spread, clearance, hint)) {
+      ++refused;
+      continue;
+    }
+    ++proved;
+    for (const V& p : cover.points()) {
+      const V offset(gauss(rng), gauss(rng), gauss(rng));
+      const V x = pose * p + spread * std::abs(unit(rng)) * offset.normalized();
+      ASSERT_GT(exactDistance(obstacles, x), clearance) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(proved, 400);
+  EXPECT_GT(refused, 400);
+  // Nothing is proved of a pose that is not finite, nor for a negative clearance.
+  Eigen::Isometry3d broken = Eigen::Isometry3d::Identity();
+  broken.translation().x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(f.provesClearance(broken, cover, spread, 0.0, hint));
+  EXPECT_FALSE(f.provesClearance(Eigen::Isometry3d::Identity(), cover, spread, -1.0, hint));
 }
 
 TEST(SignedDistanceFieldTest, RejectsBadInput) {
