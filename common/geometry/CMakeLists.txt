@@ -1,6 +1,7 @@
 # Meshes (assimp), FCL collision and the signed distance field of the rigid-body problems.
 add_library(rmpd_geometry
   BoxMesh.cpp
+  CollisionWitnesses.cpp
   CylinderMesh.cpp
   FarthestPointOrder.cpp
   FieldSlopeMap.cpp

@@ -9,6 +9,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "common/geometry/CollisionWitnesses.h"
 #include "common/geometry/RigidPose.h"
 #include "common/geometry/SurfaceCoverage.h"
 #include "common/geometry/SurfaceSampler.h"
@@ -113,7 +114,25 @@ double MeshScene::signedClearanceUpTo(const ompl::base::State* state, double cei
 }
 
 bool MeshScene::isCollisionFree(const Eigen::Isometry3d& pose) const {
-  return fieldProvesClearance(pose, 0.0) || isCollisionFreeByFcl(pose);
+  if (!pose.matrix().allFinite()) return false;
+  if (fieldProvesClearance(pose, 0.0)) return true;
+  // Keyed by the scene's address, as distanceUpTo()'s pair: a later scene at the same address only
+  // tries pairs of its own first (the indices are checked).
+  struct Witnesses {
+    const MeshScene* scene = nullptr;
+    CollisionWitnesses pairs;
+  };
+  thread_local Witnesses last;
+  if (last.scene != this) last = {this, {}};
+  const fcl::Transform3d robotPose(pose.matrix());
+  if (last.pairs.anyCrosses(*robot_, *environment_, robotPose)) return false;
+  fcl::CollisionResultd result;
+  if (!fclCollides(robotPose, result)) return true;
+  if (result.numContacts() > 0) {
+    const auto& contact = result.getContact(0);
+    last.pairs.remember(contact.b1, contact.b2);
+  }
+  return false;
 }
 
 bool MeshScene::fieldProvesClearance(const Eigen::Isometry3d& pose, double clearance) const {
@@ -139,11 +158,14 @@ bool MeshScene::fieldProvesClearance(const Eigen::Isometry3d& pose, double clear
 
 bool MeshScene::isCollisionFreeByFcl(const Eigen::Isometry3d& pose) const {
   if (!pose.matrix().allFinite()) return false;  // no such pose; FCL is not to see it
-  const fcl::CollisionRequestd request;          // one contact is enough to know
   fcl::CollisionResultd result;
-  const fcl::Transform3d robotPose(pose.matrix());
+  return !fclCollides(fcl::Transform3d(pose.matrix()), result);
+}
+
+bool MeshScene::fclCollides(const fcl::Transform3d& robotPose, fcl::CollisionResultd& result) const {
+  const fcl::CollisionRequestd request;  // one contact is enough to know; it names the two triangles
   return fcl::collide(robot_.get(), robotPose, environment_.get(), fcl::Transform3d::Identity(), request,
-                      result) == 0;
+                      result) > 0;
 }
 
 double MeshScene::distanceUpTo(const ompl::base::State* state, double cap) const {

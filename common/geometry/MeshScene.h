@@ -1,5 +1,7 @@
 #pragma once
 
+#include <fcl/narrowphase/collision_result.h>
+
 #include <Eigen/Geometry>
 #include <array>
 #include <cstddef>
@@ -31,8 +33,10 @@ struct MeshSceneOptions {
  *
  * isCollisionFree() is FCL's exact triangle-intersection test of the robot's and the environment's
  * OBBRSS BVHs, as in OMPL.app (a robot wholly inside a closed obstacle without touching its surface
- * therefore counts as free, as there), unless the signed distance field proves the pose free first
- * (fieldProvesClearance()): what FCL would answer then, at the cost of a few dozen field reads.
+ * therefore counts as free, as there). Two shortcuts give FCL's answer sooner: the signed distance
+ * field proves most poses away from the walls free (fieldProvesClearance()), at the cost of a few
+ * dozen field reads; and a pair of triangles the calling thread's last colliding poses crossed with
+ * (CollisionWitnesses) proves many a colliding pose so with one triangle test.
  *
  * signedClearance() is constant-time: the environment's signed distance field (built once) read at
  * a fixed set of points on the robot's surface; f_clr = max over the points of -sdf(point), so it is
@@ -104,6 +108,8 @@ class MeshScene : public Scene, public ClearanceOracle {
   double robotPlanarRadius() const { return planarRadius_; }
 
  private:
+  /** FCL's collision query of the two BVHs; `result` names the crossing pair of triangles, if any. */
+  bool fclCollides(const fcl::Transform3d& robotPose, fcl::CollisionResultd& result) const;
   /** The distance at `pose` between robot triangle `robotTriangle` and environment triangle
    * `environmentTriangle`; infinity when either index is out of range. */
   double triangleDistance(const Eigen::Isometry3d& pose, std::size_t robotTriangle,

@@ -102,25 +102,32 @@ TEST_P(ClearanceOracle, NeverCallsACollidingStateFreeAndIsExactBelowItsCap) {
   EXPECT_GT(nearContact, kStates / kNearContactEvery / 20) << "too few states next to contact to say anything";
 }
 
-TEST_P(ClearanceOracle, FieldProofNeverCallsACollidingStateFreeNorOverstatesTheDistance) {
+TEST_P(ClearanceOracle, FieldProofNeverCallsACollidingStateFreeNorOverstatesTheDistanceAndTheCheckIsFcls) {
   const auto problem = rmpd::buildProblem(rmpd::loadScene(GetParam()));
   const auto* scene = dynamic_cast<const rmpd::MeshScene*>(problem->scene().get());
   ASSERT_NE(scene, nullptr);
   const auto si = problem->makeSpaceInformation(80);
   auto sampler = si->allocStateSampler();
   ob::State* state = si->allocState();
+  ob::State* previous = si->allocState();
   ob::State* a = si->allocState();
   ob::State* b = si->allocState();
+  sampler->sampleUniform(previous);
   ompl::RNG rng(8);
-  int provedFree = 0, fclFree = 0, nearContact = 0, wrongFree = 0, provedClear = 0, wrongClear = 0;
+  const double step = 0.01 * si->getMaximumExtent();
+  int provedFree = 0, fclFree = 0, nearContact = 0, wrongFree = 0, provedClear = 0, wrongClear = 0, disagree = 0;
   for (int i = 0; i < kStates; ++i) {
     if (i % kNearContactEvery == 0 && sampleNearContact(*si, *scene, *sampler, state, a, b))
       ++nearContact;
+    else if (i % 2 == 1)  // a random walk: what the scene's caches of the last query are for
+      sampler->sampleUniformNear(state, previous, step);
     else
       sampler->sampleUniform(state);
+    si->copyState(previous, state);
     const auto pose = rmpd::poseFromState(scene->space(), state);
     const bool free = scene->isCollisionFreeByFcl(pose);
     fclFree += free ? 1 : 0;
+    disagree += scene->isCollisionFree(pose) == free ? 0 : 1;
     if (scene->fieldProvesClearance(pose, 0.0)) {
       ++provedFree;
       wrongFree += free ? 0 : 1;
@@ -133,12 +140,14 @@ TEST_P(ClearanceOracle, FieldProofNeverCallsACollidingStateFreeNorOverstatesTheD
       }
     }
   }
-  for (auto* s : {state, a, b}) si->freeState(s);
+  for (auto* s : {state, previous, a, b}) si->freeState(s);
   std::printf("[ field proof ] %s: %d states (%d next to contact), %d free by FCL, %d of them proved by the field "
-              "(%d proved but colliding); %d of %d proved a random clearance (%d wrongly)\n",
+              "(%d proved but colliding); %d of %d proved a random clearance (%d wrongly); the scene's check "
+              "disagreed with FCL's on %d\n",
               GetParam().c_str(), kStates, nearContact, fclFree, provedFree, wrongFree, provedClear,
-              kExactComparisons, wrongClear);
+              kExactComparisons, wrongClear, disagree);
   EXPECT_EQ(wrongFree, 0) << "the field proved colliding states free";
+  EXPECT_EQ(disagree, 0) << "isCollisionFree() (field proof, collision witnesses, FCL) differs from FCL alone";
   EXPECT_EQ(wrongClear, 0) << "the field proved a clearance FCL's exact distance does not have";
   EXPECT_GT(provedFree, 0);
 }
