@@ -91,7 +91,8 @@ MeshScene::MeshScene(SpaceKind space, const TriangleMesh& environment, const std
   }
   SurfaceSamples samples = sampleSurface(body, options.robotPoints);
   // A 64th of the spacing: the radius is overestimated by at most that, and computed in milliseconds.
-  coverageRadius_ = surfaceCoverageRadius(body, samples.points, std::max(samples.spacing, 1e-9 * radius_) / 64.0);
+  coverageRadius_ =
+      surfaceCoverageRadius(body, samples.points, std::max(samples.spacing, 1e-9 * radius_) / 64.0);
   cover_ = PointCover(std::move(samples.points));
   // A sheet's skin in proportion to the points' spacing: a robot surface that crosses a sheet has
   // points on both sides, the nearest of them within about a spacing of the sheet.

@@ -565,18 +565,20 @@ double SignedDistanceField::readingError() const {
   // segment qs at rho from s is within half a diagonal of z, so at most rho + halfDiagonal from the
   // surface, a band node when that is within the band; q's nearest band node is then at most
   // d - rho + halfDiagonal away, and q's value (that distance plus the band node's, at most the band)
-  // at most d + farField.
+  // at most d + farField. rho stays a little inside the band, for rounding.
   const double halfDiagonal = 0.5 * std::sqrt(3.0);
-  const double rho = kBandCells - halfDiagonal - 1.0 / 128.0;  // a little inside the band, for rounding
+  const double rho = kBandCells - halfDiagonal - 1.0 / 128.0;
   const double farField = halfDiagonal - rho + kBandCells;
-  const double interpolation = halfDiagonal;  // sum of w_i |p - n_i| over a cell's corners
-  const double rounding = 1.0 / 128.0;                // half the 64th of a cell the values are stored in
-  const double storage = 1.0 / 64.0;                  // float distances, the weld's 1e-9 of the mesh
-  return (farField + interpolation + rounding + storage) * cell_;
+  // Between the nodes: the sum of w_i |p - n_i| over a cell's corners is at most half a diagonal.
+  const double interpolation = halfDiagonal;
+  // Half the 64th of a cell the values are stored in; and the float storage of the steps' distances
+  // and the weld's 1e-9 of the mesh, far below another 64th.
+  const double rounding = 1.0 / 128.0 + 1.0 / 64.0;
+  return (farField + interpolation + rounding) * cell_;
 }
 
-bool SignedDistanceField::provesClearance(const Eigen::Isometry3d& pose, const PointCover& cover, double spread,
-                                          double clearance, std::size_t& hint) const {
+bool SignedDistanceField::provesClearance(const Eigen::Isometry3d& pose, const PointCover& cover,
+                                          double spread, double clearance, std::size_t& hint) const {
   const std::vector<Eigen::Vector3d>& points = cover.points();
   if (points.empty() || !pose.matrix().allFinite() || !(spread >= 0.0) || !(clearance >= 0.0)) return false;
   const Eigen::Matrix3d r = pose.linear() / cell_;
@@ -590,7 +592,7 @@ bool SignedDistanceField::provesClearance(const Eigen::Isometry3d& pose, const P
   const double need = clearance + spread;
   const auto clears = [&](const Eigen::Vector3d& g, double more) {
     if (!g.allFinite()) return false;
-    double outside2 = 0.0;
+    double outside2;
     const double atBox = interpolateClamped(g, outside2) - error;
     return std::max(atBox, std::sqrt(outside2) * cell_) > need + more;
   };
@@ -629,6 +631,7 @@ double SignedDistanceField::atGrid(const Eigen::Vector3d& g) const {
 }
 
 double SignedDistanceField::interpolateClamped(const Eigen::Vector3d& g, double& outside2) const {
+  outside2 = 0.0;
   int i[3];
   double f[3];
   for (int a = 0; a < 3; ++a) {

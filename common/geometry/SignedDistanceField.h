@@ -87,8 +87,8 @@ class SignedDistanceField {
    * short. Reads points()[hint] first (any index; one out of range reads none first) and leaves `hint`
    * at the point that fell short, so that a caller asking about nearby poses in turn meets it at once.
    * `pose` must be rigid. */
-  bool provesClearance(const Eigen::Isometry3d& pose, const PointCover& cover, double spread, double clearance,
-                       std::size_t& hint) const;
+  bool provesClearance(const Eigen::Isometry3d& pose, const PointCover& cover, double spread,
+                       double clearance, std::size_t& hint) const;
 
   /** An upper bound on |distance(a) - distance(b)| / |a - b| for any a and b within `radius` of
    * `center` (a finite point): the steepest the interpolated field gets there (FieldSlopeMap). */
@@ -97,7 +97,9 @@ class SignedDistanceField {
   double cellSize() const { return cell_; }
   const Eigen::Vector3d& origin() const { return origin_; }
   /// The grid's last node: with origin(), the box the field's readings bound distances in.
-  Eigen::Vector3d upperCorner() const { return origin_ + cell_ * (dims_.array() - 1).cast<double>().matrix(); }
+  Eigen::Vector3d upperCorner() const {
+    return origin_ + cell_ * (dims_.array() - 1).cast<double>().matrix();
+  }
   const Eigen::Vector3i& dimensions() const { return dims_; }
   std::size_t nodeCount() const { return values_.size(); }
   std::size_t memoryBytes() const { return values_.size() * sizeof(values_[0]); }

@@ -35,7 +35,8 @@ class PointBuckets {
       for (long long dx = -ring; dx <= ring; ++dx)
         for (long long dy = -ring; dy <= ring; ++dy)
           for (long long dz = -ring; dz <= ring; ++dz) {
-            if (std::max({std::llabs(dx), std::llabs(dy), std::llabs(dz)}) != ring) continue;  // the shell only
+            if (std::max({std::llabs(dx), std::llabs(dy), std::llabs(dz)}) != ring)
+              continue;  // the shell only
             const auto it = buckets_.find({c[0] + dx, c[1] + dy, c[2] + dz});
             if (it == buckets_.end()) continue;
             for (std::size_t i : it->second) best2 = std::min(best2, (points_[i] - q).squaredNorm());
@@ -48,7 +49,8 @@ class PointBuckets {
 
  private:
   std::array<long long, 3> key(const Eigen::Vector3d& p) const {
-    return {static_cast<long long>(std::floor(p.x() / cube_)), static_cast<long long>(std::floor(p.y() / cube_)),
+    return {static_cast<long long>(std::floor(p.x() / cube_)),
+            static_cast<long long>(std::floor(p.y() / cube_)),
             static_cast<long long>(std::floor(p.z() / cube_))};
   }
   /// Whether the cubes within `ring` of `c` hold every point's cube.
@@ -77,13 +79,17 @@ struct Piece {
 
 }  // namespace
 
-double surfaceCoverageRadius(const TriangleMesh& mesh, const std::vector<Eigen::Vector3d>& points, double tolerance) {
-  if (!(tolerance > 0.0)) throw std::invalid_argument("surfaceCoverageRadius: the tolerance must be positive");
+double surfaceCoverageRadius(const TriangleMesh& mesh, const std::vector<Eigen::Vector3d>& points,
+                             double tolerance) {
+  if (!(tolerance > 0.0))
+    throw std::invalid_argument("surfaceCoverageRadius: the tolerance must be positive");
   if (mesh.empty()) return 0.0;
   if (points.empty()) return std::numeric_limits<double>::infinity();
   double area = 0.0;
   for (const auto& t : mesh.triangles)
-    area += 0.5 * (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]).norm();
+    area +=
+        0.5 *
+        (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]).norm();
   // Cubes about as wide as the points' spacing on the surface: a few points each.
   const double spacing = std::sqrt(area / static_cast<double>(points.size()));
   const double extent = (mesh.boundsMax() - mesh.boundsMin()).norm();
@@ -98,8 +104,9 @@ double surfaceCoverageRadius(const TriangleMesh& mesh, const std::vector<Eigen::
       const Piece piece = todo.back();
       todo.pop_back();
       const Eigen::Vector3d centroid = (piece.a + piece.b + piece.c) / 3.0;
-      const double rho = std::sqrt(std::max({(piece.a - centroid).squaredNorm(), (piece.b - centroid).squaredNorm(),
-                                             (piece.c - centroid).squaredNorm()}));
+      const double rho =
+          std::sqrt(std::max({(piece.a - centroid).squaredNorm(), (piece.b - centroid).squaredNorm(),
+                              (piece.c - centroid).squaredNorm()}));
       const double d = buckets.nearestDistance(centroid);
       radius = std::max(radius, d);  // a true distance: the radius is at least this
       if (d + rho <= radius) continue;

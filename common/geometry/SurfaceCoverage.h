@@ -16,6 +16,7 @@ namespace rmpd {
  * nearest point and whose corners are within rho of the centroid has every point within d + rho,
  * and pieces that cannot raise the largest bound found so far are not split further. Deterministic.
  * Infinity when there are no points; 0 for a mesh without triangles. */
-double surfaceCoverageRadius(const TriangleMesh& mesh, const std::vector<Eigen::Vector3d>& points, double tolerance);
+double surfaceCoverageRadius(const TriangleMesh& mesh, const std::vector<Eigen::Vector3d>& points,
+                             double tolerance);
 
 }  // namespace rmpd

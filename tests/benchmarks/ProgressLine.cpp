@@ -35,7 +35,7 @@ void ProgressLine::beginRun(const std::string& planner, unsigned runIndex) {
   draw();
 }
 
-void ProgressLine::endRun(bool solved) {
+void ProgressLine::endRun(bool solved, const std::string& why) {
   std::lock_guard<std::mutex> lock(mutex_);
   Tally& tally = tallies_[planner_];
   ++tally.done;
@@ -46,9 +46,10 @@ void ProgressLine::endRun(bool solved) {
   if (terminal_) {
     draw();
   } else {
-    std::fprintf(stderr, "[rmpd-bench] %s  run %u/%u  %s in %.3f s  elapsed %.1f s  solved %u/%u\n",
+    std::fprintf(stderr, "[rmpd-bench] %s  run %u/%u  %s in %.3f s  elapsed %.1f s  solved %u/%u%s%s\n",
                  planner_.c_str(), run_, runs_, solved ? "solved" : "failed", lastRun_,
-                 seconds(Clock::now() - start_), tally.solved, tally.done);
+                 seconds(Clock::now() - start_), tally.solved, tally.done, solved || why.empty() ? "" : ": ",
+                 solved ? "" : why.c_str());
   }
 }
 

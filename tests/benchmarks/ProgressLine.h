@@ -23,7 +23,8 @@ class ProgressLine {
   ProgressLine& operator=(const ProgressLine&) = delete;
 
   void beginRun(const std::string& planner, unsigned runIndex);
-  void endRun(bool solved);
+  /** Ends the run; `why` (an unsolved run's status) is printed after a failed run's line. */
+  void endRun(bool solved, const std::string& why = {});
   /** After the last run. */
   void finish();
 

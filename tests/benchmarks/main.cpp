@@ -132,7 +132,7 @@ int runBenchmark(const BenchOptions& options) {
     for (auto& planner : results) {
       progress.beginRun(planner.name, i);
       RunRecord record = runner.run(planner.name, run, query);
-      progress.endRun(record.solved);
+      progress.endRun(record.solved, record.status);
       if (record.solved && recheck) {
         const ContinuousRecheck::Outcome outcome = recheck->check(record.path);
         record.rechecked = outcome.checked;

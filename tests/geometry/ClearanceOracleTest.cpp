@@ -115,7 +115,8 @@ TEST_P(ClearanceOracle, FieldProofNeverCallsACollidingStateFreeNorOverstatesTheD
   sampler->sampleUniform(previous);
   ompl::RNG rng(8);
   const double step = 0.01 * si->getMaximumExtent();
-  int provedFree = 0, fclFree = 0, nearContact = 0, wrongFree = 0, provedClear = 0, wrongClear = 0, disagree = 0;
+  int provedFree = 0, fclFree = 0, nearContact = 0, wrongFree = 0, provedClear = 0, wrongClear = 0,
+      disagree = 0;
   for (int i = 0; i < kStates; ++i) {
     if (i % kNearContactEvery == 0 && sampleNearContact(*si, *scene, *sampler, state, a, b))
       ++nearContact;
@@ -141,13 +142,15 @@ TEST_P(ClearanceOracle, FieldProofNeverCallsACollidingStateFreeNorOverstatesTheD
     }
   }
   for (auto* s : {state, previous, a, b}) si->freeState(s);
-  std::printf("[ field proof ] %s: %d states (%d next to contact), %d free by FCL, %d of them proved by the field "
-              "(%d proved but colliding); %d of %d proved a random clearance (%d wrongly); the scene's check "
-              "disagreed with FCL's on %d\n",
-              GetParam().c_str(), kStates, nearContact, fclFree, provedFree, wrongFree, provedClear,
-              kExactComparisons, wrongClear, disagree);
+  std::printf(
+      "[ field proof ] %s: %d states (%d next to contact), %d free by FCL, %d of them proved by the field "
+      "(%d proved but colliding); %d of %d proved a random clearance (%d wrongly); the scene's check "
+      "disagreed with FCL's on %d\n",
+      GetParam().c_str(), kStates, nearContact, fclFree, provedFree, wrongFree, provedClear,
+      kExactComparisons, wrongClear, disagree);
   EXPECT_EQ(wrongFree, 0) << "the field proved colliding states free";
-  EXPECT_EQ(disagree, 0) << "isCollisionFree() (field proof, collision witnesses, FCL) differs from FCL alone";
+  EXPECT_EQ(disagree, 0)
+      << "isCollisionFree() (field proof, collision witnesses, FCL) differs from FCL alone";
   EXPECT_EQ(wrongClear, 0) << "the field proved a clearance FCL's exact distance does not have";
   EXPECT_GT(provedFree, 0);
 }

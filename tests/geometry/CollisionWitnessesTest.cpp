@@ -53,7 +53,7 @@ TEST(CollisionWitnessesTest, ARememberedPairProvesACollisionOnlyWhileItsTriangle
   ASSERT_GE(crossing, 0) << "some face of the wall crosses the triangle";
   witnesses.remember(0, crossing);
   EXPECT_TRUE(witnesses.anyCrosses(*robot, *environment, at(V(0.05, 0.02, 0.0))));  // still across it
-  EXPECT_FALSE(witnesses.anyCrosses(*robot, *environment, at(V(-3, 0, 0))));       // clear of the wall
+  EXPECT_FALSE(witnesses.anyCrosses(*robot, *environment, at(V(-3, 0, 0))));        // clear of the wall
   for (int t = 12; t < 24; ++t) {  // no far triangle crosses the robot's
     rmpd::CollisionWitnesses far;
     far.remember(0, t);
@@ -86,8 +86,8 @@ TEST(CollisionWitnessesTest, SkipsPairsOutOfRangeOfTheModels) {
   const auto robot = oneTriangle();
   const auto environment = wallAndFarBox();
   rmpd::CollisionWitnesses witnesses;
-  witnesses.remember(7, 0);    // a robot triangle that does not exist
-  witnesses.remember(0, 99);   // nor this environment triangle
+  witnesses.remember(7, 0);   // a robot triangle that does not exist
+  witnesses.remember(0, 99);  // nor this environment triangle
   witnesses.remember(-1, -1);
   EXPECT_FALSE(witnesses.anyCrosses(*robot, *environment, at(V::Zero())));
 }

@@ -222,27 +222,31 @@ TEST(SignedDistanceFieldTest, ReadingACoverGivesTheValueOfReadingEveryPoint) {
 double exactDistance(const TriangleMesh& mesh, const V& p) {
   double nearest = std::numeric_limits<double>::infinity();
   for (const auto& t : mesh.triangles)
-    nearest = std::min(nearest,
-                       rmpd::distanceToTriangle(p, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]));
+    nearest = std::min(
+        nearest, rmpd::distanceToTriangle(p, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]));
   return nearest;
 }
 
-/// Disjoint random boxes in [0, 10]^3, at least 0.2 apart.
-TriangleMesh boxSoup(std::mt19937& rng, std::size_t count) {
-  std::uniform_real_distribution<double> pos(0.0, 9.0), size(0.3, 1.0);
+/// Disjoint random boxes in [0, 10]^3, at least 0.2 apart: their corners and their mesh.
+struct BoxSoup {
   std::vector<std::pair<V, V>> boxes;
   TriangleMesh mesh;
-  while (boxes.size() < count) {
+};
+
+BoxSoup boxSoup(std::mt19937& rng, std::size_t count) {
+  std::uniform_real_distribution<double> pos(0.0, 9.0), size(0.3, 1.0);
+  BoxSoup soup;
+  while (soup.boxes.size() < count) {
     const V lo(pos(rng), pos(rng), pos(rng));
     const V hi = lo + V(size(rng), size(rng), size(rng));
     bool clear = true;
-    for (const auto& [a, b] : boxes)
+    for (const auto& [a, b] : soup.boxes)
       if ((lo.array() < b.array() + 0.2).all() && (hi.array() + 0.2 > a.array()).all()) clear = false;
     if (!clear) continue;
-    boxes.emplace_back(lo, hi);
-    mesh.append(rmpd::makeBox(lo, hi));
+    soup.boxes.emplace_back(lo, hi);
+    soup.mesh.append(rmpd::makeBox(lo, hi));
   }
-  return mesh;
+  return soup;
 }
 
 TEST(SignedDistanceFieldTest, ReadingNeverExceedsTheDistanceByMoreThanItsErrorBound) {
@@ -255,7 +259,7 @@ TEST(SignedDistanceFieldTest, ReadingNeverExceedsTheDistanceByMoreThanItsErrorBo
   room.append(rmpd::makeBox(V(1, 1, 8.7), V(9, 9, 9)));
   room.append(rmpd::makeBox(V(1, 1, 1.3), V(1.3, 9, 8.7)));
   room.append(rmpd::makeBox(V(8.7, 1, 1.3), V(9, 9, 8.7)));
-  const std::vector<TriangleMesh> meshes = {boxSoup(rng, 12), sheet, room};
+  const std::vector<TriangleMesh> meshes = {boxSoup(rng, 12).mesh, sheet, room};
   std::uniform_real_distribution<double> any(-1.0, 11.0);
   for (std::size_t m = 0; m < meshes.size(); ++m) {
     const SignedDistanceField f(meshes[m], V(-1, -1, -1), V(11, 11, 11), 300000, m == 1 ? 0.1 : 0.0);
@@ -272,7 +276,7 @@ TEST(SignedDistanceFieldTest, ReadingNeverExceedsTheDistanceByMoreThanItsErrorBo
 
 TEST(SignedDistanceFieldTest, ProvesClearanceOnlyWhereEveryPointNearTheCoverIsThatFar) {
   std::mt19937 rng(23);
-  const TriangleMesh obstacles = boxSoup(rng, 12);
+  const TriangleMesh obstacles = boxSoup(rng, 12).mesh;
   const SignedDistanceField f(obstacles, V(-1, -1, -1), V(11, 11, 11), 300000);
   TriangleMesh robot = rmpd::makeBox(V(-0.6, -0.1, -0.1), V(0.6, 0.1, 0.1));
   robot.append(rmpd::makeBox(V(-0.1, 0.1, -0.1), V(0.1, 0.5, 0.1)));
@@ -314,19 +318,7 @@ TEST(SignedDistanceFieldTest, RejectsBadInput) {
 TEST(SignedDistanceFieldTest, SignMatchesARandomBoxSoup) {
   // Disjoint random boxes; points well away from the surfaces must have the right sign.
   std::mt19937 rng(7);
-  std::uniform_real_distribution<double> pos(0.0, 9.0), size(0.3, 1.0);
-  std::vector<std::pair<V, V>> boxes;
-  TriangleMesh mesh;
-  while (boxes.size() < 12) {
-    const V lo(pos(rng), pos(rng), pos(rng));
-    const V hi = lo + V(size(rng), size(rng), size(rng));
-    bool clear = true;
-    for (const auto& [a, b] : boxes)
-      if ((lo.array() < b.array() + 0.2).all() && (hi.array() + 0.2 > a.array()).all()) clear = false;
-    if (!clear) continue;
-    boxes.emplace_back(lo, hi);
-    mesh.append(rmpd::makeBox(lo, hi));
-  }
+  const auto [boxes, mesh] = boxSoup(rng, 12);
   const SignedDistanceField f(mesh, V(-1, -1, -1), V(11, 11, 11), 500000);
   std::uniform_real_distribution<double> any(-0.5, 10.5);
   int checked = 0;

@@ -25,14 +25,16 @@ double sampledRadius(const TriangleMesh& mesh, const std::vector<V>& points, int
   std::vector<double> cumulative;
   double area = 0.0;
   for (const auto& t : mesh.triangles) {
-    area += 0.5 * (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]).norm();
+    area +=
+        0.5 *
+        (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]).norm();
     cumulative.push_back(area);
   }
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   double worst = 0.0;
   for (int s = 0; s < samples; ++s) {
-    const auto k = static_cast<std::size_t>(std::lower_bound(cumulative.begin(), cumulative.end(), unit(rng) * area) -
-                                            cumulative.begin());
+    const auto k = static_cast<std::size_t>(
+        std::lower_bound(cumulative.begin(), cumulative.end(), unit(rng) * area) - cumulative.begin());
     const auto& t = mesh.triangles[std::min(k, mesh.triangles.size() - 1)];
     double u = unit(rng), v = unit(rng);
     if (u + v > 1.0) {
