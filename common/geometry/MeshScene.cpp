@@ -90,7 +90,7 @@ MeshScene::MeshScene(SpaceKind space, const TriangleMesh& environment, const std
     }
   }
   SurfaceSamples samples = sampleSurface(body, options.robotPoints);
-  // A 64th of the spacing: the radius is overestimated by at most that, and computed in milliseconds.
+  // A 64th of the spacing: the radius is overestimated by at most that, at a small part of the field's cost.
   coverageRadius_ =
       surfaceCoverageRadius(body, samples.points, std::max(samples.spacing, 1e-9 * radius_) / 64.0);
   cover_ = PointCover(std::move(samples.points));
