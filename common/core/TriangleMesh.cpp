@@ -1,5 +1,6 @@
 #include "common/core/TriangleMesh.h"
 
+#include <Eigen/Geometry>
 #include <limits>
 #include <stdexcept>
 
@@ -28,6 +29,13 @@ void TriangleMesh::append(const TriangleMesh& other) {
   vertices.insert(vertices.end(), other.vertices.begin(), other.vertices.end());
   triangles.reserve(triangles.size() + other.triangles.size());
   for (const auto& t : other.triangles) triangles.emplace_back(t.array() + offset);
+}
+
+double TriangleMesh::area() const {
+  double total = 0.0;
+  for (const auto& t : triangles)
+    total += 0.5 * (vertices[t[1]] - vertices[t[0]]).cross(vertices[t[2]] - vertices[t[0]]).norm();
+  return total;
 }
 
 Eigen::Vector3d TriangleMesh::boundsMin() const {

@@ -21,6 +21,9 @@ struct TriangleMesh {
   /** Appends `other`, re-indexing its triangles. */
   void append(const TriangleMesh& other);
 
+  /** The sum of the triangles' areas. */
+  double area() const;
+
   Eigen::Vector3d boundsMin() const;
   Eigen::Vector3d boundsMax() const;
 };

@@ -24,6 +24,29 @@ TriangleMesh mergeParts(const std::vector<TriangleMesh>& parts) {
   return all;
 }
 
+/** Where the calling thread's last queries of one scene ended, for the next ones to start from: poses
+ * queried in turn are mostly near each other. Keyed by the scene's address only, so a later scene at
+ * the same address may start from indices of the old one; each use checks them (a worse start, never
+ * a wrong answer). */
+struct ThreadStart {
+  const MeshScene* scene = nullptr;
+  bool hasClosestPair = false;  ///< distanceUpTo(): the closest pair of triangles it found last
+  std::size_t closestRobotTriangle = 0;
+  std::size_t closestEnvironmentTriangle = 0;
+  std::size_t deepestPoint = 0;  ///< signedClearanceUpTo(): the deepest point it read last
+  std::size_t shortPoint = 0;    ///< fieldProvesClearance(): the point that fell short last
+  CollisionWitnesses witnesses;  ///< isCollisionFree(): the pairs FCL last found crossing
+};
+
+ThreadStart& threadStart(const MeshScene* scene) {
+  thread_local ThreadStart start;
+  if (start.scene != scene) {
+    start = ThreadStart();
+    start.scene = scene;
+  }
+  return start;
+}
+
 }  // namespace
 
 MeshScene::MeshScene(SpaceKind space, const TriangleMesh& environment, const std::vector<TriangleMesh>& robot,
@@ -117,21 +140,14 @@ double MeshScene::signedClearanceUpTo(const ompl::base::State* state, double cei
 bool MeshScene::isCollisionFree(const Eigen::Isometry3d& pose) const {
   if (!pose.matrix().allFinite()) return false;
   if (fieldProvesClearance(pose, 0.0)) return true;
-  // Keyed by the scene's address, as distanceUpTo()'s pair: a later scene at the same address only
-  // tries pairs of its own first (the indices are checked).
-  struct Witnesses {
-    const MeshScene* scene = nullptr;
-    CollisionWitnesses pairs;
-  };
-  thread_local Witnesses last;
-  if (last.scene != this) last = {this, {}};
+  CollisionWitnesses& witnesses = threadStart(this).witnesses;
   const fcl::Transform3d robotPose(pose.matrix());
-  if (last.pairs.anyCrosses(*robot_, *environment_, robotPose)) return false;
+  if (witnesses.anyCrosses(*robot_, *environment_, robotPose)) return false;
   fcl::CollisionResultd result;
   if (!fclCollides(robotPose, result)) return true;
   if (result.numContacts() > 0) {
     const auto& contact = result.getContact(0);
-    last.pairs.remember(contact.b1, contact.b2);
+    witnesses.remember(contact.b1, contact.b2);
   }
   return false;
 }
@@ -146,15 +162,7 @@ bool MeshScene::fieldProvesClearance(const Eigen::Isometry3d& pose, double clear
     if (!fieldHoldsEnvironmentAlong_[a] &&
         !(center[a] - half[a] >= field_->origin()[a] && center[a] + half[a] <= field_->upperCorner()[a]))
       return false;
-  // Keyed by the scene's address, as distanceUpTo()'s pair: a later scene at the same address only
-  // starts at another point.
-  struct ShortPoint {
-    const MeshScene* scene = nullptr;
-    std::size_t index = 0;
-  };
-  thread_local ShortPoint last;
-  if (last.scene != this) last = {this, 0};
-  return field_->provesClearance(pose, cover_, coverageRadius_, clearance, last.index);
+  return field_->provesClearance(pose, cover_, coverageRadius_, clearance, threadStart(this).shortPoint);
 }
 
 bool MeshScene::isCollisionFreeByFcl(const Eigen::Isometry3d& pose) const {
@@ -184,25 +192,23 @@ Eigen::Vector3d MeshScene::robotPoint(const ompl::base::State* state) const {
 double MeshScene::distanceUpTo(const Eigen::Isometry3d& pose, double cap) const {
   if (!pose.matrix().allFinite() || !(cap > 0.0)) return 0.0;
   if (std::isfinite(cap) && fieldProvesClearance(pose, cap)) return cap;
-  // The closest pair of this thread's last query that found one. Keyed by the scene's address only: a
-  // later scene at the same address gets a pair of its own triangles (the indices are checked), which
-  // is still a true distance, only a worse start.
-  struct ClosestPair {
-    const MeshScene* scene = nullptr;
-    std::size_t robotTriangle = 0;
-    std::size_t environmentTriangle = 0;
-  };
-  thread_local ClosestPair last;
+  // The closest pair of this thread's last query that found one: a true distance of one pair.
+  ThreadStart& last = threadStart(this);
   const double start =
-      last.scene == this ? std::min(cap, triangleDistance(pose, last.robotTriangle, last.environmentTriangle)) : cap;
+      last.hasClosestPair
+          ? std::min(cap, triangleDistance(pose, last.closestRobotTriangle, last.closestEnvironmentTriangle))
+          : cap;
 
   const fcl::DistanceRequestd request;  // exact: no relative or absolute error allowed
   fcl::DistanceResultd result;
   result.min_distance = start;  // FCL only lowers it, and prunes whatever lies beyond it
   fcl::distance(robot_.get(), fcl::Transform3d(pose.matrix()), environment_.get(), fcl::Transform3d::Identity(),
                 request, result);
-  if (result.min_distance < start && result.b1 >= 0 && result.b2 >= 0)
-    last = {this, static_cast<std::size_t>(result.b1), static_cast<std::size_t>(result.b2)};
+  if (result.min_distance < start && result.b1 >= 0 && result.b2 >= 0) {
+    last.hasClosestPair = true;
+    last.closestRobotTriangle = static_cast<std::size_t>(result.b1);
+    last.closestEnvironmentTriangle = static_cast<std::size_t>(result.b2);
+  }
   return std::clamp(result.min_distance, 0.0, cap);
 }
 
@@ -230,15 +236,7 @@ double MeshScene::signedClearance(const Eigen::Isometry3d& pose) const {
 
 double MeshScene::signedClearanceUpTo(const Eigen::Isometry3d& pose, double ceiling) const {
   if (!pose.matrix().allFinite()) return std::numeric_limits<double>::infinity();
-  // Keyed by the scene's address, as distanceUpTo()'s pair: a later scene at the same address only
-  // starts at another point.
-  struct DeepestPoint {
-    const MeshScene* scene = nullptr;
-    std::size_t index = 0;
-  };
-  thread_local DeepestPoint last;
-  if (last.scene != this) last = {this, 0};
-  return field_->largestPenetration(pose, cover_, ceiling, last.index);
+  return field_->largestPenetration(pose, cover_, ceiling, threadStart(this).deepestPoint);
 }
 
 }  // namespace rmpd

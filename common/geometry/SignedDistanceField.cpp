@@ -625,7 +625,7 @@ double SignedDistanceField::slopeAroundGrid(const Eigen::Vector3d& g, double rad
 
 double SignedDistanceField::atGrid(const Eigen::Vector3d& g) const {
   if (!g.allFinite()) return std::numeric_limits<double>::quiet_NaN();
-  double outside2 = 0.0;
+  double outside2;
   const double value = interpolateClamped(g, outside2);
   return outside2 > 0.0 ? value + std::sqrt(outside2) * cell_ : value;
 }

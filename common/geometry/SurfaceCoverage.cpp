@@ -85,13 +85,8 @@ double surfaceCoverageRadius(const TriangleMesh& mesh, const std::vector<Eigen::
     throw std::invalid_argument("surfaceCoverageRadius: the tolerance must be positive");
   if (mesh.empty()) return 0.0;
   if (points.empty()) return std::numeric_limits<double>::infinity();
-  double area = 0.0;
-  for (const auto& t : mesh.triangles)
-    area +=
-        0.5 *
-        (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]).norm();
   // Cubes about as wide as the points' spacing on the surface: a few points each.
-  const double spacing = std::sqrt(area / static_cast<double>(points.size()));
+  const double spacing = std::sqrt(mesh.area() / static_cast<double>(points.size()));
   const double extent = (mesh.boundsMax() - mesh.boundsMin()).norm();
   const double cube = std::max(spacing, 1e-6 * std::max(extent, 1e-12));
   const PointBuckets buckets(points, cube);

@@ -21,11 +21,7 @@ struct CellHash {
 
 /// Candidates in priority order: vertices, points along feature edges, then points on the faces.
 std::vector<Eigen::Vector3d> candidates(const TriangleMesh& mesh, std::size_t count) {
-  double area = 0.0;
-  for (const auto& t : mesh.triangles)
-    area +=
-        0.5 *
-        (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]).norm();
+  const double area = mesh.area();
   // About eight candidates per wanted point on the faces, twice as dense along the edges.
   const double spacing = std::sqrt(area / (8.0 * static_cast<double>(std::max<std::size_t>(count, 1))));
 
