@@ -10,6 +10,7 @@ add_library(rmpd_tools
   PathPostProcessor.cpp
   PathValidityLedger.cpp
   PlanEventStream.cpp
+  PlanUntilProved.cpp
   RaceDeadline.cpp
   SpdlogOutputHandler.cpp
 )

@@ -24,6 +24,7 @@
 #include "common/tools/PathMetrics.h"
 #include "common/tools/PathPostProcessor.h"
 #include "common/tools/PlanEventStream.h"
+#include "common/tools/PlanUntilProved.h"
 #include "common/tools/RaceDeadline.h"
 
 namespace ob = ompl::base;
@@ -102,27 +103,30 @@ void runInstance(unsigned index, Instance& instance, const Problem& problem, con
   };
   try {
     instance.planner->setup();
-    out.status = instance.planner->solve(planPtc);
-    if (out.status == ob::PlannerStatus::EXACT_SOLUTION && instance.pdef->hasExactSolution()) {
-      const auto solution = std::dynamic_pointer_cast<og::PathGeometric>(instance.pdef->getSolutionPath());
-      if (!solution) throw std::runtime_error("planner '" + name + "' returned a path that is not geometric");
-      const PathPostProcessor processor(instance.si,
-                                        SeededSamplerAllocator::deriveSeed(out.seed, kPostProcessSeedIndex));
-      og::PathGeometric path(*solution);
-      planningChecks = collisionChecks(*instance.si);
-      events.firstSolution(index, planningChecks);
-      const PathPostProcessor::Result processed = options.postProcess ? processor.process(path, postPtc, stageDone)
-                                                                : processor.certify(path, finishPtc);
-      if (!options.postProcess && processed.valid) stageDone(PathPostProcessor::kProvedStage, processed.path);
-      const bool valid = processed.valid;
+    const PathPostProcessor processor(instance.si,
+                                      SeededSamplerAllocator::deriveSeed(out.seed, kPostProcessSeedIndex));
+    const ProvedPlan plan =
+        planUntilProved(*instance.planner, *instance.pdef, planPtc, [&](const og::PathGeometric& raw) {
+          planningChecks = collisionChecks(*instance.si);
+          events.firstSolution(index, planningChecks);
+          const PathPostProcessor::Result processed = options.postProcess
+                                                          ? processor.process(raw, postPtc, stageDone)
+                                                          : processor.certify(raw, finishPtc);
+          if (!options.postProcess && processed.valid)
+            stageDone(PathPostProcessor::kProvedStage, processed.path);
+          return processed;
+        });
+    out.status = plan.status;
+    out.replans = plan.replans;
+    if (plan.processed) {
+      const PathPostProcessor::Result& processed = *plan.processed;
       out.stage = processed.stage;
-      path = processed.path;
-      if (valid) {
+      if (processed.valid) {
         out.solved = true;
-        out.length = pathLength(path);
-        out.qsmt = smoothnessQsmt(path);
-        out.path = pathValues(problem, instance.si, path);
-        instance.path = path;
+        out.length = pathLength(processed.path);
+        out.qsmt = smoothnessQsmt(processed.path);
+        out.path = pathValues(problem, instance.si, processed.path);
+        instance.path = processed.path;
         race.finished(objectiveValue(out, options.objective));
       } else {
         out.message = processed.message;
@@ -287,6 +291,9 @@ PlanOutcome summarise(const std::vector<Instance>& instances, const PlanOptions&
   for (const auto& [status, count] : statusCounts)
     summary += (summary.empty() ? "" : ", ") + std::to_string(count) + " " + status;
   summary = name + " x" + std::to_string(instances.size()) + ": " + summary;
+  unsigned replans = 0;
+  for (const auto& instance : instances) replans += instance.outcome.replans;
+  if (replans > 0) summary += " (" + std::to_string(replans) + " unproved paths planned anew)";
 
   if (outcome.bestInstance >= 0) {
     const InstanceOutcome& best = instances[outcome.bestInstance].outcome;

@@ -55,6 +55,7 @@ struct InstanceOutcome {
   std::uint64_t postProcessingChecks = 0;  ///< the part of collisionChecks spent post-processing
   double time = 0.0;                       ///< wall time of this instance, seconds
   bool stoppedByRace = false;              ///< stopped when the race's grace ran out
+  unsigned replans = 0;  ///< paths post-processing could not prove, planned anew (planUntilProved())
 };
 
 struct PlanOutcome {

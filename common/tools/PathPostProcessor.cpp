@@ -107,7 +107,7 @@ PathPostProcessor::Result PathPostProcessor::certifyInScope(const og::PathGeomet
   bool statesValid = raw.getStateCount() > 0;
   for (std::size_t i = 0; i < raw.getStateCount() && statesValid; ++i)
     statesValid = si_->satisfiesBounds(raw.getState(i)) && si_->isValid(raw.getState(i));
-  if (!statesValid) return fail("invalid", "the planner's path failed the validity check");
+  if (!statesValid) return fail(kInvalidStage, "the planner's path failed the validity check");
   if (proof.replaced()) {
     // The motions are proved now; one that cannot be is replaced by a detour, unless the planner's
     // own check at the planning resolution rejects it too (then the path was never valid).
@@ -117,18 +117,18 @@ PathPostProcessor::Result PathPostProcessor::certifyInScope(const og::PathGeomet
         break;
       case PathCertifier::Outcome::INVALID:
         result.path = raw;
-        return fail("invalid", "the planner's path failed the validity check");
+        return fail(kInvalidStage, "the planner's path failed the validity check");
       case PathCertifier::Outcome::UNPROVED:
-        return fail("unproved", "a motion of the planner's path could not be proved free");
+        return fail(kUnprovedStage, "a motion of the planner's path could not be proved free");
       case PathCertifier::Outcome::STOPPED:
-        return fail("stopped", "the time ran out while the path was being proved free");
+        return fail(kStoppedStage, "the time ran out while the path was being proved free");
     }
     result.repairs = certifier.repairs();
   } else {
     // Exact (bitmaps) or sampled (scenes without distance queries): the installed validator decides.
     for (std::size_t i = 0; i + 1 < raw.getStateCount(); ++i)
       if (!si_->checkMotion(raw.getState(i), raw.getState(i + 1)))
-        return fail("invalid", "the planner's path failed the validity check");
+        return fail(kInvalidStage, "the planner's path failed the validity check");
   }
   result.valid = true;
   return result;

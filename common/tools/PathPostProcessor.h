@@ -49,6 +49,10 @@ class PathPostProcessor {
   static constexpr const char* kProvedStage = "proved";
   static constexpr const char* kShortcutStage = "shortcut";
   static constexpr const char* kSmoothedStage = "smoothed";
+  /// ... and those of a path that is not valid.
+  static constexpr const char* kInvalidStage = "invalid";
+  static constexpr const char* kUnprovedStage = "unproved";
+  static constexpr const char* kStoppedStage = "stopped";
 
   /** `seed` seeds the simplifier's own RNG (shortcutting picks random points), so that the same raw
    * path always gives the same result; OMPL would seed it from its process-wide generator. */

@@ -161,9 +161,10 @@ TEST_P(BenchSmoke, WritesTheReportLogPlotAndValidPaths) {
   const rb::ContinuousRecheck recheck(description, problem);
   unsigned pathsChecked = 0;
   for (const auto& planner : planners) {
-    expectKeys(planner, {"name", "runs", "solved", "time_median_s", "time_mean_s", "time_slowest_s", "length_median",
-                         "qsmt_median", "cc_median", "cc_post_median", "cc_proof_median", "clearance_min_median", "paths_rechecked",
-                         "paths_failing_recheck"},
+    expectKeys(planner,
+               {"name", "runs", "solved", "time_median_s", "time_mean_s", "time_slowest_s", "length_median",
+                "qsmt_median", "cc_median", "cc_post_median", "cc_proof_median", "clearance_min_median",
+                "paths_rechecked", "paths_failing_recheck", "replans"},
                "planner entry");
     ASSERT_FALSE(HasFailure());
     ASSERT_TRUE(planner.at("name").is_string());

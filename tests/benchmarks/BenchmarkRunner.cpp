@@ -1,7 +1,7 @@
 #include "tests/benchmarks/BenchmarkRunner.h"
 
-#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/DiscreteMotionValidator.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
@@ -22,6 +22,7 @@
 #include "common/tools/PathClearance.h"
 #include "common/tools/PathMetrics.h"
 #include "common/tools/PathPostProcessor.h"
+#include "common/tools/PlanUntilProved.h"
 #include "tests/benchmarks/BenchOptions.h"
 
 namespace ob = ompl::base;
@@ -161,34 +162,41 @@ RunRecord BenchmarkRunner::runPlanner(const std::string& name, const Query& quer
     if (!firstSolution) firstSolution = secondsSince(start);
   });
 
-  ob::PlannerStatus status;
+  // A path post-processing cannot prove is planned anew (planUntilProved()); the run's first solution
+  // is then the path that was proved, and its time includes the attempts before it.
   const ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(settings_.timeLimit);
+  const PathPostProcessor postProcessor(si, seed);
+  std::uint64_t planningChecks = 0;
+  ProvedPlan plan{ob::PlannerStatus::UNKNOWN, std::nullopt, 0};
   try {
     planner->setup();
-    status = planner->solve(ptc);
+    plan = planUntilProved(*planner, *pdef, ptc, [&](const og::PathGeometric& raw) {
+      record.planningTime = secondsSince(start);
+      record.rawLength = pathLength(raw);
+      planningChecks = collisionChecks(*si);
+      const auto postStart = Clock::now();
+      auto processed = postProcessor.process(raw, ob::plannerNonTerminatingCondition());
+      record.postProcessingTime = secondsSince(postStart);
+      if (!processed.valid) firstSolution.reset();
+      return processed;
+    });
   } catch (const std::exception& e) {
-    status = ob::PlannerStatus::CRASH;
+    plan.status = ob::PlannerStatus::CRASH;
     record.status = std::string("crash: ") + e.what();
   }
-  record.planningTime = secondsSince(start);
-  record.statusCode = static_cast<int>(ob::PlannerStatus::StatusType(status));
-  if (record.status.empty()) record.status = status.asString();
-  record.solved = status == ob::PlannerStatus::EXACT_SOLUTION && pdef->hasExactSolution();
-  record.firstSolutionTime = record.solved ? firstSolution.value_or(record.planningTime) : kUnknown;
-  if (!record.solved) {
+  record.replans = plan.replans;
+  record.collisionChecks = collisionChecks(*si);
+  record.statusCode = static_cast<int>(ob::PlannerStatus::StatusType(plan.status));
+  if (record.status.empty()) record.status = plan.status.asString();
+  if (!plan.processed) {
+    record.solved = false;
+    record.planningTime = secondsSince(start);
     record.rawLength = record.length = record.qsmt = record.postProcessingTime = record.clearance = kUnknown;
-    record.collisionChecks = collisionChecks(*si);
+    record.firstSolutionTime = kUnknown;
     return record;
   }
-
-  const og::PathGeometric raw = *pdef->getSolutionPath()->as<og::PathGeometric>();
-  record.rawLength = pathLength(raw);
-  const std::uint64_t planningChecks = collisionChecks(*si);
-  const auto postStart = Clock::now();
-  const PathPostProcessor postProcessor(si, seed);
-  auto processed = postProcessor.process(raw, ob::plannerNonTerminatingCondition());
-  record.postProcessingTime = secondsSince(postStart);
-  record.collisionChecks = collisionChecks(*si);
+  const PathPostProcessor::Result& processed = *plan.processed;
+  record.firstSolutionTime = firstSolution.value_or(record.planningTime);
   record.postProcessingChecks = record.collisionChecks - planningChecks;
   if (!processed.valid) {
     // The planner's own path failed the check: not a solution, whatever the planner said.
@@ -197,6 +205,7 @@ RunRecord BenchmarkRunner::runPlanner(const std::string& name, const Query& quer
     record.length = record.qsmt = record.clearance = kUnknown;
     return record;
   }
+  record.solved = true;
   record.time = record.firstSolutionTime + record.postProcessingTime;
   record.postProcessingStage = processed.stage;
   recordPath(record, processed.path);
@@ -291,6 +300,7 @@ RunRecord BenchmarkRunner::runParallel(const Query& query, std::uint64_t seed) c
   record.firstSolutionTime = record.postProcessingTime = record.rawLength = kUnknown;
   record.collisionChecks = outcome.collisionChecks;
   record.postProcessingChecks = outcome.postProcessingChecks;
+  for (const InstanceOutcome& instance : outcome.instanceOutcomes) record.replans += instance.replans;
   if (record.solved) {
     record.length = outcome.length;
     record.qsmt = outcome.qsmt;

@@ -35,6 +35,7 @@ Json makeJsonReport(const std::string& problem, unsigned runs, double timeLimit,
     entry["clearance_min_median"] = orNull(planner.clearanceMedian);
     entry["paths_rechecked"] = planner.rechecked;
     entry["paths_failing_recheck"] = planner.recheckFailures;
+    entry["replans"] = planner.replans;
     entries.push_back(std::move(entry));
   }
   report["planners"] = std::move(entries);

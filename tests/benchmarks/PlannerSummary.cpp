@@ -33,6 +33,7 @@ PlannerSummary summarize(const PlannerRuns& planner) {
   for (const auto& run : planner.runs) {
     // The paper's protocol: an unsolved run counts at the time limit (BenchmarkRunner::run sets it).
     times.push_back(run.time);
+    summary.replans += run.replans;
     if (!run.solved) continue;
     ++summary.solved;
     if (std::isfinite(run.firstSolutionTime)) firstSolutions.push_back(run.firstSolutionTime);

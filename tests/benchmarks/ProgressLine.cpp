@@ -35,7 +35,7 @@ void ProgressLine::beginRun(const std::string& planner, unsigned runIndex) {
   draw();
 }
 
-void ProgressLine::endRun(bool solved, const std::string& why) {
+void ProgressLine::endRun(bool solved, const std::string& note) {
   std::lock_guard<std::mutex> lock(mutex_);
   Tally& tally = tallies_[planner_];
   ++tally.done;
@@ -48,8 +48,8 @@ void ProgressLine::endRun(bool solved, const std::string& why) {
   } else {
     std::fprintf(stderr, "[rmpd-bench] %s  run %u/%u  %s in %.3f s  elapsed %.1f s  solved %u/%u%s%s\n",
                  planner_.c_str(), run_, runs_, solved ? "solved" : "failed", lastRun_,
-                 seconds(Clock::now() - start_), tally.solved, tally.done, solved || why.empty() ? "" : ": ",
-                 solved ? "" : why.c_str());
+                 seconds(Clock::now() - start_), tally.solved, tally.done, note.empty() ? "" : ": ",
+                 note.c_str());
   }
 }
 

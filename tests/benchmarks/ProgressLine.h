@@ -23,8 +23,9 @@ class ProgressLine {
   ProgressLine& operator=(const ProgressLine&) = delete;
 
   void beginRun(const std::string& planner, unsigned runIndex);
-  /** Ends the run; `why` (an unsolved run's status) is printed after a failed run's line. */
-  void endRun(bool solved, const std::string& why = {});
+  /** Ends the run; `note` (an unsolved run's status, or what a solved run had to do) is printed after
+   * the run's line. */
+  void endRun(bool solved, const std::string& note = {});
   /** After the last run. */
   void finish();
 

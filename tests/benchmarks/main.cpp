@@ -132,7 +132,10 @@ int runBenchmark(const BenchOptions& options) {
     for (auto& planner : results) {
       progress.beginRun(planner.name, i);
       RunRecord record = runner.run(planner.name, run, query);
-      progress.endRun(record.solved, record.status);
+      progress.endRun(record.solved, !record.solved ? record.status
+                                     : record.replans > 0
+                                         ? std::to_string(record.replans) + " unproved paths planned anew"
+                                         : std::string());
       if (record.solved && recheck) {
         const ContinuousRecheck::Outcome outcome = recheck->check(record.path);
         record.rechecked = outcome.checked;

@@ -7,6 +7,7 @@ add_executable(test_tools
   PathClearanceTest.cpp
   PathProofTest.cpp
   PathValidityLedgerTest.cpp
+  PlanUntilProvedTest.cpp
   RaceDeadlineTest.cpp
   SpdlogOutputHandlerTest.cpp
 )
