@@ -17,10 +17,18 @@ namespace rmpd {
 namespace {
 
 /// Radius of the exact narrow band, in cells. A cell the surface passes through has all 8 corners
-/// within sqrt(3) cells of it, so the corners are exact wherever the sign can change.
-constexpr double kBandCells = 1.75;
+/// within sqrt(3) cells of it, so the corners are exact wherever the sign can change; and a pose a few
+/// cells from the walls, where the field's proof decides, reads cells whose corners are all exact, to
+/// which readingErrorAt()'s tighter bound applies.
+constexpr double kBandCells = 5.0;
+// Between the nodes: the sum of w_i |p - n_i| over a cell's corners is at most half a diagonal, so a
+// reading overstates its corners' distances by no more than that (the distance is 1-Lipschitz).
+const double kHalfDiagonalCells = 0.5 * std::sqrt(3.0);
+// Half the 64th of a cell the values are stored in; and the float storage of the steps' distances and
+// the weld's 1e-9 of the mesh, far below another 64th.
+constexpr double kRoundingCells = 1.0 / 128.0 + 1.0 / 64.0;
 
-/// The skin of a sheet may not reach past 1.5 cells: band nodes at the band's edge (1.75 cells) then
+/// The skin of a sheet may not reach past 1.5 cells: band nodes at the band's edge (5 cells) then
 /// stay positive, so the far field built on them is positive too.
 constexpr double kMaxSkinCells = 1.5;
 
@@ -473,6 +481,11 @@ SignedDistanceField::SignedDistanceField(const TriangleMesh& input, const Eigen:
   transformFarField(g, found.far, found.site);
 
   quantum_ = g.h / 64.0;
+  // A band node holds its exact distance, lowered at a sheet; a far node r + v holds more than the
+  // band's width unless its band node's v was lowered, and then less than its own distance, which is
+  // beyond the band. So a value a quantum below the band's width overstates by its rounding alone.
+  exactBelow_ = static_cast<std::int16_t>(std::floor(kBandCells * 64.0) - 1.0);
+  nearSurfaceError_ = (kHalfDiagonalCells + kRoundingCells) * cell_;
   values_.resize(count);
   for (std::size_t k = 0; k < count; ++k) {
     const double v = nodeValue(g, found, k, skin, meshLo, meshHi);
@@ -560,21 +573,23 @@ double SignedDistanceField::largestPenetration(const Eigen::Isometry3d& pose, co
   return worst;
 }
 
+double SignedDistanceField::readingErrorAt(const Eigen::Vector3d& p) const {
+  const Eigen::Vector3d g = (p - origin_) / cell_;
+  if (!g.allFinite()) return readingError();
+  double outside2, error;
+  interpolateClamped(g, outside2, error);
+  return error;
+}
+
 double SignedDistanceField::readingError() const {
   // A far node q at distance d from its nearest surface point s: the node nearest the point z of
   // segment qs at rho from s is within half a diagonal of z, so at most rho + halfDiagonal from the
   // surface, a band node when that is within the band; q's nearest band node is then at most
   // d - rho + halfDiagonal away, and q's value (that distance plus the band node's, at most the band)
   // at most d + farField. rho stays a little inside the band, for rounding.
-  const double halfDiagonal = 0.5 * std::sqrt(3.0);
-  const double rho = kBandCells - halfDiagonal - 1.0 / 128.0;
-  const double farField = halfDiagonal - rho + kBandCells;
-  // Between the nodes: the sum of w_i |p - n_i| over a cell's corners is at most half a diagonal.
-  const double interpolation = halfDiagonal;
-  // Half the 64th of a cell the values are stored in; and the float storage of the steps' distances
-  // and the weld's 1e-9 of the mesh, far below another 64th.
-  const double rounding = 1.0 / 128.0 + 1.0 / 64.0;
-  return (farField + interpolation + rounding) * cell_;
+  const double rho = kBandCells - kHalfDiagonalCells - 1.0 / 128.0;
+  const double farField = kHalfDiagonalCells - rho + kBandCells;
+  return farField * cell_ + nearSurfaceError_;
 }
 
 bool SignedDistanceField::provesClearance(const Eigen::Isometry3d& pose, const PointCover& cover,
@@ -587,13 +602,12 @@ bool SignedDistanceField::provesClearance(const Eigen::Isometry3d& pose, const P
   // is 1-Lipschitz); for a ball's points, at least that less the ball's radius from its center. Beyond
   // the grid, d(p) is at least d at p's nearest point of the grid's box (the box holds the surface it
   // bounds, and projecting onto it brings no point closer to that surface), and at least p's distance
-  // to the box; in the grid, d(p) >= reading - readingError().
-  const double error = readingError();
+  // to the box; in the grid, d(p) >= reading - readingErrorAt(p).
   const double need = clearance + spread;
   const auto clears = [&](const Eigen::Vector3d& g, double more) {
     if (!g.allFinite()) return false;
-    double outside2;
-    const double atBox = interpolateClamped(g, outside2) - error;
+    double outside2, error;
+    const double atBox = interpolateClamped(g, outside2, error) - error;
     return std::max(atBox, std::sqrt(outside2) * cell_) > need + more;
   };
   if (hint < points.size() && !clears(r * points[hint] + t, 0.0)) return false;
@@ -630,10 +644,10 @@ double SignedDistanceField::atGrid(const Eigen::Vector3d& g) const {
   return outside2 > 0.0 ? value + std::sqrt(outside2) * cell_ : value;
 }
 
-double SignedDistanceField::interpolateClamped(const Eigen::Vector3d& g, double& outside2) const {
+const std::int16_t* SignedDistanceField::clampedCell(const Eigen::Vector3d& g, double& outside2,
+                                                     double (&f)[3]) const {
   outside2 = 0.0;
   int i[3];
-  double f[3];
   for (int a = 0; a < 3; ++a) {
     const double hi = dims_[a] - 1;
     double x = g[a];
@@ -647,9 +661,12 @@ double SignedDistanceField::interpolateClamped(const Eigen::Vector3d& g, double&
     i[a] = std::min(static_cast<int>(x), dims_[a] - 2);
     f[a] = x - i[a];
   }
+  return values_.data() + index(i[0], i[1], i[2]);
+}
+
+double SignedDistanceField::trilinear(const std::int16_t* c, const double (&f)[3]) const {
   const std::size_t sy = static_cast<std::size_t>(dims_.x());
   const std::size_t sz = sy * static_cast<std::size_t>(dims_.y());
-  const std::int16_t* c = values_.data() + index(i[0], i[1], i[2]);
   const double c00 = c[0] + f[0] * (c[1] - c[0]);
   const double c10 = c[sy] + f[0] * (c[sy + 1] - c[sy]);
   const double c01 = c[sz] + f[0] * (c[sz + 1] - c[sz]);
@@ -657,6 +674,23 @@ double SignedDistanceField::interpolateClamped(const Eigen::Vector3d& g, double&
   const double c0 = c00 + f[1] * (c10 - c00);
   const double c1 = c01 + f[1] * (c11 - c01);
   return (c0 + f[2] * (c1 - c0)) * quantum_;
+}
+
+double SignedDistanceField::interpolateClamped(const Eigen::Vector3d& g, double& outside2) const {
+  double f[3];
+  return trilinear(clampedCell(g, outside2, f), f);
+}
+
+double SignedDistanceField::interpolateClamped(const Eigen::Vector3d& g, double& outside2,
+                                               double& error) const {
+  double f[3];
+  const std::int16_t* c = clampedCell(g, outside2, f);
+  const std::size_t sy = static_cast<std::size_t>(dims_.x());
+  const std::size_t sz = sy * static_cast<std::size_t>(dims_.y());
+  const std::int16_t highest =
+      std::max({c[0], c[1], c[sy], c[sy + 1], c[sz], c[sz + 1], c[sz + sy], c[sz + sy + 1]});
+  error = highest < exactBelow_ ? nearSurfaceError_ : readingError();
+  return trilinear(c, f);
 }
 
 }  // namespace rmpd

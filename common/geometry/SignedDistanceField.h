@@ -17,7 +17,7 @@ namespace rmpd {
  * construction, so one field may be queried from any number of threads.
  *
  * How it is built (and why not plain voxelization + EDT):
- *  1. Narrow band, exact: every grid node within 1.75 cells of a triangle gets its exact distance to the
+ *  1. Narrow band, exact: every grid node within 5 cells of a triangle gets its exact distance to the
  *     nearest triangle. With exact values at the 8 corners of every cell that the surface touches,
  *     trilinear interpolation reproduces a planar surface exactly (up to the 16-bit storage, a 64th
  *     of a cell), so the zero level set — the sign that collision agreement depends on — is not
@@ -79,6 +79,11 @@ class SignedDistanceField {
    * as the distance is 1-Lipschitz), the 16-bit rounding and the float storage of the steps. Nothing
    * raises it further: inside, sheets and the skin only lower the field. */
   double readingError() const;
+  /** The bound that holds for the reading at `p` (in world coordinates): readingError(), or less, about
+   * a third of it, when every corner of the cell it interpolates holds less than the narrow band's
+   * width (those corners hold exact distances, or far values below the distance). Near the walls,
+   * where the proof matters, the readings are that much tighter. */
+  double readingErrorAt(const Eigen::Vector3d& p) const;
 
   /** True only when every point within `spread` of a point of `cover`, posed, is more than `clearance`
    * from the mesh's surface inside the grid, as the readings prove (readingError()): a ball's center
@@ -112,6 +117,13 @@ class SignedDistanceField {
   /// The interpolated value at `g` (finite, in grid coordinates) clamped to the grid; the squared
   /// distance (in cells) from `g` to the grid's box in `outside2`.
   double interpolateClamped(const Eigen::Vector3d& g, double& outside2) const;
+  /// The same, with the bound on the reading's overstatement (readingErrorAt()) in `error`.
+  double interpolateClamped(const Eigen::Vector3d& g, double& outside2, double& error) const;
+  /// The first corner of the cell that holds `g` clamped to the grid (the squared distance to the box
+  /// in `outside2`, as above), and the fractions of the way across the cell in `f`.
+  const std::int16_t* clampedCell(const Eigen::Vector3d& g, double& outside2, double (&f)[3]) const;
+  /// The trilinear interpolation in the cell whose first corner is `c`, in world units.
+  double trilinear(const std::int16_t* c, const double (&f)[3]) const;
   /// slopeBound() about `g`, in grid coordinates, for a world `radius`.
   double slopeAroundGrid(const Eigen::Vector3d& g, double radius) const;
 
@@ -128,6 +140,11 @@ class SignedDistanceField {
   /// +-32767 quanta (512 cells) are clamped; they are far from any surface.
   std::vector<std::int16_t> values_;
   double quantum_ = 1.0;
+  /// Node values below this (in quanta) overstate the distance by no more than their rounding.
+  std::int16_t exactBelow_ = 0;
+  /// The overstatement of a reading whose eight corners are all below exactBelow_: the interpolation's
+  /// and the rounding's alone.
+  double nearSurfaceError_ = 0.0;
   FieldSlopeMap slopes_;
   double buildSeconds_ = 0.0;
 };

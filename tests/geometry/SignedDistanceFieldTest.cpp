@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 #include <vector>
@@ -264,13 +265,30 @@ TEST(SignedDistanceFieldTest, ReadingNeverExceedsTheDistanceByMoreThanItsErrorBo
   for (std::size_t m = 0; m < meshes.size(); ++m) {
     const SignedDistanceField f(meshes[m], V(-1, -1, -1), V(11, 11, 11), 300000, m == 1 ? 0.1 : 0.0);
     double worstExcess = -std::numeric_limits<double>::infinity();
+    double worstNearExcess = worstExcess;  // where the tighter bound holds
+    double tighter = f.readingError();
+    int near = 0;
     for (int i = 0; i < 20000; ++i) {
       const V p(any(rng), any(rng), any(rng));
       const double excess = f.distance(p) - exactDistance(meshes[m], p);
       worstExcess = std::max(worstExcess, excess);
       ASSERT_LE(excess, f.readingError()) << "mesh " << m << " at " << p.transpose();
+      const double bound = f.readingErrorAt(p);
+      ASSERT_LE(bound, f.readingError());
+      ASSERT_LE(excess, bound) << "mesh " << m << " at " << p.transpose();
+      if (bound < f.readingError()) {
+        ++near;
+        tighter = bound;
+        worstNearExcess = std::max(worstNearExcess, excess);
+      }
     }
     EXPECT_GT(worstExcess, 0.0) << "mesh " << m << ": the field should overstate somewhere";
+    EXPECT_GT(near, 1000) << "mesh " << m << ": the tighter bound should hold near the surface";
+    std::printf(
+        "mesh %zu: worst overstatement %.3f cells (bound %.3f); %d points under the tighter bound "
+        "(%.3f cells), worst there %.3f cells\n",
+        m, worstExcess / f.cellSize(), f.readingError() / f.cellSize(), near, tighter / f.cellSize(),
+        worstNearExcess / f.cellSize());
   }
 }
 
@@ -301,7 +319,7 @@ TEST(SignedDistanceFieldTest, ProvesClearanceOnlyWhereEveryPointNearTheCoverIsTh
     }
   }
   EXPECT_GT(proved, 400);
-  EXPECT_GT(refused, 400);
+  EXPECT_GT(refused, 200);
   // Nothing is proved of a pose that is not finite, nor for a negative clearance.
   Eigen::Isometry3d broken = Eigen::Isometry3d::Identity();
   broken.translation().x() = std::numeric_limits<double>::quiet_NaN();
