@@ -14,9 +14,10 @@ namespace rmpd {
 
 /** What planUntilProved() ended with. */
 struct ProvedPlan {
-  /// The last solve()'s status: EXACT_SOLUTION whenever `processed` is set.
+  /// The last solve()'s status: after an unproved path, that of the attempt to plan anew.
   ompl::base::PlannerStatus status;
-  /// The post-processing of the last exact solution; empty when the planner found none.
+  /// The post-processing of the last exact solution, empty when the planner found none; when the
+  /// attempt to plan anew found none either, the unproved path's, which says why there is no path.
   std::optional<PathPostProcessor::Result> processed;
   /// Exact solutions planned anew because post-processing could not prove them ("unproved").
   unsigned replans = 0;

@@ -199,7 +199,8 @@ RunRecord BenchmarkRunner::runPlanner(const std::string& name, const Query& quer
   record.firstSolutionTime = firstSolution.value_or(record.planningTime);
   record.postProcessingChecks = record.collisionChecks - planningChecks;
   if (!processed.valid) {
-    // The planner's own path failed the check: not a solution, whatever the planner said.
+    // The planner's path failed the check, or could not be proved and the time left found no other:
+    // not a solution, whatever the planner said.
     record.solved = false;
     record.status = "invalid path returned: " + processed.message;
     record.length = record.qsmt = record.clearance = kUnknown;

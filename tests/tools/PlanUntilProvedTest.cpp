@@ -1,9 +1,10 @@
 #include <gtest/gtest.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
 
 #include <atomic>
 #include <memory>
+#include <string>
 
+#include "common/planners/PlannerRegistry.h"
 #include "common/tools/PathPostProcessor.h"
 #include "common/tools/PlanUntilProved.h"
 #include "tests/tools/TestProblems.h"
@@ -15,15 +16,15 @@ namespace {
 
 using rmpd::PathPostProcessor;
 
-/** RRT-Connect on narrow2d, set up, with the post-processing a caller would run. */
+/** A planner on narrow2d, set up, with the post-processing a caller would run. */
 struct Planning {
   std::shared_ptr<rmpd::Problem> problem = rmpd::test::makeNarrow2dProblem();
   ob::SpaceInformationPtr si = problem->makeSpaceInformation(7);
   ob::ProblemDefinitionPtr pdef = problem->makeProblemDefinition(si, *problem->defaultQuery());
-  std::shared_ptr<og::RRTConnect> planner = std::make_shared<og::RRTConnect>(si);
+  ob::PlannerPtr planner;
   PathPostProcessor processor{si, 7};
 
-  Planning() {
+  explicit Planning(const std::string& name = "rrtconnect") : planner(rmpd::allocatePlanner(name, si)) {
     planner->setProblemDefinition(pdef);
     planner->setup();
   }
@@ -34,8 +35,11 @@ struct Planning {
   }
 };
 
-TEST(PlanUntilProved, PlansAnUnprovedPathAnewAndReturnsTheOneProved) {
-  Planning planning;
+// Planning anew needs the planner to start over after clear(): RRT-Connect's and the default's.
+class PlanUntilProvedWith : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(PlanUntilProvedWith, PlansAnUnprovedPathAnewAndReturnsTheOneProved) {
+  Planning planning(GetParam());
   unsigned calls = 0;
   const rmpd::ProvedPlan plan = rmpd::planUntilProved(
       *planning.planner, *planning.pdef, ob::timedPlannerTerminationCondition(10.0),
@@ -52,6 +56,14 @@ TEST(PlanUntilProved, PlansAnUnprovedPathAnewAndReturnsTheOneProved) {
   EXPECT_TRUE(plan.processed->valid);
   EXPECT_TRUE(planning.processor.isValid(plan.processed->path));
 }
+
+INSTANTIATE_TEST_SUITE_P(Planners, PlanUntilProvedWith,
+                         ::testing::Values("rrtconnect", rmpd::defaultPlannerName()), [](const auto& param) {
+                           std::string name = param.param;
+                           for (char& c : name)
+                             if (c == '-') c = '_';
+                           return name;
+                         });
 
 TEST(PlanUntilProved, AnInvalidPathIsFinal) {
   Planning planning;
