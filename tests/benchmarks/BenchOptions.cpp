@@ -103,7 +103,8 @@ std::unique_ptr<CLI::App> makeApp(BenchOptions& options, Pending& pending) {
                   "path in the 3D viewer)")
       ->type_name("FILE.svg");
   app->add_option("--save-paths", options.savePathsDir,
-                  "every solved post-processed path as DIR/<planner>-<run>.path")
+                  "every solved post-processed path as DIR/<planner>-<run>.path, and a raw path\n"
+                  "post-processing could not prove as DIR/<planner>-<run>.unproved-<k>.path")
       ->type_name("DIR");
   app->add_flag_callback(
       "--no-recheck", [&options] { options.recheck = false; },

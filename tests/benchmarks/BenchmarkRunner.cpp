@@ -178,6 +178,11 @@ RunRecord BenchmarkRunner::runPlanner(const std::string& name, const Query& quer
       auto processed = postProcessor.process(raw, ob::plannerNonTerminatingCondition());
       record.postProcessingTime = secondsSince(postStart);
       if (!processed.valid) firstSolution.reset();
+      if (processed.stage == PathPostProcessor::kUnprovedStage) {
+        record.unprovedPaths.emplace_back();
+        for (std::size_t i = 0; i < raw.getStateCount(); ++i)
+          record.unprovedPaths.back().push_back(problem_->toValues(si, raw.getState(i)));
+      }
       return processed;
     });
   } catch (const std::exception& e) {

@@ -30,6 +30,8 @@ struct RunRecord {
   std::uint64_t proofChecks = 0;
   std::string postProcessingStage;    ///< "raw", "shortcut" or "smoothed"
   unsigned replans = 0;               ///< paths post-processing could not prove, planned anew
+  /// Those raw paths, in the order they came (OMPL matrix format): what --save-paths keeps of them.
+  std::vector<std::vector<std::vector<double>>> unprovedPaths;
   bool rechecked = false;             ///< the independent continuous re-check ran on the path
   std::string recheckFailure;         ///< empty when it proved every motion free, else what it found
   std::vector<std::vector<double>> path;  ///< post-processed, OMPL matrix format

@@ -143,10 +143,15 @@ int runBenchmark(const BenchOptions& options) {
           record.recheckFailure = outcome.failure->what + " in motion " + std::to_string(outcome.failure->motion) +
                                   " at " + std::to_string(outcome.failure->fraction);
       }
-      if (record.solved && !options.savePathsDir.empty()) {
-        const std::string file = planner.name + (runner.queries().size() > 1 ? "-q" + std::to_string(query + 1) : std::string()) + "-" +
-                                 std::to_string(run) + ".path";
-        writeMatrixPath((std::filesystem::path(options.savePathsDir) / file).string(), record.path);
+      if (!options.savePathsDir.empty()) {
+        const std::string stem =
+            planner.name + (runner.queries().size() > 1 ? "-q" + std::to_string(query + 1) : std::string()) +
+            "-" + std::to_string(run);
+        const std::filesystem::path dir(options.savePathsDir);
+        if (record.solved) writeMatrixPath((dir / (stem + ".path")).string(), record.path);
+        for (std::size_t k = 0; k < record.unprovedPaths.size(); ++k)
+          writeMatrixPath((dir / (stem + ".unproved-" + std::to_string(k + 1) + ".path")).string(),
+                          record.unprovedPaths[k]);
       }
       planner.runs.push_back(std::move(record));
     }
