@@ -13,6 +13,7 @@
 #include "common/core/SeededStateSampler.h"
 
 namespace ob = ompl::base;
+namespace og = ompl::geometric;
 
 namespace rmpd {
 
@@ -125,6 +126,14 @@ std::vector<double> Problem::toValues(const ob::SpaceInformationPtr& si, const o
   std::vector<double> reals;
   si->getStateSpace()->copyToReals(reals, state);
   return reals;
+}
+
+std::vector<std::vector<double>> Problem::toValues(const og::PathGeometric& path) const {
+  std::vector<std::vector<double>> values;
+  values.reserve(path.getStateCount());
+  for (std::size_t i = 0; i < path.getStateCount(); ++i)
+    values.push_back(toValues(path.getSpaceInformation(), path.getState(i)));
+  return values;
 }
 
 ob::ProblemDefinitionPtr Problem::makeProblemDefinition(const ob::SpaceInformationPtr& si,

@@ -3,6 +3,7 @@
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/PathGeometric.h>
 
 #include <cstdint>
 #include <memory>
@@ -56,6 +57,8 @@ class Problem {
   ompl::base::ScopedState<> toState(const ompl::base::SpaceInformationPtr& si, const std::vector<double>& values,
                                     const std::string& what = "state") const;
   std::vector<double> toValues(const ompl::base::SpaceInformationPtr& si, const ompl::base::State* state) const;
+  /** Every state of `path`, in order, as toValues() gives it: a path in OMPL's matrix format. */
+  std::vector<std::vector<double>> toValues(const ompl::geometric::PathGeometric& path) const;
 
   /** A problem definition on `si` holding the query's start and goal (throws like toState()); a pose
    * goal is the scene's (Scene::makePoseGoal(); throws std::invalid_argument for a scene without a

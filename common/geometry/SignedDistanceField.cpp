@@ -486,6 +486,14 @@ SignedDistanceField::SignedDistanceField(const TriangleMesh& input, const Eigen:
   // beyond the band. So a value a quantum below the band's width overstates by its rounding alone.
   exactBelow_ = static_cast<std::int16_t>(std::floor(kBandCells * 64.0) - 1.0);
   nearSurfaceError_ = (kHalfDiagonalCells + kRoundingCells) * cell_;
+  // A far node q at distance d from its nearest surface point s: the node nearest the point z of
+  // segment qs at rho from s is within half a diagonal of z, so at most rho + halfDiagonal from the
+  // surface, a band node when that is within the band; q's nearest band node is then at most
+  // d - rho + halfDiagonal away, and q's value (that distance plus the band node's, at most the band)
+  // at most d + farField. rho stays a little inside the band, for rounding.
+  const double rho = kBandCells - kHalfDiagonalCells - 1.0 / 128.0;
+  const double farField = kHalfDiagonalCells - rho + kBandCells;
+  readingError_ = farField * cell_ + nearSurfaceError_;
   values_.resize(count);
   for (std::size_t k = 0; k < count; ++k) {
     const double v = nodeValue(g, found, k, skin, meshLo, meshHi);
@@ -575,21 +583,10 @@ double SignedDistanceField::largestPenetration(const Eigen::Isometry3d& pose, co
 
 double SignedDistanceField::readingErrorAt(const Eigen::Vector3d& p) const {
   const Eigen::Vector3d g = (p - origin_) / cell_;
-  if (!g.allFinite()) return readingError();
+  if (!g.allFinite()) return readingError_;
   double outside2, error;
   interpolateClamped(g, outside2, error);
   return error;
-}
-
-double SignedDistanceField::readingError() const {
-  // A far node q at distance d from its nearest surface point s: the node nearest the point z of
-  // segment qs at rho from s is within half a diagonal of z, so at most rho + halfDiagonal from the
-  // surface, a band node when that is within the band; q's nearest band node is then at most
-  // d - rho + halfDiagonal away, and q's value (that distance plus the band node's, at most the band)
-  // at most d + farField. rho stays a little inside the band, for rounding.
-  const double rho = kBandCells - kHalfDiagonalCells - 1.0 / 128.0;
-  const double farField = kHalfDiagonalCells - rho + kBandCells;
-  return farField * cell_ + nearSurfaceError_;
 }
 
 bool SignedDistanceField::provesClearance(const Eigen::Isometry3d& pose, const PointCover& cover,
@@ -689,7 +686,7 @@ double SignedDistanceField::interpolateClamped(const Eigen::Vector3d& g, double&
   const std::size_t sz = sy * static_cast<std::size_t>(dims_.y());
   const std::int16_t highest =
       std::max({c[0], c[1], c[sy], c[sy + 1], c[sz], c[sz + 1], c[sz + sy], c[sz + sy + 1]});
-  error = highest < exactBelow_ ? nearSurfaceError_ : readingError();
+  error = highest < exactBelow_ ? nearSurfaceError_ : readingError_;
   return trilinear(c, f);
 }
 

@@ -78,7 +78,7 @@ class SignedDistanceField {
    * cell's diagonal, see the definition), the interpolation between nodes (at most half a cell's diagonal,
    * as the distance is 1-Lipschitz), the 16-bit rounding and the float storage of the steps. Nothing
    * raises it further: inside, sheets and the skin only lower the field. */
-  double readingError() const;
+  double readingError() const { return readingError_; }
   /** The bound that holds for the reading at `p` (in world coordinates): readingError(), or less, about
    * a third of it, when every corner of the cell it interpolates holds less than the narrow band's
    * width (those corners hold exact distances, or far values below the distance). Near the walls,
@@ -145,6 +145,7 @@ class SignedDistanceField {
   /// The overstatement of a reading whose eight corners are all below exactBelow_: the interpolation's
   /// and the rounding's alone.
   double nearSurfaceError_ = 0.0;
+  double readingError_ = 0.0;  ///< readingError(): the far field's overstatement as well
   FieldSlopeMap slopes_;
   double buildSeconds_ = 0.0;
 };

@@ -68,14 +68,6 @@ std::string statusName(ob::PlannerStatus::StatusType status) {
   return ob::PlannerStatus(status).asString();
 }
 
-std::vector<std::vector<double>> pathValues(const Problem& problem, const ob::SpaceInformationPtr& si,
-                                            const og::PathGeometric& path) {
-  std::vector<std::vector<double>> values;
-  values.reserve(path.getStateCount());
-  for (std::size_t i = 0; i < path.getStateCount(); ++i) values.push_back(problem.toValues(si, path.getState(i)));
-  return values;
-}
-
 double objectiveValue(const InstanceOutcome& o, Objective objective) {
   return objective == Objective::SMOOTHNESS ? o.qsmt : o.length;
 }
@@ -98,7 +90,7 @@ void runInstance(unsigned index, Instance& instance, const Problem& problem, con
   const auto stageDone = [&](const std::string& stage, const og::PathGeometric& path) {
     if (stage == PathPostProcessor::kShortcutStage) shortcutLength = pathLength(path);
     if (events.active())
-      events.stageDone(index, stage, pathValues(problem, instance.si, path), pathLength(path), smoothnessQsmt(path),
+      events.stageDone(index, stage, problem.toValues(path), pathLength(path), smoothnessQsmt(path),
                        collisionChecks(*instance.si));
   };
   try {
@@ -125,7 +117,7 @@ void runInstance(unsigned index, Instance& instance, const Problem& problem, con
         out.solved = true;
         out.length = pathLength(processed.path);
         out.qsmt = smoothnessQsmt(processed.path);
-        out.path = pathValues(problem, instance.si, processed.path);
+        out.path = problem.toValues(processed.path);
         instance.path = processed.path;
         race.finished(objectiveValue(out, options.objective));
       } else {

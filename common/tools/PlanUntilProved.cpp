@@ -9,7 +9,7 @@ namespace rmpd {
 
 ProvedPlan planUntilProved(ob::Planner& planner, ob::ProblemDefinition& pdef,
                            const ob::PlannerTerminationCondition& planPtc, const RawPathProcessing& process) {
-  ProvedPlan plan{ob::PlannerStatus::UNKNOWN, std::nullopt, 0};
+  ProvedPlan plan;
   for (;;) {
     plan.status = planner.solve(planPtc);
     if (plan.status != ob::PlannerStatus::EXACT_SOLUTION || !pdef.hasExactSolution()) return plan;

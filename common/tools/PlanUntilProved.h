@@ -15,7 +15,7 @@ namespace rmpd {
 /** What planUntilProved() ended with. */
 struct ProvedPlan {
   /// The last solve()'s status: after an unproved path, that of the attempt to plan anew.
-  ompl::base::PlannerStatus status;
+  ompl::base::PlannerStatus status = ompl::base::PlannerStatus::UNKNOWN;
   /// The post-processing of the last exact solution, empty when the planner found none; when the
   /// attempt to plan anew found none either, the unproved path's, which says why there is no path.
   std::optional<PathPostProcessor::Result> processed;

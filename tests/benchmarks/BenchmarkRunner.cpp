@@ -167,7 +167,7 @@ RunRecord BenchmarkRunner::runPlanner(const std::string& name, const Query& quer
   const ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(settings_.timeLimit);
   const PathPostProcessor postProcessor(si, seed);
   std::uint64_t planningChecks = 0;
-  ProvedPlan plan{ob::PlannerStatus::UNKNOWN, std::nullopt, 0};
+  ProvedPlan plan;
   try {
     planner->setup();
     plan = planUntilProved(*planner, *pdef, ptc, [&](const og::PathGeometric& raw) {
@@ -178,11 +178,8 @@ RunRecord BenchmarkRunner::runPlanner(const std::string& name, const Query& quer
       auto processed = postProcessor.process(raw, ob::plannerNonTerminatingCondition());
       record.postProcessingTime = secondsSince(postStart);
       if (!processed.valid) firstSolution.reset();
-      if (processed.stage == PathPostProcessor::kUnprovedStage) {
-        record.unprovedPaths.emplace_back();
-        for (std::size_t i = 0; i < raw.getStateCount(); ++i)
-          record.unprovedPaths.back().push_back(problem_->toValues(si, raw.getState(i)));
-      }
+      if (processed.stage == PathPostProcessor::kUnprovedStage)
+        record.unprovedPaths.push_back(problem_->toValues(raw));
       return processed;
     });
   } catch (const std::exception& e) {
@@ -223,8 +220,7 @@ void BenchmarkRunner::recordPath(RunRecord& record, const og::PathGeometric& pat
   record.qsmt = smoothnessQsmt(path);
   const auto clearance = pathClearance(path);
   record.clearance = clearance ? clearance->value : kUnknown;
-  const auto& si = path.getSpaceInformation();
-  for (std::size_t i = 0; i < path.getStateCount(); ++i) record.path.push_back(problem_->toValues(si, path.getState(i)));
+  record.path = problem_->toValues(path);
   record.proofChecks = checksToProve(*problem_, settings_.margin, record.path);
 }
 
