@@ -1,5 +1,6 @@
 #include "common/planners/PathCertifier.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <utility>
 
@@ -20,6 +21,10 @@ constexpr unsigned kDetourWaypoints = 200;
 constexpr unsigned kDetourAlternatives = 4;
 // Widenings tried: the motion alone, then 1, 2, 4, ... motions more on either side, up to the whole path.
 constexpr std::size_t kFirstWidening = 1;
+// Rounds of those widenings. A detour's displacements are random, so a blocked motion that no detour
+// got around may be got around when they are drawn again: in a narrow passage one round often fails
+// where the next succeeds, and a round costs a fraction of planning the whole query anew.
+constexpr unsigned kDetourRounds = 8;
 
 }  // namespace
 
@@ -32,6 +37,7 @@ PathCertifier::~PathCertifier() = default;
 PathCertifier::Outcome PathCertifier::certify(og::PathGeometric& path, const ompl::base::PlannerTerminationCondition& ptc,
                                               const ompl::base::MotionValidator* planning) {
   repairs_ = 0;
+  detourRounds_ = 0;
   const std::size_t n = path.getStateCount();
   if (n == 0) return Outcome::UNPROVED;
   og::PathGeometric certified(si_);
@@ -51,30 +57,41 @@ PathCertifier::Outcome PathCertifier::certify(og::PathGeometric& path, const omp
       detour_ = std::make_unique<MidpointDisplacement>(
           si_, *sampler_, MidpointDisplacement::Settings{kDetourWaypoints, kDetourAlternatives});
     }
-    // A detour from `widen` certified states back to `widen` path states ahead, widening until one
-    // connects or the span is the whole path.
-    const std::size_t wholePath = std::max(certified.getStateCount() - 1, n - 1 - i);
-    bool repaired = false;
-    for (std::size_t widen = 0; !repaired; widen = widen == 0 ? kFirstWidening : 2 * widen) {
+    std::optional<std::size_t> rejoined;
+    for (unsigned round = 0; round < kDetourRounds && !rejoined; ++round) {
       if (ptc) return Outcome::STOPPED;
-      const std::size_t back = std::min(widen, certified.getStateCount() - 1);
-      const std::size_t to = std::min(i + widen, n - 1);
-      og::PathGeometric kept(si_);
-      for (std::size_t k = 0; k + back < certified.getStateCount(); ++k) kept.append(certified.getState(k));
-      if (detour_->plan(kept.getState(kept.getStateCount() - 1), path.getState(to), ptc) ==
-          MidpointDisplacement::Outcome::CONNECTED) {
-        for (std::size_t j = 1; j < detour_->path().size(); ++j) kept.append(detour_->path()[j]);
-        certified = kept;
-        i = to;
-        repaired = true;
-      } else if (widen >= wholePath) {
-        return ptc ? Outcome::STOPPED : Outcome::UNPROVED;
-      }
+      ++detourRounds_;
+      rejoined = detourAround(certified, path, i, ptc);
     }
+    if (!rejoined) return ptc ? Outcome::STOPPED : Outcome::UNPROVED;
+    i = *rejoined;
     ++repairs_;
   }
   path = certified;
   return Outcome::PROVED;
+}
+
+std::optional<std::size_t> PathCertifier::detourAround(og::PathGeometric& certified,
+                                                       const og::PathGeometric& path, std::size_t blocked,
+                                                       const ompl::base::PlannerTerminationCondition& ptc) {
+  // A detour from `widen` certified states back to `widen` path states ahead, widening until one
+  // connects or the span is the whole path.
+  const std::size_t last = path.getStateCount() - 1;
+  const std::size_t wholePath = std::max(certified.getStateCount() - 1, last - blocked);
+  for (std::size_t widen = 0;; widen = widen == 0 ? kFirstWidening : 2 * widen) {
+    if (ptc) return std::nullopt;
+    const std::size_t back = std::min(widen, certified.getStateCount() - 1);
+    const std::size_t to = std::min(blocked + widen, last);
+    og::PathGeometric kept(si_);
+    for (std::size_t k = 0; k + back < certified.getStateCount(); ++k) kept.append(certified.getState(k));
+    if (detour_->plan(kept.getState(kept.getStateCount() - 1), path.getState(to), ptc) ==
+        MidpointDisplacement::Outcome::CONNECTED) {
+      for (std::size_t j = 1; j < detour_->path().size(); ++j) kept.append(detour_->path()[j]);
+      certified = kept;
+      return to;
+    }
+    if (widen >= wholePath) return std::nullopt;
+  }
 }
 
 }  // namespace rmpd

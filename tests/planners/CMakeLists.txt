@@ -17,7 +17,8 @@ gtest_discover_tests(test_planners DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 add_executable(test_planners_narrow BoundedCostTest.cpp NarrowPassageTest.cpp PathCertifierTest.cpp)
 target_link_libraries(test_planners_narrow
   PRIVATE rmpd::planners rmpd::problems rmpd::tools rmpd_planner_test_scenes GTest::gtest_main rmpd_warnings)
-target_compile_definitions(test_planners_narrow PRIVATE RMPD_SHARED_DIR="${RMPD_SHARED_DIR}")
+target_compile_definitions(test_planners_narrow PRIVATE RMPD_SHARED_DIR="${RMPD_SHARED_DIR}"
+                                                    RMPD_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(test_planners_narrow DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # The measuring tool behind the planners' report (not a test): needs the scene loaders. Its command
