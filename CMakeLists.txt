@@ -17,6 +17,7 @@ option(RMPD_BUILD_SERVICE "Build the DDS service (idl/, server/, client/)" ON)
 
 option(RMPD_FUZZ "Build the libFuzzer targets of tests/fuzz and nothing else's tests (clang only; deploy/fuzz.sh)" OFF)
 option(RMPD_WERROR "Treat the project's warnings as errors (deploy/test.sh, and so CI, turns it on)" OFF)
+option(RMPD_PRECOMPILED_HEADERS "Precompile the headers most sources include (cmake/RmpdPrecompiledHeaders.cmake)" ON)
 
 # Our own code only: generated IDL and protobuf sources are compiled without it.
 add_library(rmpd_warnings INTERFACE)
@@ -71,4 +72,10 @@ elseif(RMPD_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+
+# Last: it gives every target defined above its precompiled header.
+if(RMPD_PRECOMPILED_HEADERS)
+  include(cmake/RmpdPrecompiledHeaders.cmake)
+  rmpd_precompile_headers()
 endif()
