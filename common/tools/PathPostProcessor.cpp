@@ -112,7 +112,9 @@ PathPostProcessor::Result PathPostProcessor::certifyInScope(const og::PathGeomet
     // The motions are proved now; one that cannot be is replaced by a detour, unless the planner's
     // own check at the planning resolution rejects it too (then the path was never valid).
     PathCertifier certifier(si_);
-    switch (certifier.certify(result.path, ptc, proof.replaced().get())) {
+    const PathCertifier::Outcome outcome = certifier.certify(result.path, ptc, proof.replaced().get());
+    result.detourRounds = certifier.detourRounds();
+    switch (outcome) {
       case PathCertifier::Outcome::PROVED:
         break;
       case PathCertifier::Outcome::INVALID:

@@ -43,6 +43,8 @@ class PathPostProcessor {
     bool valid = false;    ///< the path is usable: checked, and proved where the scene allows
     bool proved = false;   ///< every motion proved free (false on scenes that can only be sampled)
     unsigned repairs = 0;  ///< raw motions replaced by detours
+    /// Rounds of detours drawn for them (PathCertifier::detourRounds()), those of a path left unproved too
+    unsigned detourRounds = 0;
   };
 
   /// The names of the stages that leave a valid path, as Result::stage and the StageObserver give them.

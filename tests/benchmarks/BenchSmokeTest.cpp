@@ -164,7 +164,7 @@ TEST_P(BenchSmoke, WritesTheReportLogPlotAndValidPaths) {
     expectKeys(planner,
                {"name", "runs", "solved", "time_median_s", "time_mean_s", "time_slowest_s", "length_median",
                 "qsmt_median", "cc_median", "cc_post_median", "cc_proof_median", "clearance_min_median",
-                "paths_rechecked", "paths_failing_recheck", "replans"},
+                "paths_rechecked", "paths_failing_recheck", "replans", "repairs", "detour_rounds"},
                "planner entry");
     ASSERT_FALSE(HasFailure());
     ASSERT_TRUE(planner.at("name").is_string());
@@ -172,6 +172,10 @@ TEST_P(BenchSmoke, WritesTheReportLogPlotAndValidPaths) {
     ASSERT_TRUE(planner.at("runs").is_number_integer()) << name;
     ASSERT_TRUE(planner.at("solved").is_number_integer()) << name;
     EXPECT_EQ(planner.at("runs").get<std::int64_t>(), kRuns) << name;
+    ASSERT_TRUE(planner.at("repairs").is_number_integer() && planner.at("detour_rounds").is_number_integer())
+        << name;
+    EXPECT_GE(planner.at("detour_rounds").get<std::int64_t>(), planner.at("repairs").get<std::int64_t>())
+        << name << ": every repair draws a round of detours";
     const auto solved = planner.at("solved").get<std::int64_t>();
     EXPECT_GE(solved, 0) << name;
     EXPECT_LE(solved, kRuns) << name;

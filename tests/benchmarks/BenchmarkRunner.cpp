@@ -177,6 +177,8 @@ RunRecord BenchmarkRunner::runPlanner(const std::string& name, const Query& quer
       const auto postStart = Clock::now();
       auto processed = postProcessor.process(raw, ob::plannerNonTerminatingCondition());
       record.postProcessingTime = secondsSince(postStart);
+      record.repairs += processed.repairs;
+      record.detourRounds += processed.detourRounds;
       if (!processed.valid) firstSolution.reset();
       if (processed.stage == PathPostProcessor::kUnprovedStage)
         record.unprovedPaths.push_back(problem_->toValues(raw));

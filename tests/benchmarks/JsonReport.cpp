@@ -36,6 +36,8 @@ Json makeJsonReport(const std::string& problem, unsigned runs, double timeLimit,
     entry["paths_rechecked"] = planner.rechecked;
     entry["paths_failing_recheck"] = planner.recheckFailures;
     entry["replans"] = planner.replans;
+    entry["repairs"] = planner.repairs;
+    entry["detour_rounds"] = planner.detourRounds;
     entries.push_back(std::move(entry));
   }
   report["planners"] = std::move(entries);

@@ -43,6 +43,8 @@ ompl::tools::Benchmark::RunProperties runProperties(const RunRecord& run) {
   properties["simplified solution qsmt REAL"] = realText(run.qsmt);
   properties["collision checks INTEGER"] = std::to_string(run.collisionChecks);
   properties["replans INTEGER"] = std::to_string(run.replans);
+  properties["repairs INTEGER"] = std::to_string(run.repairs);
+  properties["detour rounds INTEGER"] = std::to_string(run.detourRounds);
   // Which of the problem's queries, from 1 (as --query counts them): the pruning problem has 13.
   properties["query index INTEGER"] = std::to_string(run.query + 1);
   // One token: the log separates values by "; " and the database's column is a plain string.

@@ -34,6 +34,8 @@ PlannerSummary summarize(const PlannerRuns& planner) {
     // The paper's protocol: an unsolved run counts at the time limit (BenchmarkRunner::run sets it).
     times.push_back(run.time);
     summary.replans += run.replans;
+    summary.repairs += run.repairs;
+    summary.detourRounds += run.detourRounds;
     if (!run.solved) continue;
     ++summary.solved;
     if (std::isfinite(run.firstSolutionTime)) firstSolutions.push_back(run.firstSolutionTime);

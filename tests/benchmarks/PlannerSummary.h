@@ -27,6 +27,8 @@ struct PlannerSummary {
   unsigned rechecked = 0;        ///< solved paths the independent continuous re-check ran on
   unsigned recheckFailures = 0;  ///< of them, paths with a motion it could not prove free
   unsigned replans = 0;          ///< paths post-processing could not prove, planned anew, in all runs
+  unsigned repairs = 0;          ///< RunRecord::repairs, in all runs
+  unsigned detourRounds = 0;     ///< RunRecord::detourRounds, in all runs
   /// Where the time goes (not in the JSON): the planner's first solution and the post-processing.
   /// Empty for crmpd-par, whose runner reports only its total.
   std::optional<double> firstSolutionMedian;

@@ -30,6 +30,11 @@ struct RunRecord {
   std::uint64_t proofChecks = 0;
   std::string postProcessingStage;    ///< "raw", "shortcut" or "smoothed"
   unsigned replans = 0;               ///< paths post-processing could not prove, planned anew
+  /// Over every raw path of the run: motions post-processing replaced by detours, and the rounds of
+  /// detours it drew for them (more rounds than repairs: a round found no detour and was drawn
+  /// again). Not counted for crmpd-par.
+  unsigned repairs = 0;
+  unsigned detourRounds = 0;
   /// Those raw paths, in the order they came (OMPL matrix format): what --save-paths keeps of them.
   std::vector<std::vector<std::vector<double>>> unprovedPaths;
   bool rechecked = false;             ///< the independent continuous re-check ran on the path

@@ -42,6 +42,18 @@ std::string displayName(const std::string& planner, const BenchOptions& options)
   return planner + " (" + std::to_string(options.instances) + "x " + defaultPlannerName() + ")";
 }
 
+/** What a solved run's progress line adds: the raw paths planned anew, and the detours drawn again. */
+std::string repairNote(const RunRecord& record) {
+  std::string note;
+  if (record.replans > 0) note = std::to_string(record.replans) + " unproved paths planned anew";
+  if (record.detourRounds > record.repairs) {
+    if (!note.empty()) note += ", ";
+    note += std::to_string(record.repairs) + " motions repaired in " + std::to_string(record.detourRounds) +
+            " rounds of detours";
+  }
+  return note;
+}
+
 /** Writes whatever outputs were asked for, from the runs done so far. */
 void writeOutputs(const BenchOptions& options, const SceneDescription& scene, const Problem& problem,
                   double timeLimit, const std::vector<PlannerRuns>& results, const ExperimentInfo& info) {
@@ -132,10 +144,7 @@ int runBenchmark(const BenchOptions& options) {
     for (auto& planner : results) {
       progress.beginRun(planner.name, i);
       RunRecord record = runner.run(planner.name, run, query);
-      progress.endRun(record.solved, !record.solved ? record.status
-                                     : record.replans > 0
-                                         ? std::to_string(record.replans) + " unproved paths planned anew"
-                                         : std::string());
+      progress.endRun(record.solved, !record.solved ? record.status : repairNote(record));
       if (record.solved && recheck) {
         const ContinuousRecheck::Outcome outcome = recheck->check(record.path);
         record.rechecked = outcome.checked;
