@@ -1,5 +1,5 @@
 # Precompiled headers for the project's own C++ targets: OMPL's, Eigen's and the standard library's
-# headers, which nearly every source includes and which take most of its compile time, are parsed once
+# headers, which nearly every source includes and which take much of its compile time, are parsed once
 # per build instead of once per source. Two headers are built, one for the tests (with GoogleTest, whose
 # definitions only the tests have) and one for the rest, and every target reuses one of them
 # (REUSE_FROM), so that the saving is not spent again on a header per target. Targets of generated

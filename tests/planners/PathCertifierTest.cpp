@@ -54,8 +54,9 @@ TEST(PathCertifierTest, ProvesAFreePathAsItIsAndReportsAMotionThroughAWallAsInva
 }
 
 // A raw crmpd-rrt path of Twistycooler (rmpd-bench --param crmpd-rrt.rrt_time_share=0 --seed 73, run
-// 22, --save-paths) that post-processing could not prove: its motion 74 -> 75 turns the bar by 2.2
-// degrees, is checked at its ends only at the problem's resolution, and clips the passage's wall. One
+// 23, saved by --save-paths as crmpd-rrt-22.unproved-1.path) that post-processing could not prove: its
+// motion 74 -> 75 turns the bar by 2.2 degrees, is checked at its ends and its middle at the problem's
+// resolution, and clips the passage's wall. One
 // round of detours, widened up to the whole path, got around it under 10 of 12 seeds here; the rounds
 // drawn again repair it under every one.
 TEST(SharedPathCertifier, DetoursAroundAClippedMotionInTwistycoolersPassageInFurtherRounds) {
