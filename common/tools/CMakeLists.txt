@@ -11,7 +11,7 @@ add_library(rmpd_tools
   PathValidityLedger.cpp
   PlanEventStream.cpp
   PlanUntilProved.cpp
-  RaceDeadline.cpp
+  InstanceRace.cpp
   SpdlogOutputHandler.cpp
 )
 add_library(rmpd::tools ALIAS rmpd_tools)

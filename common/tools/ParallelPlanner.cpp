@@ -20,12 +20,12 @@
 #include "common/planners/PlannerParameters.h"
 #include "common/planners/PlannerRegistry.h"
 #include "common/planners/SeedablePlanner.h"
+#include "common/tools/InstanceRace.h"
 #include "common/tools/PathClearance.h"
 #include "common/tools/PathMetrics.h"
 #include "common/tools/PathPostProcessor.h"
 #include "common/tools/PlanEventStream.h"
 #include "common/tools/PlanUntilProved.h"
-#include "common/tools/RaceDeadline.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -51,6 +51,11 @@ constexpr unsigned kMaxInstances = 64;
 // indices far beyond any sampler count, so that no two streams coincide.
 constexpr std::uint64_t kPlannerSeedIndex = 1ULL << 40;
 constexpr std::uint64_t kPostProcessSeedIndex = (1ULL << 40) + 1;
+// Polishing passes take the indices after it, one each (polishLeader()).
+constexpr std::uint64_t kFirstPolishSeedIndex = (1ULL << 40) + 2;
+
+// The stage a PlanEvent names for a leading path polished by another instance (polishLeader()).
+constexpr const char* kPolishedStage = "polished";
 
 struct Instance {
   ob::SpaceInformationPtr si;
@@ -72,19 +77,63 @@ double objectiveValue(const InstanceOutcome& o, Objective objective) {
   return objective == Objective::SMOOTHNESS ? o.qsmt : o.length;
 }
 
+double objectiveValue(const og::PathGeometric& path, Objective objective) {
+  return objective == Objective::SMOOTHNESS ? smoothnessQsmt(path) : pathLength(path);
+}
+
+/** Makes `processed`'s path the one the instance returns. */
+void keepPath(Instance& instance, const Problem& problem, const PathPostProcessor::Result& processed) {
+  InstanceOutcome& out = instance.outcome;
+  out.stage = processed.stage;
+  out.length = pathLength(processed.path);
+  out.qsmt = smoothnessQsmt(processed.path);
+  out.path = problem.toValues(processed.path);
+  instance.path = processed.path;
+}
+
+/** The race's polish (PlanOptions::raceGrace): post-processes the leading path once more on this
+ * instance's SpaceInformation, with a seed of its own each pass, and makes a better result this
+ * instance's path and the race's leader; until `finishPtc` fires or a pass gains nothing (shortcuts
+ * are random, but a pass that found none on a path shortcut this often rarely leaves one to find). */
+void polishLeader(unsigned index, Instance& instance, const Problem& problem, const PlanOptions& options,
+                  const ob::PlannerTerminationCondition& finishPtc, InstanceRace& race,
+                  PlanEventStream& events) {
+  for (std::uint64_t pass = 0; !finishPtc(); ++pass) {
+    const std::optional<InstanceRace::Leader> leader = race.leader();
+    if (!leader) return;
+    og::PathGeometric path(instance.si);
+    // The states are copied exactly (the instances' spaces are alike): the leader's proof holds for them.
+    for (std::size_t i = 0; i < leader->path.getStateCount(); ++i) path.append(leader->path.getState(i));
+    const PathPostProcessor polisher(
+        instance.si, SeededSamplerAllocator::deriveSeed(instance.outcome.seed, kFirstPolishSeedIndex + pass));
+    const PathPostProcessor::Result polished = polisher.improve(path, finishPtc);
+    const double value = objectiveValue(polished.path, options.objective);
+    if (!(value < leader->value)) return;
+    keepPath(instance, problem, polished);
+    instance.outcome.polishedFrom = static_cast<int>(leader->instance);
+    race.finished(index, value, polished.path);
+    if (events.active())
+      events.stageDone(index, kPolishedStage, instance.outcome.path, instance.outcome.length,
+                       instance.outcome.qsmt, collisionChecks(*instance.si));
+  }
+}
+
 void runInstance(unsigned index, Instance& instance, const Problem& problem, const PlanOptions& options,
                  const std::string& name, const ob::PlannerTerminationCondition& planPtc,
-                 const ob::PlannerTerminationCondition& finishPtc, RaceDeadline& race, PlanEventStream& events) {
+                 const ob::PlannerTerminationCondition& finishPtc, InstanceRace& race,
+                 PlanEventStream& events) {
   const auto begin = Clock::now();
   InstanceOutcome& out = instance.outcome;
   std::uint64_t planningChecks = 0;  // set once planning is over and post-processing starts
   // The length of this instance's shortcut path: smoothing, the stage after it, changes the length by
   // a percent or so, so once another instance has finished a shorter path this one cannot win, and
-  // its core is better given back than spent on the rest of the grace. (Smoothing is what a q_smt
+  // its core is better spent polishing that path for the rest of the grace. (Smoothing is what a q_smt
   // objective is decided by: there the grace runs its course; and with an infinite grace every instance
   // finishes, for results reproducible from the seed.)
   double shortcutLength = std::numeric_limits<double>::infinity();
   const bool byLength = options.objective == Objective::LENGTH && std::isfinite(options.raceGrace);
+  const bool polishes = options.postProcess && options.instances > 1 && std::isfinite(options.raceGrace) &&
+                        options.raceGrace > 0.0;
   const ob::PlannerTerminationCondition postPtc(
       [&] { return finishPtc() || (byLength && race.decided() && shortcutLength > race.best()); });
   const auto stageDone = [&](const std::string& stage, const og::PathGeometric& path) {
@@ -115,11 +164,8 @@ void runInstance(unsigned index, Instance& instance, const Problem& problem, con
       out.stage = processed.stage;
       if (processed.valid) {
         out.solved = true;
-        out.length = pathLength(processed.path);
-        out.qsmt = smoothnessQsmt(processed.path);
-        out.path = problem.toValues(processed.path);
-        instance.path = processed.path;
-        race.finished(objectiveValue(out, options.objective));
+        keepPath(instance, problem, processed);
+        race.finished(index, objectiveValue(out, options.objective), processed.path);
       } else {
         out.message = processed.message;
       }
@@ -128,6 +174,7 @@ void runInstance(unsigned index, Instance& instance, const Problem& problem, con
       // An approximate solution does not reach the goal: not solved.
       out.message = "no exact solution";
     }
+    if (polishes && race.decided()) polishLeader(index, instance, problem, options, finishPtc, race, events);
   } catch (const std::exception& e) {
     out.status = ob::PlannerStatus::CRASH;
     out.message = "planner '" + name + "' threw: " + e.what();
@@ -137,7 +184,7 @@ void runInstance(unsigned index, Instance& instance, const Problem& problem, con
   }
   out.stoppedByRace = !out.solved && race.decided();
   out.collisionChecks = collisionChecks(*instance.si);
-  if (out.solved)
+  if (instance.path)
     events.finished(index, out.collisionChecks);
   else
     events.failed(index,
@@ -222,7 +269,7 @@ std::optional<PlanOutcome> endpointFailure(const Problem& problem, const Instanc
   return outcome;
 }
 
-/** Runs every instance on a thread of its own until the race ends (RaceDeadline), the budget is
+/** Runs every instance on a thread of its own until the race ends (InstanceRace), the budget is
  * spent or `isCancelled` says so, and waits for all of them. */
 void runRace(std::vector<Instance>& instances, const Problem& problem, const PlanOptions& options,
              const std::string& name, Clock::time_point begin, const std::function<bool()>& isCancelled) {
@@ -232,7 +279,7 @@ void runRace(std::vector<Instance>& instances, const Problem& problem, const Pla
   const auto planDeadline = options.postProcess
                                 ? begin + std::chrono::duration_cast<Clock::duration>(limit * kPlanningShare)
                                 : finalDeadline;
-  RaceDeadline race(begin, options.raceGrace);
+  InstanceRace race(begin, options.raceGrace);
   PlanEventStream events(options.observer, options.objective, options.instances, begin);
   std::vector<std::thread> threads;
   threads.reserve(instances.size());
@@ -271,8 +318,9 @@ PlanOutcome summarise(const std::vector<Instance>& instances, const PlanOptions&
                    : o.stoppedByRace ? "stopped by the race"
                    : rejected        ? "rejected path"
                                      : statusName(o.status)];
-    if (!o.solved) continue;
-    ++outcome.instancesSolved;
+    if (o.polishedFrom >= 0) ++statusCounts["polished the leading path"];
+    if (o.solved) ++outcome.instancesSolved;
+    if (!instances[i].path) continue;
     // Ties go to the lowest index, so that the choice does not depend on thread timing.
     if (outcome.bestInstance < 0 ||
         objectiveValue(o, options.objective) <
@@ -294,7 +342,8 @@ PlanOutcome summarise(const std::vector<Instance>& instances, const PlanOptions&
     outcome.length = best.length;
     outcome.qsmt = best.qsmt;
     outcome.message =
-        summary + "; best: instance " + std::to_string(outcome.bestInstance) + " (" + best.stage + ")";
+        summary + "; best: instance " + std::to_string(outcome.bestInstance) + " (" + best.stage +
+        (best.polishedFrom >= 0 ? ", polished from instance " + std::to_string(best.polishedFrom) : "") + ")";
     if (cancelled) outcome.message += "; cancelled after a solution was found";
   } else if (cancelled) {
     outcome.status = ob::PlannerStatus::ABORT;

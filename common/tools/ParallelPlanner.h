@@ -29,7 +29,11 @@ struct PlanOptions {
   /// instances mean a sooner answer (the fastest of N) that is still chosen among several. 0: the
   /// first path wins; infinity: every instance finishes, and the
   /// result is reproducible from the seed (with a finite grace, which instances finish depends on
-  /// timing).
+  /// timing). With a finite grace above 0 and several instances, every instance whose own work is over
+  /// while the grace runs (the first to finish among them) post-processes the leading path once more,
+  /// with seeds of its own, until the grace is over or a pass gains nothing (PathPostProcessor::improve()):
+  /// the cores the race stopped shorten the answer rather than idle. A polished path that is better by
+  /// the objective leads in its turn.
   double raceGrace = 0.1;
   std::uint64_t seed = 0;
   bool postProcess = true;
@@ -46,9 +50,12 @@ struct InstanceOutcome {
   std::uint64_t seed = 0;  ///< the instance's seed: its SpaceInformation's (samplers) and planner's
   ompl::base::PlannerStatus::StatusType status = ompl::base::PlannerStatus::UNKNOWN;  ///< the planner's
   std::string message;
-  bool solved = false;  ///< an exact solution that passed the validity check
-  std::string stage;    ///< the post-processing stage kept (PathPostProcessor), "raw" without it
-  std::vector<std::vector<double>> path;  ///< OMPL matrix format, empty unless solved
+  bool solved = false;  ///< its planner's exact solution passed the validity check
+  /// The instance whose path this one's path polished (PlanOptions::raceGrace), -1 when it is its own
+  int polishedFrom = -1;
+  std::string stage;  ///< the post-processing stage kept (PathPostProcessor), "raw" without it
+  /// OMPL matrix format: its own post-processed path, or the path it polished better; empty without either
+  std::vector<std::vector<double>> path;
   double length = 0.0;
   double qsmt = 0.0;
   std::uint64_t collisionChecks = 0;       ///< planning and post-processing

@@ -158,6 +158,28 @@ PathPostProcessor::Result PathPostProcessor::process(const og::PathGeometric& ra
   Result result = certifyInScope(raw, proof, ptc);
   if (result.valid) report(kProvedStage, result.path);
   if (!result.valid || ptc) return result;
+  return improveInScope(std::move(result), proof, ptc, onStage);
+}
+
+PathPostProcessor::Result PathPostProcessor::improve(const og::PathGeometric& proved,
+                                                     const ob::PlannerTerminationCondition& ptc,
+                                                     const StageObserver& onStage) const {
+  if (proved.getSpaceInformation() != si_)
+    throw std::invalid_argument("PathPostProcessor: the path belongs to another SpaceInformation");
+  if (proved.getStateCount() == 0) throw std::invalid_argument("PathPostProcessor: an empty path to improve");
+  ScopedCertifiedMotions proof(si_, /*remember=*/true);
+  proof.stopProvingWhen(ptc);
+  Result result{proved, kProvedStage, {}, true, proof.certifying(), 0};
+  if (ptc) return result;
+  return improveInScope(std::move(result), proof, ptc, onStage);
+}
+
+PathPostProcessor::Result PathPostProcessor::improveInScope(Result result, ScopedCertifiedMotions& proof,
+                                                            const ob::PlannerTerminationCondition& ptc,
+                                                            const StageObserver& onStage) const {
+  const auto report = [&onStage](const std::string& stage, const og::PathGeometric& path) {
+    if (onStage) onStage(stage, path);
+  };
   // Every new motion from here on is an operator's: one that grazes a wall is not worth proving.
   proof.rejectGrazingMotions();
   const og::PathGeometric certified(result.path);

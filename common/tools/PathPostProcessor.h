@@ -33,7 +33,8 @@ class PathPostProcessor {
   struct Result {
     ompl::geometric::PathGeometric path;
     /// "raw", "shortcut" or "smoothed": the last stage that changed the path and stayed valid
-    /// ("smoothed": at least one smoothing step kept; "raw" includes repairs). When not valid (path is
+    /// ("smoothed": at least one smoothing step kept; "raw" includes repairs; improve(): "proved" when
+    /// nothing changed its input). When not valid (path is
     /// the input): "invalid" when the input failed the check at the planning resolution (it is not
     /// repaired: post-processing is not planning), "unproved" when one of its motions passed that
     /// check but could be neither proved free nor repaired, "stopped" when the termination condition
@@ -71,6 +72,14 @@ class PathPostProcessor {
   Result process(const ompl::geometric::PathGeometric& raw, const ompl::base::PlannerTerminationCondition& ptc,
                  const StageObserver& onStage = {}) const;
 
+  /** The rest of process() alone, for a path every motion of which is proved free already under this
+   * SpaceInformation's scene and clearance margin (one that process() returned, on this
+   * SpaceInformation or another of the same problem): shortcut and smoothed from it, with `ptc` and
+   * `onStage` as in process() ("proved" is not reported again). The result is valid, of stage "proved"
+   * when nothing changed the path. Throws std::invalid_argument on an empty path. */
+  Result improve(const ompl::geometric::PathGeometric& proved,
+                 const ompl::base::PlannerTerminationCondition& ptc, const StageObserver& onStage = {}) const;
+
   /** The first stage of process() alone: the raw path checked, proved and repaired where needed;
    * `ptc` as in process(). */
   Result certify(const ompl::geometric::PathGeometric& raw, const ompl::base::PlannerTerminationCondition& ptc) const;
@@ -84,6 +93,11 @@ class PathPostProcessor {
   /** Checks `raw` at the planning resolution and proves it, under the caller's `proof`. */
   Result certifyInScope(const ompl::geometric::PathGeometric& raw, const ScopedCertifiedMotions& proof,
                         const ompl::base::PlannerTerminationCondition& ptc) const;
+
+  /** Shortcuts, then smooths the valid `result`'s path, under the caller's `proof`. */
+  Result improveInScope(Result result, ScopedCertifiedMotions& proof,
+                        const ompl::base::PlannerTerminationCondition& ptc,
+                        const StageObserver& onStage) const;
 
   ompl::base::SpaceInformationPtr si_;
   std::uint64_t seed_;

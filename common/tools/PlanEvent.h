@@ -12,7 +12,8 @@ namespace rmpd {
 struct PlanEvent {
   enum class Kind {
     FIRST_SOLUTION,     ///< the planner returned its path (not yet proved: no path attached)
-    STAGE_DONE,         ///< a post-processing stage ended ("proved", "shortcut", "smoothed")
+    STAGE_DONE,         ///< a post-processing stage ended ("proved", "shortcut", "smoothed"; "polished": the
+                        ///< leading path post-processed once more by this instance, PlanOptions::raceGrace)
     INSTANCE_FINISHED,  ///< the instance is done with a proved path
     INSTANCE_FAILED     ///< the instance ended without one (message says why)
   };

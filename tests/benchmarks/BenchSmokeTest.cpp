@@ -161,11 +161,12 @@ TEST_P(BenchSmoke, WritesTheReportLogPlotAndValidPaths) {
   const rb::ContinuousRecheck recheck(description, problem);
   unsigned pathsChecked = 0;
   for (const auto& planner : planners) {
-    expectKeys(planner,
-               {"name", "runs", "solved", "time_median_s", "time_mean_s", "time_slowest_s", "length_median",
-                "qsmt_median", "cc_median", "cc_post_median", "cc_proof_median", "clearance_min_median",
-                "paths_rechecked", "paths_failing_recheck", "replans", "repairs", "detour_rounds"},
-               "planner entry");
+    expectKeys(
+        planner,
+        {"name", "runs", "solved", "time_median_s", "time_mean_s", "time_slowest_s", "length_median",
+         "qsmt_median", "cc_median", "cc_post_median", "cc_proof_median", "clearance_min_median",
+         "paths_rechecked", "paths_failing_recheck", "replans", "repairs", "detour_rounds", "polished_runs"},
+        "planner entry");
     ASSERT_FALSE(HasFailure());
     ASSERT_TRUE(planner.at("name").is_string());
     const std::string name = planner.at("name").get<std::string>();
@@ -179,6 +180,11 @@ TEST_P(BenchSmoke, WritesTheReportLogPlotAndValidPaths) {
     const auto solved = planner.at("solved").get<std::int64_t>();
     EXPECT_GE(solved, 0) << name;
     EXPECT_LE(solved, kRuns) << name;
+    ASSERT_TRUE(planner.at("polished_runs").is_number_integer()) << name;
+    EXPECT_LE(planner.at("polished_runs").get<std::int64_t>(), solved) << name;
+    if (name.rfind("crmpd-par", 0) != 0) {
+      EXPECT_EQ(planner.at("polished_runs").get<std::int64_t>(), 0) << name << ": only the race polishes";
+    }
     // Times count every run (an unsolved one at the limit), so they are there even without a solution.
     for (const char* key : {"time_median_s", "time_mean_s", "time_slowest_s"}) {
       ASSERT_TRUE(planner.at(key).is_number_float()) << name << "." << key;

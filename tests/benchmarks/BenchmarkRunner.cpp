@@ -309,8 +309,10 @@ RunRecord BenchmarkRunner::runParallel(const Query& query, std::uint64_t seed) c
     record.length = outcome.length;
     record.qsmt = outcome.qsmt;
     record.clearance = outcome.clearance.value_or(kUnknown);
+    record.polished =
+        outcome.instanceOutcomes[static_cast<std::size_t>(outcome.bestInstance)].polishedFrom >= 0;
     record.postProcessingStage = "best of " + std::to_string(outcome.instancesSolved) + "/" +
-                                 std::to_string(outcome.instancesRun);
+                                 std::to_string(outcome.instancesRun) + (record.polished ? ", polished" : "");
     record.path = outcome.path;
     record.proofChecks = checksToProve(*problem_, settings_.margin, record.path);
   } else {

@@ -38,6 +38,7 @@ Json makeJsonReport(const std::string& problem, unsigned runs, double timeLimit,
     entry["replans"] = planner.replans;
     entry["repairs"] = planner.repairs;
     entry["detour_rounds"] = planner.detourRounds;
+    entry["polished_runs"] = planner.polishedRuns;
     entries.push_back(std::move(entry));
   }
   report["planners"] = std::move(entries);

@@ -14,7 +14,8 @@ namespace rmpd::bench {
  * {"problem": str, "runs": int, "time_limit": float, "planners": [{"name": str, "runs": int,
  *  "solved": int, "time_median_s", "time_mean_s", "time_slowest_s", "length_median", "qsmt_median",
  *  "cc_median", "cc_post_median", "cc_proof_median", "clearance_min_median": float|null,
- *  "paths_rechecked": int, "paths_failing_recheck": int}]}
+ *  "paths_rechecked": int, "paths_failing_recheck": int, "replans", "repairs", "detour_rounds",
+ *  "polished_runs": int}]}
  * `problem` is the --problem argument as given, so the report names what to re-run. */
 using Json = nlohmann::ordered_json;
 Json makeJsonReport(const std::string& problem, unsigned runs, double timeLimit,

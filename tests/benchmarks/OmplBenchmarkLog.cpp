@@ -45,6 +45,7 @@ ompl::tools::Benchmark::RunProperties runProperties(const RunRecord& run) {
   properties["replans INTEGER"] = std::to_string(run.replans);
   properties["repairs INTEGER"] = std::to_string(run.repairs);
   properties["detour rounds INTEGER"] = std::to_string(run.detourRounds);
+  properties["polished BOOLEAN"] = std::to_string(static_cast<int>(run.polished));
   // Which of the problem's queries, from 1 (as --query counts them): the pruning problem has 13.
   properties["query index INTEGER"] = std::to_string(run.query + 1);
   // One token: the log separates values by "; " and the database's column is a plain string.

@@ -38,6 +38,7 @@ PlannerSummary summarize(const PlannerRuns& planner) {
     summary.detourRounds += run.detourRounds;
     if (!run.solved) continue;
     ++summary.solved;
+    if (run.polished) ++summary.polishedRuns;
     if (std::isfinite(run.firstSolutionTime)) firstSolutions.push_back(run.firstSolutionTime);
     if (std::isfinite(run.postProcessingTime)) postProcessing.push_back(run.postProcessingTime);
     if (std::isfinite(run.clearance)) clearances.push_back(run.clearance);

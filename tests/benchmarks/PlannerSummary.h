@@ -29,6 +29,7 @@ struct PlannerSummary {
   unsigned replans = 0;          ///< paths post-processing could not prove, planned anew, in all runs
   unsigned repairs = 0;          ///< RunRecord::repairs, in all runs
   unsigned detourRounds = 0;     ///< RunRecord::detourRounds, in all runs
+  unsigned polishedRuns = 0;     ///< solved runs whose path is a polished one (RunRecord::polished)
   /// Where the time goes (not in the JSON): the planner's first solution and the post-processing.
   /// Empty for crmpd-par, whose runner reports only its total.
   std::optional<double> firstSolutionMedian;

@@ -30,6 +30,8 @@ struct RunRecord {
   std::uint64_t proofChecks = 0;
   std::string postProcessingStage;    ///< "raw", "shortcut" or "smoothed"
   unsigned replans = 0;               ///< paths post-processing could not prove, planned anew
+  /// crmpd-par: the path returned is one instance's polish of another's (PlanOptions::raceGrace)
+  bool polished = false;
   /// Over every raw path of the run: motions post-processing replaced by detours, and the rounds of
   /// detours it drew for them (more rounds than repairs: a round found no detour and was drawn
   /// again). Not counted for crmpd-par.

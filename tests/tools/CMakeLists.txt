@@ -8,7 +8,7 @@ add_executable(test_tools
   PathProofTest.cpp
   PathValidityLedgerTest.cpp
   PlanUntilProvedTest.cpp
-  RaceDeadlineTest.cpp
+  InstanceRaceTest.cpp
   SpdlogOutputHandlerTest.cpp
 )
 target_link_libraries(test_tools PRIVATE rmpd::tools rmpd::bitmap rmpd::planners rmpd::problems spdlog::spdlog Eigen3::Eigen

@@ -253,6 +253,50 @@ TEST(ParallelPlanner, FirstSolutionWinsStopsTheOthers) {
   for (const auto& instance : first.instanceOutcomes) EXPECT_NE(instance.status, ob::PlannerStatus::CRASH);
 }
 
+// With a grace, the instances done before it is over post-process the leading path again: on the
+// narrow map some polish wins within a few seeds, and every path is valid and the best is returned.
+TEST(ParallelPlanner, InstancesDoneWithinTheGracePolishTheLeadingPath) {
+  unsigned polishedAnswers = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    auto o = options("crmpd-rrt", 2, seed);
+    o.raceGrace = 1.0;
+    const rmpd::PlanOutcome outcome = rmpd::planParallel(narrow2d(), *narrow2d().defaultQuery(), o);
+    expectValidSolution(narrow2d(), outcome);
+    ASSERT_GE(outcome.bestInstance, 0);
+    for (std::size_t i = 0; i < outcome.instanceOutcomes.size(); ++i) {
+      const auto& instance = outcome.instanceOutcomes[i];
+      if (instance.path.empty()) continue;
+      EXPECT_TRUE(rmpd::test::fineCheck(narrow2d(), instance.path, rmpd::test::kCellsPerCheck / 10.0));
+      EXPECT_LE(outcome.length, instance.length);
+      if (instance.polishedFrom < 0) continue;
+      EXPECT_LT(instance.polishedFrom, 2);
+      EXPECT_NE(instance.stage, "proved") << "a polish is kept only when it changed the path";
+    }
+    const auto& best = outcome.instanceOutcomes[static_cast<std::size_t>(outcome.bestInstance)];
+    if (best.polishedFrom < 0) continue;
+    ++polishedAnswers;
+    EXPECT_NE(outcome.message.find("polished from instance " + std::to_string(best.polishedFrom)),
+              std::string::npos)
+        << outcome.message;
+  }
+  EXPECT_GT(polishedAnswers, 0u);
+}
+
+// Neither one instance, nor a race without a grace, nor one where every instance finishes polishes.
+TEST(ParallelPlanner, NoPolishWithOneInstanceOrWithoutAFiniteGrace) {
+  auto single = options("crmpd-rrt", 1, 3);
+  single.raceGrace = 1.0;
+  auto noGrace = options("crmpd-rrt", 2, 3);
+  noGrace.raceGrace = 0.0;
+  const auto everyInstance = options("crmpd-rrt", 2, 3);  // an infinite grace
+  for (const auto& o : {single, noGrace, everyInstance}) {
+    const rmpd::PlanOutcome outcome = rmpd::planParallel(narrow2d(), *narrow2d().defaultQuery(), o);
+    expectValidSolution(narrow2d(), outcome);
+    for (const auto& instance : outcome.instanceOutcomes)
+      EXPECT_EQ(instance.polishedFrom, -1) << outcome.message;
+  }
+}
+
 // Plain RRT reports APPROXIMATE_SOLUTION when it runs out of time: not a solution.
 TEST(ParallelPlanner, ApproximateSolutionsDoNotCount) {
   const auto problem = enclosedGoalProblem();

@@ -1,12 +1,16 @@
-#include "common/tools/RaceDeadline.h"
+#include "common/tools/InstanceRace.h"
 
 #include <cmath>
 
 namespace rmpd {
 
-void RaceDeadline::finished(double value) {
-  double best = best_.load(std::memory_order_relaxed);
-  while (value < best && !best_.compare_exchange_weak(best, value, std::memory_order_relaxed)) {
+void InstanceRace::finished(unsigned instance, double value, const ompl::geometric::PathGeometric& path) {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (!leader_ || value < leader_->value) {
+      leader_ = Leader{instance, value, path};
+      best_.store(value, std::memory_order_relaxed);
+    }
   }
   if (!std::isfinite(grace_)) return;
   const std::chrono::duration<double> first = Clock::now() - begin_;
@@ -15,9 +19,14 @@ void RaceDeadline::finished(double value) {
   deadline_.compare_exchange_strong(expected, deadline.time_since_epoch().count());
 }
 
-bool RaceDeadline::over() const {
+bool InstanceRace::over() const {
   const Clock::rep deadline = deadline_.load(std::memory_order_relaxed);
   return deadline != kNone && Clock::now().time_since_epoch().count() >= deadline;
+}
+
+std::optional<InstanceRace::Leader> InstanceRace::leader() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return leader_;
 }
 
 }  // namespace rmpd

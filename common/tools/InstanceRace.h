@@ -1,0 +1,60 @@
+#pragma once
+
+#include <ompl/geometric/PathGeometric.h>
+
+#include <atomic>
+#include <chrono>
+#include <limits>
+#include <mutex>
+#include <optional>
+
+namespace rmpd {
+
+/** The parallel runner's race (PlanOptions::raceGrace) as its instances' threads share it.
+ *
+ * Its end: no deadline until the first instance has its post-processed path, after t seconds; then
+ * (1 + grace) t for the instances that are post-processing, while those still planning stop at once
+ * (decided()). An infinite grace sets no deadline: every instance finishes.
+ *
+ * Its leader: the best path finished so far by the objective (lower is better), kept as a copy of its
+ * own, so that the instances whose work is over can polish it while its instance goes on (leader());
+ * and its objective value (best()), so that an instance that can no longer win stops before the
+ * deadline. Thread safe: the deadline and best() are lock-free, the leading path is behind a lock. */
+class InstanceRace {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  /** The leading path, the instance that finished it and its objective value. */
+  struct Leader {
+    unsigned instance = 0;
+    double value = std::numeric_limits<double>::infinity();
+    ompl::geometric::PathGeometric path;
+  };
+
+  InstanceRace(Clock::time_point begin, double grace) : begin_(begin), grace_(grace) {}
+
+  /** Called by an instance that has a post-processed path, of objective value `value`: the first one
+   * sets the deadline; the path leads when its value is lower than the leader's (ties keep the
+   * leader). Every motion of `path` must be proved free, as post-processing leaves it. */
+  void finished(unsigned instance, double value, const ompl::geometric::PathGeometric& path);
+  /** The deadline has passed. */
+  bool over() const;
+  /** An instance has its path (with a finite grace): planning that has not found one yet stops. */
+  bool decided() const { return deadline_.load(std::memory_order_relaxed) != kNone; }
+  /** The lowest objective value finished so far; infinity before the first. */
+  double best() const { return best_.load(std::memory_order_relaxed); }
+  /** A copy of the leading path (its states belong to the finishing instance's SpaceInformation,
+   * which outlives the race); empty before the first. */
+  std::optional<Leader> leader() const;
+
+ private:
+  static constexpr Clock::rep kNone = std::numeric_limits<Clock::rep>::max();
+  Clock::time_point begin_;
+  double grace_;
+  std::atomic<Clock::rep> deadline_{kNone};
+  std::atomic<double> best_{std::numeric_limits<double>::infinity()};
+  mutable std::mutex mutex_;
+  std::optional<Leader> leader_;  ///< under mutex_; its value is best_'s
+};
+
+}  // namespace rmpd
