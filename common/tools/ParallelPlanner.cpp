@@ -56,6 +56,9 @@ constexpr std::uint64_t kFirstPolishSeedIndex = (1ULL << 40) + 2;
 
 // The stage a PlanEvent names for a leading path polished by another instance (polishLeader()).
 constexpr const char* kPolishedStage = "polished";
+// A polishing pass that gains less than this fraction of the leader's objective value is the last:
+// the next would gain less still, and the answer waits for every instance's thread.
+constexpr double kMinPolishGain = 0.01;
 
 struct Instance {
   ob::SpaceInformationPtr si;
@@ -93,8 +96,9 @@ void keepPath(Instance& instance, const Problem& problem, const PathPostProcesso
 
 /** The race's polish (PlanOptions::raceGrace): post-processes the leading path once more on this
  * instance's SpaceInformation, with a seed of its own each pass, and makes a better result this
- * instance's path and the race's leader; until `finishPtc` fires or a pass gains nothing (shortcuts
- * are random, but a pass that found none on a path shortcut this often rarely leaves one to find). */
+ * instance's path and the race's leader; until `finishPtc` fires or a pass gains less than
+ * kMinPolishGain (shortcuts are random, but a pass that found little on a path shortcut this often
+ * rarely leaves much to find). */
 void polishLeader(unsigned index, Instance& instance, const Problem& problem, const PlanOptions& options,
                   const ob::PlannerTerminationCondition& finishPtc, InstanceRace& race,
                   PlanEventStream& events) {
@@ -115,6 +119,7 @@ void polishLeader(unsigned index, Instance& instance, const Problem& problem, co
     if (events.active())
       events.stageDone(index, kPolishedStage, instance.outcome.path, instance.outcome.length,
                        instance.outcome.qsmt, collisionChecks(*instance.si));
+    if (value > (1.0 - kMinPolishGain) * leader->value) return;
   }
 }
 
@@ -174,7 +179,11 @@ void runInstance(unsigned index, Instance& instance, const Problem& problem, con
       // An approximate solution does not reach the goal: not solved.
       out.message = "no exact solution";
     }
-    if (polishes && race.decided()) polishLeader(index, instance, problem, options, finishPtc, race, events);
+    if (polishes && race.decided()) {
+      // A polish is post-processing too, also for an instance whose planner found no path.
+      if (planningChecks == 0) planningChecks = collisionChecks(*instance.si);
+      polishLeader(index, instance, problem, options, finishPtc, race, events);
+    }
   } catch (const std::exception& e) {
     out.status = ob::PlannerStatus::CRASH;
     out.message = "planner '" + name + "' threw: " + e.what();

@@ -31,7 +31,7 @@ struct PlanOptions {
   /// result is reproducible from the seed (with a finite grace, which instances finish depends on
   /// timing). With a finite grace above 0 and several instances, every instance whose own work is over
   /// while the grace runs (the first to finish among them) post-processes the leading path once more,
-  /// with seeds of its own, until the grace is over or a pass gains nothing (PathPostProcessor::improve()):
+  /// with seeds of its own, until the grace is over or a pass gains under 1 % (PathPostProcessor::improve()):
   /// the cores the race stopped shorten the answer rather than idle. A polished path that is better by
   /// the objective leads in its turn.
   double raceGrace = 0.1;
