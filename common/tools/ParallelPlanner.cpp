@@ -328,8 +328,8 @@ PlanOutcome summarise(const std::vector<Instance>& instances, const PlanOptions&
                    : rejected        ? "rejected path"
                                      : statusName(o.status)];
     if (o.polishedFrom >= 0) ++statusCounts["polished the leading path"];
-    if (o.solved) ++outcome.instancesSolved;
     if (!instances[i].path) continue;
+    ++outcome.instancesSolved;
     // Ties go to the lowest index, so that the choice does not depend on thread timing.
     if (outcome.bestInstance < 0 ||
         objectiveValue(o, options.objective) <

@@ -77,6 +77,7 @@ struct PlanOutcome {
   std::uint64_t postProcessingChecks = 0;  ///< the part of collisionChecks spent post-processing
   double planningTime = 0.0;  ///< wall time of the planners: the call but for measuring the clearance
   unsigned instancesRun = 0;
+  /// Instances that ended with a proved path: their own, or the leading one they polished better
   unsigned instancesSolved = 0;
   int bestInstance = -1;  ///< index into instanceOutcomes of the path returned, -1 if none
   std::vector<InstanceOutcome> instanceOutcomes;  ///< one per instance run, in instance order

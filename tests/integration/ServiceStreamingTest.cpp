@@ -57,6 +57,21 @@ rmpd::msg::PlanRequest request(const std::string& scene, unsigned instances, std
   return r;
 }
 
+/** The first streaming requests subscribe the client; their events may precede the discovery of its
+ * feedback reader by the server's writer (rmpd.idl), longer so on a loaded machine. So requests are
+ * sent until one is streamed: the events after it are the test's. */
+void warmUpFeedback(rmpd::Client& client, const std::string& scene, const Service& service) {
+  constexpr std::uint64_t kMaxWarmUps = 20;
+  for (std::uint64_t seed = 1; seed <= kMaxWarmUps; ++seed) {
+    FeedbackLog warmUp;
+    ASSERT_EQ(client.plan(request(scene, 1, seed), warmUp.callback()).get().status,
+              rmpd::msg::PlanStatus::SOLVED)
+        << service.serverLog();
+    if (!warmUp.events().empty()) return;
+  }
+  FAIL() << "no feedback in " << kMaxWarmUps << " streaming requests\n" << service.serverLog();
+}
+
 TEST(ServiceStreaming, StreamsProvedPathsThatOnlyImproveAndTheResultStaysTheAnswer) {
   Service service(64, "streaming");
   service.startServer(2);
@@ -65,11 +80,8 @@ TEST(ServiceStreaming, StreamsProvedPathsThatOnlyImproveAndTheResultStaysTheAnsw
   const rmpd::bench::ContinuousRecheck recheck(scene, rmpd::buildProblem(scene));
 
   rmpd::Client client(clientOptions(service));
-  // The first streaming request subscribes; its first events may precede the subscription's
-  // discovery (rmpd.idl). The ones after it are checked.
-  FeedbackLog warmUp;
-  ASSERT_EQ(client.plan(request("wallhole", 1, 1), warmUp.callback()).get().status, rmpd::msg::PlanStatus::SOLVED)
-      << service.serverLog();
+  warmUpFeedback(client, "wallhole", service);
+  ASSERT_FALSE(HasFatalFailure());
 
   for (const std::uint64_t seed : {2u, 3u}) {
     SCOPED_TRACE("seed " + std::to_string(seed));
@@ -134,9 +146,8 @@ TEST(ServiceStreaming, ACancelMidStreamEndsTheStreamWithCancelled) {
   service.startServer(2);
   ASSERT_EQ(service.cli({"scene", "put", cfg}, 120.0).exitCode, 0) << service.serverLog();
   rmpd::Client client(clientOptions(service));
-  FeedbackLog warmUp;
-  ASSERT_EQ(client.plan(request("Apartment", 1, 1), warmUp.callback()).get().status, rmpd::msg::PlanStatus::SOLVED)
-      << service.serverLog();
+  warmUpFeedback(client, "Apartment", service);
+  ASSERT_FALSE(HasFatalFailure());
 
   std::mutex mutex;
   std::thread canceller;  // cancel() is not for the receive thread the callback runs on
