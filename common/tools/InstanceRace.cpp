@@ -24,9 +24,12 @@ bool InstanceRace::over() const {
   return deadline != kNone && Clock::now().time_since_epoch().count() >= deadline;
 }
 
-std::optional<InstanceRace::Leader> InstanceRace::leader() const {
+std::optional<InstanceRace::Leader> InstanceRace::leader(const ompl::base::SpaceInformationPtr& si) const {
   const std::lock_guard<std::mutex> lock(mutex_);
-  return leader_;
+  if (!leader_) return std::nullopt;
+  Leader copy{leader_->instance, leader_->value, ompl::geometric::PathGeometric(si)};
+  for (std::size_t i = 0; i < leader_->path.getStateCount(); ++i) copy.path.append(leader_->path.getState(i));
+  return copy;
 }
 
 }  // namespace rmpd

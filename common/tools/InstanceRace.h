@@ -24,7 +24,8 @@ class InstanceRace {
  public:
   using Clock = std::chrono::steady_clock;
 
-  /** The leading path, the instance that finished it and its objective value. */
+  /** The leading path, the instance that finished it and its objective value. The race's own copy
+   * of the path is on the finishing instance's SpaceInformation, which outlives the race. */
   struct Leader {
     unsigned instance = 0;
     double value = std::numeric_limits<double>::infinity();
@@ -43,9 +44,10 @@ class InstanceRace {
   bool decided() const { return deadline_.load(std::memory_order_relaxed) != kNone; }
   /** The lowest objective value finished so far; infinity before the first. */
   double best() const { return best_.load(std::memory_order_relaxed); }
-  /** A copy of the leading path (its states belong to the finishing instance's SpaceInformation,
-   * which outlives the race); empty before the first. */
-  std::optional<Leader> leader() const;
+  /** A copy of the leader, its path's states allocated by `si` (the caller's: another instance's
+   * SpaceInformation of the same problem, whose space is alike) and copied exactly, so that the
+   * leader's proof holds for them; empty before the first. */
+  std::optional<Leader> leader(const ompl::base::SpaceInformationPtr& si) const;
 
  private:
   static constexpr Clock::rep kNone = std::numeric_limits<Clock::rep>::max();

@@ -103,14 +103,11 @@ void polishLeader(unsigned index, Instance& instance, const Problem& problem, co
                   const ob::PlannerTerminationCondition& finishPtc, InstanceRace& race,
                   PlanEventStream& events) {
   for (std::uint64_t pass = 0; !finishPtc(); ++pass) {
-    const std::optional<InstanceRace::Leader> leader = race.leader();
+    const std::optional<InstanceRace::Leader> leader = race.leader(instance.si);
     if (!leader) return;
-    og::PathGeometric path(instance.si);
-    // The states are copied exactly (the instances' spaces are alike): the leader's proof holds for them.
-    for (std::size_t i = 0; i < leader->path.getStateCount(); ++i) path.append(leader->path.getState(i));
     const PathPostProcessor polisher(
         instance.si, SeededSamplerAllocator::deriveSeed(instance.outcome.seed, kFirstPolishSeedIndex + pass));
-    const PathPostProcessor::Result polished = polisher.improve(path, finishPtc);
+    const PathPostProcessor::Result polished = polisher.improve(leader->path, finishPtc);
     const double value = objectiveValue(polished.path, options.objective);
     if (!(value < leader->value)) return;
     keepPath(instance, problem, polished);

@@ -16,18 +16,23 @@ namespace {
 
 using Clock = InstanceRace::Clock;
 
-/** A path of `states` states along the x axis of a 2-D space (the race only copies it). */
-og::PathGeometric straightPath(unsigned states) {
+/** A SpaceInformation of a 2-D space, one per instance as the parallel runner makes them. */
+ob::SpaceInformationPtr planeSpaceInformation() {
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);
   space->setBounds(0.0, 10.0);
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker([](const ob::State*) { return true; });
   si->setup();
+  return si;
+}
+
+/** A path of `states` states along the x axis (the race only copies it). */
+og::PathGeometric straightPath(unsigned states, const ob::SpaceInformationPtr& si = planeSpaceInformation()) {
   og::PathGeometric path(si);
-  ob::ScopedState<ob::RealVectorStateSpace> state(space);
+  ob::ScopedState<ob::RealVectorStateSpace> state(si->getStateSpace());
   for (unsigned i = 0; i < states; ++i) {
     state->values[0] = i;
-    state->values[1] = 0.0;
+    state->values[1] = 0.1 * i;
     path.append(state.get());
   }
   return path;
@@ -65,24 +70,28 @@ TEST(InstanceRace, AnInfiniteGraceSetsNoDeadlineButKeepsTheBest) {
   EXPECT_EQ(race.best(), 2.0);
 }
 
-TEST(InstanceRace, TheLeaderIsACopyOfTheBestPathAndATieKeepsTheEarlierOne) {
+TEST(InstanceRace, TheLeaderIsACopyOfTheBestPathOnTheCallersSpaceAndATieKeepsTheEarlierOne) {
+  const ob::SpaceInformationPtr mine = planeSpaceInformation();
   InstanceRace race(Clock::now(), 0.1);
-  EXPECT_FALSE(race.leader().has_value());
+  EXPECT_FALSE(race.leader(mine).has_value());
   {
     const og::PathGeometric first = straightPath(3);
     race.finished(2, 4.0, first);
   }                                        // the race's copy outlives the instance's path
   race.finished(0, 4.0, straightPath(5));  // a tie: the earlier path stays
   race.finished(1, 6.0, straightPath(7));  // worse
-  auto leader = race.leader();
+  auto leader = race.leader(mine);
   ASSERT_TRUE(leader.has_value());
   EXPECT_EQ(leader->instance, 2u);
   EXPECT_EQ(leader->value, 4.0);
+  EXPECT_EQ(leader->path.getSpaceInformation(), mine);
   ASSERT_EQ(leader->path.getStateCount(), 3u);
-  EXPECT_EQ(leader->path.getState(2)->as<ob::RealVectorStateSpace::StateType>()->values[0], 2.0);
+  const og::PathGeometric expected = straightPath(3, mine);
+  for (std::size_t i = 0; i < 3; ++i)
+    EXPECT_TRUE(mine->equalStates(leader->path.getState(i), expected.getState(i)));
 
   race.finished(1, 1.5, straightPath(4));
-  leader = race.leader();
+  leader = race.leader(mine);
   EXPECT_EQ(leader->instance, 1u);
   EXPECT_EQ(leader->path.getStateCount(), 4u);
   EXPECT_EQ(race.best(), 1.5);
