@@ -30,6 +30,9 @@ class InstanceRace {
     unsigned instance = 0;
     double value = std::numeric_limits<double>::infinity();
     ompl::geometric::PathGeometric path;
+    /// Seconds the improvement that made the path took (its post-processing after the proof, or the
+    /// polish): about what one more pass on it costs.
+    double improvementSeconds = 0.0;
   };
 
   InstanceRace(Clock::time_point begin, double grace) : begin_(begin), grace_(grace) {}
@@ -37,9 +40,12 @@ class InstanceRace {
   /** Called by an instance that has a post-processed path, of objective value `value`: the first one
    * sets the deadline; the path leads when its value is lower than the leader's (ties keep the
    * leader). Every motion of `path` must be proved free, as post-processing leaves it. */
-  void finished(unsigned instance, double value, const ompl::geometric::PathGeometric& path);
+  void finished(unsigned instance, double value, const ompl::geometric::PathGeometric& path,
+                double improvementSeconds);
   /** The deadline has passed. */
   bool over() const;
+  /** Seconds until the deadline: infinity before the first path (or with an infinite grace), 0 once over. */
+  double secondsLeft() const;
   /** An instance has its path (with a finite grace): planning that has not found one yet stops. */
   bool decided() const { return deadline_.load(std::memory_order_relaxed) != kNone; }
   /** The lowest objective value finished so far; infinity before the first. */

@@ -59,6 +59,10 @@ constexpr const char* kPolishedStage = "polished";
 // A polishing pass that gains less than this fraction of the leader's objective value is the last:
 // the next would gain less still, and the answer waits for every instance's thread.
 constexpr double kMinPolishGain = 0.01;
+// A pass on a path already shortcut costs about half of the improvement that made it (measured on
+// Twistycooler, README); it starts only when the grace left holds that much, since a pass cut short
+// gains little and still holds the answer back (on Apartment the grace is a tenth of a post-processing).
+constexpr double kPassShareOfImprovement = 0.5;
 
 struct Instance {
   ob::SpaceInformationPtr si;
@@ -104,15 +108,16 @@ void polishLeader(unsigned index, Instance& instance, const Problem& problem, co
                   PlanEventStream& events) {
   for (std::uint64_t pass = 0; !finishPtc(); ++pass) {
     const std::optional<InstanceRace::Leader> leader = race.leader(instance.si);
-    if (!leader) return;
+    if (!leader || race.secondsLeft() < kPassShareOfImprovement * leader->improvementSeconds) return;
     const PathPostProcessor polisher(
         instance.si, SeededSamplerAllocator::deriveSeed(instance.outcome.seed, kFirstPolishSeedIndex + pass));
+    const auto passBegin = Clock::now();
     const PathPostProcessor::Result polished = polisher.improve(leader->path, finishPtc);
     const double value = objectiveValue(polished.path, options.objective);
     if (!(value < leader->value)) return;
     keepPath(instance, problem, polished);
     instance.outcome.polishedFrom = static_cast<int>(leader->instance);
-    race.finished(index, value, polished.path);
+    race.finished(index, value, polished.path, secondsSince(passBegin));
     if (events.active())
       events.stageDone(index, kPolishedStage, instance.outcome.path, instance.outcome.length,
                        instance.outcome.qsmt, collisionChecks(*instance.si));
@@ -138,7 +143,9 @@ void runInstance(unsigned index, Instance& instance, const Problem& problem, con
                         options.raceGrace > 0.0;
   const ob::PlannerTerminationCondition postPtc(
       [&] { return finishPtc() || (byLength && race.decided() && shortcutLength > race.best()); });
+  Clock::time_point provedAt = begin;  // when the last raw path was proved: its improvement began
   const auto stageDone = [&](const std::string& stage, const og::PathGeometric& path) {
+    if (stage == PathPostProcessor::kProvedStage) provedAt = Clock::now();
     if (stage == PathPostProcessor::kShortcutStage) shortcutLength = pathLength(path);
     if (events.active())
       events.stageDone(index, stage, problem.toValues(path), pathLength(path), smoothnessQsmt(path),
@@ -167,7 +174,7 @@ void runInstance(unsigned index, Instance& instance, const Problem& problem, con
       if (processed.valid) {
         out.solved = true;
         keepPath(instance, problem, processed);
-        race.finished(index, objectiveValue(out, options.objective), processed.path);
+        race.finished(index, objectiveValue(out, options.objective), processed.path, secondsSince(provedAt));
       } else {
         out.message = processed.message;
       }

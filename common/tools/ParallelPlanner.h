@@ -22,18 +22,17 @@ struct PlanOptions {
   Objective objective = Objective::LENGTH;
   /// The instances race: once the first has a post-processed path, after t seconds, the others that
   /// are post-processing a path have until (1 + raceGrace) * t to finish it (never past the budget),
-  /// then the best finished path wins and the rest stop; the others still planning stop at once (one
-  /// that has no path yet when another is done rarely has a finished one within the grace, and its
-  /// core is better given back), and so does one whose shortcut path is already longer than a finished
-  /// one (by the LENGTH objective: smoothing, what is left, hardly changes the length). So more
-  /// instances mean a sooner answer (the fastest of N) that is still chosen among several. 0: the
-  /// first path wins; infinity: every instance finishes, and the
+  /// then the best finished path wins and the rest stop. The others still planning stop at once (one
+  /// that has no path yet when another is done rarely has a finished one within the grace), and so
+  /// does one whose shortcut path is already longer than a finished one (by the LENGTH objective:
+  /// smoothing, what is left, hardly changes the length). Their cores, and the finished instances',
+  /// polish the leading path instead for the rest of the grace: each post-processes it once more with
+  /// seeds of its own (PathPostProcessor::improve()), pass after pass while the grace left holds half
+  /// the time the improvement that made the leading path took, until a pass gains under 1 %; a better
+  /// polish leads in its turn. So more instances mean a sooner answer (the fastest of N) that several
+  /// improve. 0: the first path wins; infinity: every instance finishes (and none polishes), and the
   /// result is reproducible from the seed (with a finite grace, which instances finish depends on
-  /// timing). With a finite grace above 0 and several instances, every instance whose own work is over
-  /// while the grace runs (the first to finish among them) post-processes the leading path once more,
-  /// with seeds of its own, until the grace is over or a pass gains under 1 % (PathPostProcessor::improve()):
-  /// the cores the race stopped shorten the answer rather than idle. A polished path that is better by
-  /// the objective leads in its turn.
+  /// timing). One instance does not race.
   double raceGrace = 0.1;
   std::uint64_t seed = 0;
   bool postProcess = true;

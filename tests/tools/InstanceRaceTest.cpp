@@ -43,28 +43,32 @@ TEST(InstanceRace, TheFirstFinishedPathSetsTheDeadlineAndTheBestValueIsKept) {
   InstanceRace race(Clock::now(), 0.0);
   EXPECT_FALSE(race.decided());
   EXPECT_FALSE(race.over());
+  EXPECT_TRUE(std::isinf(race.secondsLeft()));
   EXPECT_TRUE(std::isinf(race.best()));
-  race.finished(0, 5.0, path);
+  race.finished(0, 5.0, path, 0.0);
   EXPECT_TRUE(race.decided());
   EXPECT_TRUE(race.over());  // no grace: the race ended with the first path
+  EXPECT_EQ(race.secondsLeft(), 0.0);
   EXPECT_EQ(race.best(), 5.0);
-  race.finished(1, 7.0, path);
+  race.finished(1, 7.0, path, 0.0);
   EXPECT_EQ(race.best(), 5.0);
-  race.finished(1, 3.0, path);
+  race.finished(1, 3.0, path, 0.0);
   EXPECT_EQ(race.best(), 3.0);
 }
 
 TEST(InstanceRace, TheGraceStretchesTheFirstTime) {
   const auto begin = Clock::now() - std::chrono::seconds(10);  // the first path came after 10 s
   InstanceRace race(begin, 0.5);
-  race.finished(0, 1.0, straightPath(2));
+  race.finished(0, 1.0, straightPath(2), 0.0);
   EXPECT_TRUE(race.decided());
   EXPECT_FALSE(race.over());  // until 15 s after the beginning
+  EXPECT_GT(race.secondsLeft(), 4.0);
+  EXPECT_LE(race.secondsLeft(), 5.1);  // the first path came a few microseconds after 10 s
 }
 
 TEST(InstanceRace, AnInfiniteGraceSetsNoDeadlineButKeepsTheBest) {
   InstanceRace race(Clock::now(), std::numeric_limits<double>::infinity());
-  race.finished(0, 2.0, straightPath(2));
+  race.finished(0, 2.0, straightPath(2), 0.0);
   EXPECT_FALSE(race.decided());
   EXPECT_FALSE(race.over());
   EXPECT_EQ(race.best(), 2.0);
@@ -76,10 +80,10 @@ TEST(InstanceRace, TheLeaderIsACopyOfTheBestPathOnTheCallersSpaceAndATieKeepsThe
   EXPECT_FALSE(race.leader(mine).has_value());
   {
     const og::PathGeometric first = straightPath(3);
-    race.finished(2, 4.0, first);
+    race.finished(2, 4.0, first, 0.0);
   }                                        // the race's copy outlives the instance's path
-  race.finished(0, 4.0, straightPath(5));  // a tie: the earlier path stays
-  race.finished(1, 6.0, straightPath(7));  // worse
+  race.finished(0, 4.0, straightPath(5), 0.0);  // a tie: the earlier path stays
+  race.finished(1, 6.0, straightPath(7), 0.0);  // worse
   auto leader = race.leader(mine);
   ASSERT_TRUE(leader.has_value());
   EXPECT_EQ(leader->instance, 2u);
@@ -90,9 +94,10 @@ TEST(InstanceRace, TheLeaderIsACopyOfTheBestPathOnTheCallersSpaceAndATieKeepsThe
   for (std::size_t i = 0; i < 3; ++i)
     EXPECT_TRUE(mine->equalStates(leader->path.getState(i), expected.getState(i)));
 
-  race.finished(1, 1.5, straightPath(4));
+  race.finished(1, 1.5, straightPath(4), 0.25);
   leader = race.leader(mine);
   EXPECT_EQ(leader->instance, 1u);
+  EXPECT_EQ(leader->improvementSeconds, 0.25);
   EXPECT_EQ(leader->path.getStateCount(), 4u);
   EXPECT_EQ(race.best(), 1.5);
 }
