@@ -6,6 +6,7 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 
 #include <cstdio>
+#include <stdexcept>
 
 #include "common/core/CertifiedMotions.h"
 #include "common/core/ContinuousMotionValidator.h"
@@ -127,6 +128,43 @@ TEST(PathPostProcessor, ProvesEveryMotionOfAMeshPath) {
       EXPECT_TRUE(proof->checkMotion(result.path.getState(i), result.path.getState(i + 1))) << "motion " << i;
       EXPECT_LT(firstDenseCollision(*si, result.path.getState(i), result.path.getState(i + 1)), 0.0) << "motion " << i;
     }
+  }
+}
+
+// The race's polish: a path post-processed on one instance's SpaceInformation, copied onto another's
+// and improved there, keeps every motion proved; improve() refuses a path of another space, or none.
+TEST(PathPostProcessor, ImprovesAProvedPathOnAnotherInstancesSpaceKeepingEveryMotionProved) {
+  const auto problem = rmpd::buildProblem(rmpd::loadScene("wallhole"));
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const auto first = problem->makeSpaceInformation(seed);
+    const auto raw = rrtConnectPath(*problem, first);
+    ASSERT_GT(raw.getStateCount(), 1u);
+    const auto processed =
+        rmpd::PathPostProcessor(first, seed).process(raw, ob::plannerNonTerminatingCondition());
+    ASSERT_TRUE(processed.valid) << processed.stage;
+
+    const auto second = problem->makeSpaceInformation(seed + 100);
+    og::PathGeometric copy(second);
+    for (std::size_t i = 0; i < processed.path.getStateCount(); ++i) copy.append(processed.path.getState(i));
+    const rmpd::PathPostProcessor polisher(second, seed + 100);
+    EXPECT_THROW(polisher.improve(processed.path, ob::plannerNonTerminatingCondition()),
+                 std::invalid_argument);
+    EXPECT_THROW(polisher.improve(og::PathGeometric(second), ob::plannerNonTerminatingCondition()),
+                 std::invalid_argument);
+    const auto improved = polisher.improve(copy, ob::plannerNonTerminatingCondition());
+    ASSERT_TRUE(improved.valid);
+    EXPECT_TRUE(improved.proved);
+    EXPECT_EQ(improved.path.getSpaceInformation(), second);
+    const auto proof = rmpd::makeCertifyingMotionValidator(second.get());
+    for (std::size_t i = 0; i + 1 < improved.path.getStateCount(); ++i) {
+      EXPECT_TRUE(proof->checkMotion(improved.path.getState(i), improved.path.getState(i + 1)))
+          << "motion " << i;
+      EXPECT_LT(firstDenseCollision(*second, improved.path.getState(i), improved.path.getState(i + 1)), 0.0)
+          << "motion " << i;
+    }
+    std::printf("[ improve ] wallhole seed %llu: length %.3f -> %.3f (%s)\n",
+                static_cast<unsigned long long>(seed), processed.path.length(), improved.path.length(),
+                improved.stage.c_str());
   }
 }
 
