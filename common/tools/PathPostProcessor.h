@@ -34,11 +34,10 @@ class PathPostProcessor {
     ompl::geometric::PathGeometric path;
     /// "raw", "shortcut" or "smoothed": the last stage that changed the path and stayed valid
     /// ("smoothed": at least one smoothing step kept; "raw" includes repairs; improve(): "proved" when
-    /// nothing changed its input). When not valid (path is
-    /// the input): "invalid" when the input failed the check at the planning resolution (it is not
-    /// repaired: post-processing is not planning), "unproved" when one of its motions passed that
-    /// check but could be neither proved free nor repaired, "stopped" when the termination condition
-    /// fired before the input was proved.
+    /// nothing changed its input). When not valid (path is the input): "invalid" when the input failed
+    /// the check at the planning resolution (it is not repaired: post-processing is not planning),
+    /// "unproved" when one of its motions passed that check but could be neither proved free nor
+    /// repaired, "stopped" when the termination condition fired before the input was proved.
     std::string stage;
     std::string message;   ///< when not valid: what is wrong with the input, in words
     bool valid = false;    ///< the path is usable: checked, and proved where the scene allows
@@ -76,7 +75,8 @@ class PathPostProcessor {
    * SpaceInformation's scene and clearance margin (one that process() returned, on this
    * SpaceInformation or another of the same problem): shortcut and smoothed from it, with `ptc` and
    * `onStage` as in process() ("proved" is not reported again). The result is valid, of stage "proved"
-   * when nothing changed the path. Throws std::invalid_argument on an empty path. */
+   * when nothing changed the path. Throws std::invalid_argument on an empty path or one of another
+   * SpaceInformation. */
   Result improve(const ompl::geometric::PathGeometric& proved,
                  const ompl::base::PlannerTerminationCondition& ptc, const StageObserver& onStage = {}) const;
 
