@@ -59,9 +59,9 @@ constexpr const char* kPolishedStage = "polished";
 // A polishing pass that gains less than this fraction of the leader's objective value is the last:
 // the next would gain less still, and the answer waits for every instance's thread.
 constexpr double kMinPolishGain = 0.01;
-// A pass on a path already shortcut costs about half of the improvement that made it (measured on
-// Twistycooler, README); it starts only when the grace left holds that much, since a pass cut short
-// gains little and still holds the answer back (on Apartment the grace is a tenth of a post-processing).
+// A pass on a path already shortcut costs about half of the improvement that made it; it starts only
+// when the grace left holds that much, since a pass cut short gains little and still holds the answer
+// back (README: Twistycooler, where passes fit the grace, and Apartment, where they do not).
 constexpr double kPassShareOfImprovement = 0.5;
 
 struct Instance {
@@ -327,11 +327,10 @@ PlanOutcome summarise(const std::vector<Instance>& instances, const PlanOptions&
     outcome.collisionChecks += o.collisionChecks;
     outcome.postProcessingChecks += o.postProcessingChecks;
     const bool rejected = !o.solved && o.status == ob::PlannerStatus::EXACT_SOLUTION;
-    ++statusCounts[o.solved           ? "solved"
+    ++statusCounts[o.solved          ? "solved"
                    : o.stoppedByRace ? "stopped by the race"
                    : rejected        ? "rejected path"
                                      : statusName(o.status)];
-    if (o.polishedFrom >= 0) ++statusCounts["polished the leading path"];
     if (!instances[i].path) continue;
     ++outcome.instancesSolved;
     // Ties go to the lowest index, so that the choice does not depend on thread timing.
@@ -345,8 +344,14 @@ PlanOutcome summarise(const std::vector<Instance>& instances, const PlanOptions&
     summary += (summary.empty() ? "" : ", ") + std::to_string(count) + " " + status;
   summary = name + " x" + std::to_string(instances.size()) + ": " + summary;
   unsigned replans = 0;
-  for (const auto& instance : instances) replans += instance.outcome.replans;
+  unsigned polishers = 0;
+  for (const auto& instance : instances) {
+    replans += instance.outcome.replans;
+    if (instance.outcome.polishedFrom >= 0) ++polishers;
+  }
   if (replans > 0) summary += " (" + std::to_string(replans) + " unproved paths planned anew)";
+  // Said apart from the statuses above, which count each instance once, by what its planner did.
+  if (polishers > 0) summary += "; " + std::to_string(polishers) + " polished the leading path";
 
   if (outcome.bestInstance >= 0) {
     const InstanceOutcome& best = instances[outcome.bestInstance].outcome;

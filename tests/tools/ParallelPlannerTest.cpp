@@ -278,6 +278,7 @@ TEST(ParallelPlanner, InstancesDoneWithinTheGracePolishTheLeadingPath) {
     EXPECT_NE(outcome.message.find("polished from instance " + std::to_string(best.polishedFrom)),
               std::string::npos)
         << outcome.message;
+    EXPECT_NE(outcome.message.find("polished the leading path"), std::string::npos) << outcome.message;
   }
   EXPECT_GT(polishedAnswers, 0u);
 }
