@@ -42,6 +42,8 @@ find_package(ompl REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(fcl REQUIRED)
 find_package(assimp REQUIRED)
+# Convex hulls of robots (common/geometry/ConvexHull): qhull's reentrant C library.
+find_package(Qhull REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 # Command lines (common/cmdline and the five tools): header-only, Debian's config exports CLI11::CLI11.

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   cmake g++ make pkg-config
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  libfcl-dev libccd-dev libassimp-dev libeigen3-dev
+  libfcl-dev libccd-dev libassimp-dev libeigen3-dev libqhull-dev
   cyclonedds-dev cyclonedds-tools
   libprotobuf-dev protobuf-compiler
   libspdlog-dev libgtest-dev

@@ -21,6 +21,15 @@ class ClearanceOracle {
    * smaller cap costs less (only the parts of the scene within `cap` of the robot are looked at). */
   virtual double distanceUpTo(const ompl::base::State* state, double cap) const = 0;
 
+  /** A lower bound on that distance, in 0 .. `cap`, from what costs a fraction of distanceUpTo(): `cap`
+   * when it proves that much, else as much as it proves (0 when nothing). A proof needs only lower
+   * bounds, and asks distanceUpTo() where this one is too small to decide. By default, nothing. */
+  virtual double distanceLowerBound(const ompl::base::State* state, double cap) const {
+    (void)state;
+    (void)cap;
+    return 0.0;
+  }
+
   /** An upper bound on the distance any point of the robot travels along the motion from `from` to
    * `to`, as the state space interpolates it. The bound is linear in the motion: the part between
    * fractions u and v of it travels at most (v - u) times this. */

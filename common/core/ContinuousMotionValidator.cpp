@@ -75,6 +75,14 @@ double ContinuousMotionValidator::slack(const ob::State* state, double need) con
   if (known.exact || (known.slack > reject && known.slack >= std::min(need, cap))) return known.slack;
   queries_.fetch_add(1, std::memory_order_relaxed);
   if (counter_ != nullptr) counter_->countCheck();
+  // The oracle's cheap lower bound first. It decides a state it finds clear of the rejection slack:
+  // below what the stretch needs, the stretch is split on the bound, as on an exact distance that
+  // falls short. Only a state it cannot tell from a grazing one costs the exact distance.
+  const double bound = oracle_.distanceLowerBound(state, settings_.margin + cap) - settings_.margin;
+  if (bound > reject) {
+    certificates_.add(state, bound, false);
+    return bound;
+  }
   const double distance = oracle_.distanceUpTo(state, settings_.margin + cap);
   const double slack = distance - settings_.margin;
   certificates_.add(state, slack, distance < settings_.margin + cap);

@@ -32,9 +32,11 @@ class CountingValidityChecker;
  *
  * Each distance query asks only for as much as the stretch needs (the oracle's cap), which keeps
  * queries near the cost of a collision check; `maxQueryDistance` bounds it, since a query that looks
- * far costs as much as an exact distance. A stretch shorter than 2^-maxDepth of the motion, or a
- * distance within `contactTolerance` of the margin, is not proved: the motion is reported invalid
- * (a motion that grazes an obstacle that closely is not one a robot should execute).
+ * far costs as much as an exact distance. The proof needs only lower bounds, so each query asks the
+ * oracle's cheap one first (ClearanceOracle::distanceLowerBound(): a rigid robot's convex hull) and
+ * the exact distance only where that one cannot tell the state from a grazing one. A stretch shorter than
+ * 2^-maxDepth of the motion, or a distance within `contactTolerance` of the margin, is not proved: the motion
+ * is reported invalid (a motion that grazes an obstacle that closely is not one a robot should execute).
  *
  * Every distance is kept as a safety certificate (SafetyCertificates): a later state close to one
  * already measured is given the slack the certificate proves, without a query, when that is as much

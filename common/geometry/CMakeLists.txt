@@ -2,6 +2,7 @@
 add_library(rmpd_geometry
   BoxMesh.cpp
   CollisionWitnesses.cpp
+  ConvexHull.cpp
   CylinderMesh.cpp
   FarthestPointOrder.cpp
   FieldSlopeMap.cpp
@@ -19,4 +20,4 @@ add_library(rmpd_geometry
 add_library(rmpd::geometry ALIAS rmpd_geometry)
 target_link_libraries(rmpd_geometry
   PUBLIC rmpd::core fcl
-  PRIVATE assimp::assimp rmpd_warnings)
+  PRIVATE assimp::assimp Qhull::qhull_r rmpd_warnings)

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "common/geometry/CollisionWitnesses.h"
+#include "common/geometry/ConvexHull.h"
 #include "common/geometry/RigidPose.h"
 #include "common/geometry/SurfaceCoverage.h"
 #include "common/geometry/SurfaceSampler.h"
@@ -37,6 +38,12 @@ struct ThreadStart {
   std::size_t shortPoint = 0;    ///< fieldProvesClearance(): the point that fell short last
   CollisionWitnesses witnesses;  ///< isCollisionFree(): the pairs FCL last found crossing
 };
+
+// What hullDistanceUpTo() takes off GJK's distance, in units of the robot's radius: FCL's libccd GJK
+// stops once a step gains less than 1e-6 (DistanceRequest::distance_tolerance), so its distance is
+// above the true one by about that much; this is a hundred times more in a scene of unit size, and
+// a fiftieth of the grazing slack post-processing rejects motions at.
+constexpr double kHullTolerance = 1e-4;
 
 ThreadStart& threadStart(const MeshScene* scene) {
   thread_local ThreadStart start;
@@ -67,6 +74,7 @@ MeshScene::MeshScene(SpaceKind space, const TriangleMesh& environment, const std
   const TriangleMesh body = mergeParts(robot);
   environment_ = makeBvhModel(environment);
   robot_ = makeBvhModel(body);
+  hull_ = makeConvexHull(body.vertices);
 
   const Eigen::Vector3d robotLo = body.boundsMin();
   const Eigen::Vector3d robotHi = body.boundsMax();
@@ -76,6 +84,7 @@ MeshScene::MeshScene(SpaceKind space, const TriangleMesh& environment, const std
     radius_ = std::max(radius_, v.norm());
     planarRadius_ = std::max(planarRadius_, v.head<2>().norm());
   }
+  hullTolerance_ = kHullTolerance * radius_;
 
   // The field covers every place a robot point can reach, cut down to the environment's box plus a
   // margin (beyond it all is free space, and the query's clamping adds the distance to the box).
@@ -179,6 +188,25 @@ bool MeshScene::fclCollides(const fcl::Transform3d& robotPose, fcl::CollisionRes
 
 double MeshScene::distanceUpTo(const ompl::base::State* state, double cap) const {
   return distanceUpTo(poseFromState(space_, state), cap);
+}
+
+double MeshScene::distanceLowerBound(const ompl::base::State* state, double cap) const {
+  const Eigen::Isometry3d pose = poseFromState(space_, state);
+  if (!pose.matrix().allFinite() || !(cap > 0.0)) return 0.0;
+  if (std::isfinite(cap) && fieldProvesClearance(pose, cap)) return cap;
+  return hullDistanceUpTo(pose, cap);
+}
+
+double MeshScene::hullDistanceUpTo(const Eigen::Isometry3d& pose, double cap) const {
+  if (!hull_ || !pose.matrix().allFinite() || !(cap > 0.0)) return 0.0;
+  const fcl::DistanceRequestd request;
+  fcl::DistanceResultd result;
+  result.min_distance = cap;  // as in distanceUpTo(): FCL prunes whatever lies beyond it
+  fcl::distance(hull_.get(), fcl::Transform3d(pose.matrix()), environment_.get(),
+                fcl::Transform3d::Identity(), request, result);
+  if (result.min_distance >= cap) return cap;
+  // GJK stops within its tolerance of the distance, from above: take that much off.
+  return std::clamp(result.min_distance - hullTolerance_, 0.0, cap);
 }
 
 double MeshScene::sweepBound(const ompl::base::State* from, const ompl::base::State* to) const {

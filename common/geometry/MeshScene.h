@@ -1,5 +1,6 @@
 #pragma once
 
+#include <fcl/geometry/shape/convex.h>
 #include <fcl/narrowphase/collision_result.h>
 
 #include <Eigen/Geometry>
@@ -68,6 +69,8 @@ class MeshScene : public Scene, public ClearanceOracle {
   const ClearanceOracle* clearanceOracle() const override { return this; }
 
   double distanceUpTo(const ompl::base::State* state, double cap) const override;
+  /** The field's proof of `cap` (fieldProvesClearance()), else hullDistanceUpTo(). */
+  double distanceLowerBound(const ompl::base::State* state, double cap) const override;
   double sweepBound(const ompl::base::State* from, const ompl::base::State* to) const override;
   Eigen::Vector3d robotPoint(const ompl::base::State* state) const override;
   double lengthScale() const override { return radius_; }
@@ -86,6 +89,15 @@ class MeshScene : public Scene, public ClearanceOracle {
    * last query of this scene (a true distance of one pair, so never below the answer; consecutive
    * queries of a proof are at nearby poses, whose closest pair is usually the same or next to it). */
   double distanceUpTo(const Eigen::Isometry3d& pose, double cap) const;
+
+  /** The distance from the convex hull of the robot's vertices, a solid, to the environment's triangles
+   * when below `cap`, else `cap`, less FCL's GJK tolerance: a lower bound on distanceUpTo(), since every
+   * robot triangle lies inside the hull (makeConvexHull()). It looks at one convex shape against the
+   * environment's BVH, several times cheaper than the robot's thousands of triangles, and near a wall
+   * the two distances agree wherever the robot's outer surface is nearest it. 0 without a hull. */
+  double hullDistanceUpTo(const Eigen::Isometry3d& pose, double cap) const;
+  /// Whether the robot has a convex hull with a volume (hullDistanceUpTo() is 0 without).
+  bool hasHull() const { return hull_ != nullptr; }
 
   /** FCL's check alone, without the field's proof: what isCollisionFree() must agree with. */
   bool isCollisionFreeByFcl(const Eigen::Isometry3d& pose) const;
@@ -118,9 +130,11 @@ class MeshScene : public Scene, public ClearanceOracle {
   SpaceKind space_;
   std::shared_ptr<const BvhModel> environment_;
   std::shared_ptr<const BvhModel> robot_;
+  std::shared_ptr<const fcl::Convexd> hull_;  ///< of the robot's vertices, robot frame; nullptr if flat
   std::unique_ptr<const SignedDistanceField> field_;
   PointCover cover_;
   double radius_ = 0.0;
+  double hullTolerance_ = 0.0;  ///< what hullDistanceUpTo() takes off GJK's distance
   double planarRadius_ = 0.0;
   double coverageRadius_ = 0.0;
   Eigen::Vector3d robotBoxCenter_ = Eigen::Vector3d::Zero();  ///< the robot's box in its frame

@@ -1,6 +1,7 @@
 add_executable(test_geometry
   BoundedClearanceTest.cpp
   ClearanceOracleTest.cpp
+  ConvexHullTest.cpp
   CollisionWitnessesTest.cpp
   FarthestPointOrderTest.cpp
   FieldSlopeMapTest.cpp

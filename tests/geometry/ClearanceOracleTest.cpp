@@ -1,6 +1,7 @@
 // MeshScene as a ClearanceOracle against FCL's exact collision check: the capped distance must never
 // call a colliding state free (at least 100,000 states of every scene, a tenth of them drawn next to
-// contact, where a bound is tested hardest), must equal the exact distance below its cap, and the
+// contact, where a bound is tested hardest), must equal the exact distance below its cap, its cheap
+// lower bounds (the field's proof, the distance of the robot's convex hull) must never exceed it, and the
 // sweep bound must cover the travel of every robot vertex along interpolated motions; and a safety
 // certificate's bound (a measured distance less the sweep to another state) must never exceed the
 // exact distance there.
@@ -72,7 +73,9 @@ TEST_P(ClearanceOracle, NeverCallsACollidingStateFreeAndIsExactBelowItsCap) {
   ob::State* b = si->allocState();
   ompl::RNG rng(5);
   const double scale = scene->lengthScale();
-  int provedFree = 0, nearContact = 0, wrong = 0, inexact = 0;
+  int provedFree = 0, nearContact = 0, wrong = 0, inexact = 0, lowerAbove = 0, hullAbove = 0,
+      hullProvedCap = 0;
+  double smallestHullGap = std::numeric_limits<double>::infinity();
   for (int i = 0; i < kStates; ++i) {
     if (i % kNearContactEvery == 0 && sampleNearContact(*si, *scene, *sampler, state, a, b))
       ++nearContact;
@@ -86,6 +89,15 @@ TEST_P(ClearanceOracle, NeverCallsACollidingStateFreeAndIsExactBelowItsCap) {
       ++provedFree;
       if (!scene->isCollisionFreeByFcl(rmpd::poseFromState(scene->space(), state))) ++wrong;
     }
+    // The cheap lower bounds (the field's proof, the robot's hull) never above the capped distance.
+    const double lower = scene->distanceLowerBound(state, cap);
+    ASSERT_GE(lower, 0.0);
+    ASSERT_LE(lower, cap);
+    if (lower > bound) ++lowerAbove;
+    const double hull = scene->hullDistanceUpTo(rmpd::poseFromState(scene->space(), state), cap);
+    if (hull > bound) ++hullAbove;
+    if (hull >= cap) ++hullProvedCap;
+    if (hull > 0.0 && bound < cap) smallestHullGap = std::min(smallestHullGap, bound - hull);
     if (i < kExactComparisons) {
       const double exact = scene->distanceUpTo(state, std::numeric_limits<double>::infinity());
       if (std::abs(bound - std::min(exact, cap)) > 1e-9 * (1.0 + exact)) ++inexact;
@@ -96,8 +108,16 @@ TEST_P(ClearanceOracle, NeverCallsACollidingStateFreeAndIsExactBelowItsCap) {
   si->freeState(b);
   std::printf("[ clearance oracle ] %s: %d states (%d next to contact), %d proved free, %d of them in collision\n",
               GetParam().c_str(), kStates, nearContact, provedFree, wrong);
+  std::printf(
+      "[ clearance oracle ] %s: the hull proved the cap at %d states; below the cap, it came within %.3g "
+      "of the exact distance (%.3g of the robot's radius, after taking off its tolerance); %d lower bounds "
+      "and "
+      "%d hull bounds above it\n",
+      GetParam().c_str(), hullProvedCap, smallestHullGap, smallestHullGap / scale, lowerAbove, hullAbove);
   EXPECT_EQ(wrong, 0) << "the capped distance called colliding states free";
   EXPECT_EQ(inexact, 0) << "the capped distance differs from the exact one below the cap";
+  EXPECT_EQ(lowerAbove, 0) << "distanceLowerBound() exceeded the capped exact distance";
+  EXPECT_EQ(hullAbove, 0) << "the hull's distance exceeded the robot's capped exact distance";
   EXPECT_GT(provedFree, 0);
   EXPECT_GT(nearContact, kStates / kNearContactEvery / 20) << "too few states next to contact to say anything";
 }
