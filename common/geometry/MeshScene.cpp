@@ -44,6 +44,8 @@ struct ThreadStart {
 // above the true one by about that much; this is a hundred times more in a scene of unit size, and
 // a fiftieth of the grazing slack post-processing rejects motions at.
 constexpr double kHullTolerance = 1e-4;
+// The robot's triangles per face of its hull from which the hull is used.
+constexpr std::size_t kHullTrianglesPerFace = 10;
 
 ThreadStart& threadStart(const MeshScene* scene) {
   thread_local ThreadStart start;
@@ -74,7 +76,12 @@ MeshScene::MeshScene(SpaceKind space, const TriangleMesh& environment, const std
   const TriangleMesh body = mergeParts(robot);
   environment_ = makeBvhModel(environment);
   robot_ = makeBvhModel(body);
-  hull_ = makeConvexHull(body.vertices);
+  // The hull's query costs a convex-triangle test per environment triangle near it, several times a
+  // triangle pair's: it pays only for a robot of many more triangles than the hull has faces, and
+  // otherwise only adds a query to each proof's step (docs/certified-motions.md).
+  if (auto hull = makeConvexHull(body.vertices);
+      hull && body.triangles.size() >= kHullTrianglesPerFace * static_cast<std::size_t>(hull->getFaceCount()))
+    hull_ = std::move(hull);
 
   const Eigen::Vector3d robotLo = body.boundsMin();
   const Eigen::Vector3d robotHi = body.boundsMax();

@@ -94,9 +94,11 @@ class MeshScene : public Scene, public ClearanceOracle {
    * when below `cap`, else `cap`, less FCL's GJK tolerance: a lower bound on distanceUpTo(), since every
    * robot triangle lies inside the hull (makeConvexHull()). It looks at one convex shape against the
    * environment's BVH, several times cheaper than the robot's thousands of triangles, and near a wall
-   * the two distances agree wherever the robot's outer surface is nearest it. 0 without a hull. */
+   * the two distances agree wherever the robot's outer surface is nearest it. 0 without a hull in use
+   * (hasHull()). */
   double hullDistanceUpTo(const Eigen::Isometry3d& pose, double cap) const;
-  /// Whether the robot has a convex hull with a volume (hullDistanceUpTo() is 0 without).
+  /// Whether the robot has a convex hull in use: one with a volume and several times fewer faces
+  /// than the robot has triangles (hullDistanceUpTo() is 0 without).
   bool hasHull() const { return hull_ != nullptr; }
 
   /** FCL's check alone, without the field's proof: what isCollisionFree() must agree with. */

@@ -109,11 +109,12 @@ TEST_P(ClearanceOracle, NeverCallsACollidingStateFreeAndIsExactBelowItsCap) {
   std::printf("[ clearance oracle ] %s: %d states (%d next to contact), %d proved free, %d of them in collision\n",
               GetParam().c_str(), kStates, nearContact, provedFree, wrong);
   std::printf(
-      "[ clearance oracle ] %s: the hull proved the cap at %d states; below the cap, it came within %.3g "
-      "of the exact distance (%.3g of the robot's radius, after taking off its tolerance); %d lower bounds "
-      "and "
-      "%d hull bounds above it\n",
-      GetParam().c_str(), hullProvedCap, smallestHullGap, smallestHullGap / scale, lowerAbove, hullAbove);
+      "[ clearance oracle ] %s: %s hull in use; it proved the cap at %d states; below the cap, it came "
+      "within "
+      "%.3g of the exact distance (%.3g of the robot's radius, after taking off its tolerance); %d lower "
+      "bounds and %d hull bounds above it\n",
+      GetParam().c_str(), scene->hasHull() ? "a" : "no", hullProvedCap, smallestHullGap,
+      smallestHullGap / scale, lowerAbove, hullAbove);
   EXPECT_EQ(wrong, 0) << "the capped distance called colliding states free";
   EXPECT_EQ(inexact, 0) << "the capped distance differs from the exact one below the cap";
   EXPECT_EQ(lowerAbove, 0) << "distanceLowerBound() exceeded the capped exact distance";
