@@ -39,13 +39,13 @@ struct ThreadStart {
   CollisionWitnesses witnesses;  ///< isCollisionFree(): the pairs FCL last found crossing
 };
 
-// What hullDistanceUpTo() takes off GJK's distance, in units of the robot's radius: FCL's libccd GJK
-// stops once a step gains less than 1e-6 (DistanceRequest::distance_tolerance), so its distance is
-// above the true one by about that much; this is a hundred times more in a scene of unit size, and
-// a fiftieth of the grazing slack post-processing rejects motions at.
-constexpr double kHullTolerance = 1e-4;
-// The robot's triangles per face of its hull from which the hull is used.
-constexpr std::size_t kHullTrianglesPerFace = 10;
+// hullDistanceUpTo()'s GJK stops once a step gains less than its tolerance, so its distance lies
+// above the true one by a small multiple of it (the ClearanceOracle test measures how much:
+// docs/certified-motions.md). Both are in units of the robot's radius, so that they mean the same in
+// metres and in centimetres; the guard taken off is a hundred times the tolerance, and a fiftieth of
+// the grazing slack post-processing rejects motions at.
+constexpr double kHullGjkTolerance = 1e-6;
+constexpr double kHullGuard = 1e-4;
 
 ThreadStart& threadStart(const MeshScene* scene) {
   thread_local ThreadStart start;
@@ -76,11 +76,9 @@ MeshScene::MeshScene(SpaceKind space, const TriangleMesh& environment, const std
   const TriangleMesh body = mergeParts(robot);
   environment_ = makeBvhModel(environment);
   robot_ = makeBvhModel(body);
-  // The hull's query costs a convex-triangle test per environment triangle near it, several times a
-  // triangle pair's: it pays only for a robot of many more triangles than the hull has faces, and
-  // otherwise only adds a query to each proof's step (docs/certified-motions.md).
   if (auto hull = makeConvexHull(body.vertices);
-      hull && body.triangles.size() >= kHullTrianglesPerFace * static_cast<std::size_t>(hull->getFaceCount()))
+      hull &&
+      body.triangles.size() >= options.hullTrianglesPerFace * static_cast<std::size_t>(hull->getFaceCount()))
     hull_ = std::move(hull);
 
   const Eigen::Vector3d robotLo = body.boundsMin();
@@ -91,7 +89,8 @@ MeshScene::MeshScene(SpaceKind space, const TriangleMesh& environment, const std
     radius_ = std::max(radius_, v.norm());
     planarRadius_ = std::max(planarRadius_, v.head<2>().norm());
   }
-  hullTolerance_ = kHullTolerance * radius_;
+  hullGjkTolerance_ = kHullGjkTolerance * radius_;
+  hullGuard_ = kHullGuard * radius_;
 
   // The field covers every place a robot point can reach, cut down to the environment's box plus a
   // margin (beyond it all is free space, and the query's clamping adds the distance to the box).
@@ -198,6 +197,8 @@ double MeshScene::distanceUpTo(const ompl::base::State* state, double cap) const
 }
 
 double MeshScene::distanceLowerBound(const ompl::base::State* state, double cap) const {
+  // Without a hull, distanceUpTo() has the field's proof first itself: nothing to ask twice.
+  if (!hull_) return 0.0;
   const Eigen::Isometry3d pose = poseFromState(space_, state);
   if (!pose.matrix().allFinite() || !(cap > 0.0)) return 0.0;
   if (std::isfinite(cap) && fieldProvesClearance(pose, cap)) return cap;
@@ -206,14 +207,15 @@ double MeshScene::distanceLowerBound(const ompl::base::State* state, double cap)
 
 double MeshScene::hullDistanceUpTo(const Eigen::Isometry3d& pose, double cap) const {
   if (!hull_ || !pose.matrix().allFinite() || !(cap > 0.0)) return 0.0;
-  const fcl::DistanceRequestd request;
+  fcl::DistanceRequestd request;
+  request.distance_tolerance = hullGjkTolerance_;
   fcl::DistanceResultd result;
   result.min_distance = cap;  // as in distanceUpTo(): FCL prunes whatever lies beyond it
   fcl::distance(hull_.get(), fcl::Transform3d(pose.matrix()), environment_.get(),
                 fcl::Transform3d::Identity(), request, result);
   if (result.min_distance >= cap) return cap;
-  // GJK stops within its tolerance of the distance, from above: take that much off.
-  return std::clamp(result.min_distance - hullTolerance_, 0.0, cap);
+  // GJK approaches the distance from above: take the guard off.
+  return std::clamp(result.min_distance - hullGuard_, 0.0, cap);
 }
 
 double MeshScene::sweepBound(const ompl::base::State* from, const ompl::base::State* to) const {

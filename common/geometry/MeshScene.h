@@ -27,6 +27,11 @@ struct MeshSceneOptions {
   /// robot's points. Thicker skins catch more robots crossing a sheet but call more near-misses
   /// collisions; 0.35 balances the two on Apartment (most of whose walls are hollow or open).
   double sheetSkin = 0.35;
+  /// The robot's convex hull bounds its distance from below (hullDistanceUpTo()) when the robot has at
+  /// least this many triangles per face of the hull: the hull's query costs a convex-triangle test per
+  /// environment triangle near it, several times a triangle pair's, so it pays only for a robot of
+  /// many more triangles than its hull has faces (docs/certified-motions.md). 0: always.
+  std::size_t hullTrianglesPerFace = 10;
 };
 
 /** A rigid robot (one or more parts moving together) among static obstacles, in SE2 or SE3, for
@@ -91,8 +96,8 @@ class MeshScene : public Scene, public ClearanceOracle {
   double distanceUpTo(const Eigen::Isometry3d& pose, double cap) const;
 
   /** The distance from the convex hull of the robot's vertices, a solid, to the environment's triangles
-   * when below `cap`, else `cap`, less FCL's GJK tolerance: a lower bound on distanceUpTo(), since every
-   * robot triangle lies inside the hull (makeConvexHull()). It looks at one convex shape against the
+   * when below `cap`, else `cap`, less a guard for GJK's tolerance: a lower bound on distanceUpTo(), since
+   * every robot triangle lies inside the hull (makeConvexHull()). It looks at one convex shape against the
    * environment's BVH, several times cheaper than the robot's thousands of triangles, and near a wall
    * the two distances agree wherever the robot's outer surface is nearest it. 0 without a hull in use
    * (hasHull()). */
@@ -136,7 +141,8 @@ class MeshScene : public Scene, public ClearanceOracle {
   std::unique_ptr<const SignedDistanceField> field_;
   PointCover cover_;
   double radius_ = 0.0;
-  double hullTolerance_ = 0.0;  ///< what hullDistanceUpTo() takes off GJK's distance
+  double hullGjkTolerance_ = 0.0;  ///< hullDistanceUpTo()'s GJK stops at a gain below this
+  double hullGuard_ = 0.0;         ///< ... and takes this off its distance
   double planarRadius_ = 0.0;
   double coverageRadius_ = 0.0;
   Eigen::Vector3d robotBoxCenter_ = Eigen::Vector3d::Zero();  ///< the robot's box in its frame

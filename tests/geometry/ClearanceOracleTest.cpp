@@ -66,6 +66,13 @@ TEST_P(ClearanceOracle, NeverCallsACollidingStateFreeAndIsExactBelowItsCap) {
   const auto problem = rmpd::buildProblem(description);
   const auto* scene = dynamic_cast<const rmpd::MeshScene*>(problem->scene().get());
   ASSERT_NE(scene, nullptr);
+  // The hull's bound is tested on every robot, also where the scene does not use it (the gate is
+  // about its cost, not its soundness).
+  rmpd::MeshSceneOptions everyHull;
+  everyHull.hullTrianglesPerFace = 0;
+  const rmpd::MeshScene hullScene(description.space, description.environment, description.robot,
+                                  problem->lowerBounds(), problem->upperBounds(), everyHull);
+  ASSERT_TRUE(hullScene.hasHull());
   const auto si = problem->makeSpaceInformation(77);
   auto sampler = si->allocStateSampler();
   ob::State* state = si->allocState();
@@ -94,7 +101,7 @@ TEST_P(ClearanceOracle, NeverCallsACollidingStateFreeAndIsExactBelowItsCap) {
     ASSERT_GE(lower, 0.0);
     ASSERT_LE(lower, cap);
     if (lower > bound) ++lowerAbove;
-    const double hull = scene->hullDistanceUpTo(rmpd::poseFromState(scene->space(), state), cap);
+    const double hull = hullScene.hullDistanceUpTo(rmpd::poseFromState(scene->space(), state), cap);
     if (hull > bound) ++hullAbove;
     if (hull >= cap) ++hullProvedCap;
     if (hull > 0.0 && bound < cap) smallestHullGap = std::min(smallestHullGap, bound - hull);
@@ -109,10 +116,10 @@ TEST_P(ClearanceOracle, NeverCallsACollidingStateFreeAndIsExactBelowItsCap) {
   std::printf("[ clearance oracle ] %s: %d states (%d next to contact), %d proved free, %d of them in collision\n",
               GetParam().c_str(), kStates, nearContact, provedFree, wrong);
   std::printf(
-      "[ clearance oracle ] %s: %s hull in use; it proved the cap at %d states; below the cap, it came "
-      "within "
-      "%.3g of the exact distance (%.3g of the robot's radius, after taking off its tolerance); %d lower "
-      "bounds and %d hull bounds above it\n",
+      "[ clearance oracle ] %s: %s hull in use; the robot's hull proved the cap at %d states; below the cap, "
+      "it came within %.3g of the exact distance (%.3g of the robot's radius, its guard of 1e-4 of the "
+      "radius "
+      "taken off); %d lower bounds and %d hull bounds above it\n",
       GetParam().c_str(), scene->hasHull() ? "a" : "no", hullProvedCap, smallestHullGap,
       smallestHullGap / scale, lowerAbove, hullAbove);
   EXPECT_EQ(wrong, 0) << "the capped distance called colliding states free";
