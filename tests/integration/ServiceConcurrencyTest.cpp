@@ -108,13 +108,16 @@ TEST(ServiceConcurrency, BeyondTheQueueRequestsAreAnsweredOverloadedNeverDropped
   options.replyGrace = 30.0;
   rmpd::Client client(options);
   client.waitForServers(std::chrono::seconds(20));
-  ASSERT_EQ(service.cli({"scene", "put", "builtin:narrow2d"}).exitCode, 0) << service.serverLog();
+  // The cage, not narrow2d: a narrow2d request is planned in about a millisecond, so under load the one
+  // thread could drain the queue as fast as the requests arrived and turn none away (it did, in CI).
+  // A cage request keeps the thread for tens of milliseconds at least, while the rest arrive.
+  ASSERT_EQ(service.cli({"scene", "put", "builtin:cage"}).exitCode, 0) << service.serverLog();
 
   // Ten requests at once on one thread and two queue slots: most must be turned away, explicitly.
   std::vector<rmpd::Client::PendingPlan> pending;
   for (int i = 0; i < 10; ++i) {
     rmpd::msg::PlanRequest request;
-    request.scene = "narrow2d";
+    request.scene = "cage";
     request.timeBudget = 2.0;
     request.seed = static_cast<std::uint64_t>(i);
     pending.push_back(client.submit(request));
