@@ -51,8 +51,9 @@ struct MeshSceneOptions {
  * ball (PointCover), skipping the balls that cannot hold the one that decides it.
  *
  * It is also its own ClearanceOracle: distanceUpTo() is FCL's exact distance between the same two
- * BVHs, cut off at the cap (see there; the cap itself when the field proves that much), and
- * sweepBound() the largest distance a robot vertex can
+ * BVHs, cut off at the cap (see there; the cap itself when the field proves that much),
+ * distanceLowerBound() the field's proof or the distance of the robot's convex hull (for a robot of many
+ * triangles; see hullDistanceUpTo()), and sweepBound() the largest distance a robot vertex can
  * travel along a motion as OMPL interpolates SE2 and SE3 (see RigidPose.h).
  *
  * Thread safe: everything is built in the constructor and read-only afterwards; each FCL query uses
