@@ -406,9 +406,11 @@ PlanOutcome planParallel(const Problem& problem, const Query& query, const PlanO
   PlanOutcome outcome = summarise(instances, options, name, cancelled.load());
   outcome.planningTime = secondsSince(begin);
   // Measured once, for the path returned, after the planning time: the race is over, so it costs no
-  // instance its time.
+  // instance its time, and the instances' threads are free to share it.
   if (outcome.bestInstance >= 0)
-    if (const auto clearance = pathClearance(*instances[outcome.bestInstance].path)) outcome.clearance = clearance->value;
+    if (const auto clearance = pathClearance(*instances[outcome.bestInstance].path, std::nullopt,
+                                             kPathClearanceMaxQueries, options.instances))
+      outcome.clearance = clearance->value;
   for (auto& instance : instances) outcome.instanceOutcomes.push_back(std::move(instance.outcome));
   return outcome;
 }

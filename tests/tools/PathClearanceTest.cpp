@@ -1,5 +1,6 @@
 // pathClearance() against exact FCL distances sampled densely along the same path: no dense sample
-// is closer than its proved lower bound, and its value is within the tolerance of the dense minimum.
+// is closer than its proved lower bound, and its value is within the tolerance of the dense minimum,
+// on one thread and on two.
 #include <gtest/gtest.h>
 #include <ompl/base/StateSampler.h>
 
@@ -57,16 +58,21 @@ TEST(PathClearance, IsAttainedAndNoDenseSampleComesCloserThanItsLowerBound) {
     }
     if (!free) continue;
     ++paths;
-    const auto clearance = rmpd::pathClearance(path);
-    ASSERT_TRUE(clearance.has_value());
     const double dense = denseMinimum(path, *oracle);
-    const double tolerance = std::max(1e-4 * oracle->lengthScale(), 0.01 * clearance->value);
-    EXPECT_LE(clearance->lowerBound, dense + 1e-12) << "path " << paths << ": a dense sample is closer than the bound";
-    // The value is a distance the robot comes to, so at least the true minimum, and at most the
-    // tolerance above it; the dense minimum lies in between too.
-    EXPECT_LE(clearance->value - dense, tolerance + 1e-12) << "path " << paths << ": not the smallest distance";
-    EXPECT_LE(clearance->value - clearance->lowerBound, tolerance + 1e-12) << "path " << paths;
-    EXPECT_GE(clearance->value, 0.0);
+    // One thread, and the two motions shared out between two (the parallel runner's way).
+    for (const unsigned threads : {1u, 2u}) {
+      const auto clearance = rmpd::pathClearance(path, std::nullopt, rmpd::kPathClearanceMaxQueries, threads);
+      ASSERT_TRUE(clearance.has_value());
+      const double tolerance = std::max(1e-4 * oracle->lengthScale(), 0.01 * clearance->value);
+      EXPECT_LE(clearance->lowerBound, dense + 1e-12)
+          << "path " << paths << ", " << threads << " threads: a dense sample is closer than the bound";
+      // The value is a distance the robot comes to, so at least the true minimum, and at most the
+      // tolerance above it; the dense minimum lies in between too.
+      EXPECT_LE(clearance->value - dense, tolerance + 1e-12)
+          << "path " << paths << ", " << threads << " threads: not the smallest distance";
+      EXPECT_LE(clearance->value - clearance->lowerBound, tolerance + 1e-12) << "path " << paths;
+      EXPECT_GE(clearance->value, 0.0);
+    }
   }
   si->freeState(a);
   si->freeState(b);
