@@ -96,8 +96,9 @@ TEST_P(ClearanceOracle, NeverCallsACollidingStateFreeAndIsExactBelowItsCap) {
       ++provedFree;
       if (!scene->isCollisionFreeByFcl(rmpd::poseFromState(scene->space(), state))) ++wrong;
     }
-    // The cheap lower bounds (the field's proof, the robot's hull) never above the capped distance.
-    const double lower = scene->distanceLowerBound(state, cap);
+    // The cheap lower bounds (the field's proof, the robot's hull) never above the capped distance:
+    // those of the scene that uses the hull on every robot, which are the scene's own where it does.
+    const double lower = hullScene.distanceLowerBound(state, cap);
     ASSERT_GE(lower, 0.0);
     ASSERT_LE(lower, cap);
     if (lower > bound) ++lowerAbove;
@@ -116,10 +117,9 @@ TEST_P(ClearanceOracle, NeverCallsACollidingStateFreeAndIsExactBelowItsCap) {
   std::printf("[ clearance oracle ] %s: %d states (%d next to contact), %d proved free, %d of them in collision\n",
               GetParam().c_str(), kStates, nearContact, provedFree, wrong);
   std::printf(
-      "[ clearance oracle ] %s: %s hull in use; the robot's hull proved the cap at %d states; below the cap, "
-      "it came within %.3g of the exact distance (%.3g of the robot's radius, its guard of 1e-4 of the "
-      "radius "
-      "taken off); %d lower bounds and %d hull bounds above it\n",
+      "[ clearance oracle ] %s: %s hull in use; the robot's hull proved the cap at %d states; below the "
+      "cap, it came within %.3g of the exact distance (%.3g of the robot's radius, its guard taken off); "
+      "%d lower bounds and %d hull bounds above it\n",
       GetParam().c_str(), scene->hasHull() ? "a" : "no", hullProvedCap, smallestHullGap,
       smallestHullGap / scale, lowerAbove, hullAbove);
   EXPECT_EQ(wrong, 0) << "the capped distance called colliding states free";
