@@ -89,8 +89,6 @@ MeshScene::MeshScene(SpaceKind space, const TriangleMesh& environment, const std
     radius_ = std::max(radius_, v.norm());
     planarRadius_ = std::max(planarRadius_, v.head<2>().norm());
   }
-  hullGjkTolerance_ = kHullGjkTolerance * radius_;
-  hullGuard_ = kHullGuard * radius_;
 
   // The field covers every place a robot point can reach, cut down to the environment's box plus a
   // margin (beyond it all is free space, and the query's clamping adds the distance to the box).
@@ -208,14 +206,14 @@ double MeshScene::distanceLowerBound(const ompl::base::State* state, double cap)
 double MeshScene::hullDistanceUpTo(const Eigen::Isometry3d& pose, double cap) const {
   if (!hull_ || !pose.matrix().allFinite() || !(cap > 0.0)) return 0.0;
   fcl::DistanceRequestd request;
-  request.distance_tolerance = hullGjkTolerance_;
+  request.distance_tolerance = kHullGjkTolerance * radius_;
   fcl::DistanceResultd result;
   result.min_distance = cap;  // as in distanceUpTo(): FCL prunes whatever lies beyond it
   fcl::distance(hull_.get(), fcl::Transform3d(pose.matrix()), environment_.get(),
                 fcl::Transform3d::Identity(), request, result);
   if (result.min_distance >= cap) return cap;
   // GJK approaches the distance from above: take the guard off.
-  return std::clamp(result.min_distance - hullGuard_, 0.0, cap);
+  return std::clamp(result.min_distance - kHullGuard * radius_, 0.0, cap);
 }
 
 double MeshScene::sweepBound(const ompl::base::State* from, const ompl::base::State* to) const {

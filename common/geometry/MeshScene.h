@@ -142,8 +142,6 @@ class MeshScene : public Scene, public ClearanceOracle {
   std::unique_ptr<const SignedDistanceField> field_;
   PointCover cover_;
   double radius_ = 0.0;
-  double hullGjkTolerance_ = 0.0;  ///< hullDistanceUpTo()'s GJK stops at a gain below this
-  double hullGuard_ = 0.0;         ///< ... and takes this off its distance
   double planarRadius_ = 0.0;
   double coverageRadius_ = 0.0;
   Eigen::Vector3d robotBoxCenter_ = Eigen::Vector3d::Zero();  ///< the robot's box in its frame
